@@ -1,0 +1,63 @@
+# One doctest binary per layer (tests/<layer>/**/*.cpp), so each layer builds on its own;
+# doctest_discover_tests registers every TEST_CASE with ctest.
+find_package(doctest REQUIRED)
+include(doctest)
+find_package(fmt QUIET)
+find_package(nlohmann_json QUIET)
+
+# Real data lives beside the checkout; tests skip with a message when it is absent.
+set(RADAR_EXTRACT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Default location of the shared real-data folder (RADAR_EXTRACT_DATA overrides at run time)")
+
+add_library(radar_extract_test_main OBJECT main.cpp)
+target_link_libraries(radar_extract_test_main PUBLIC doctest::doctest)
+
+function(radar_extract_add_test_layer layer)
+  file(GLOB_RECURSE _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp")
+  if(NOT _sources)
+    return()
+  endif()
+  set(_target radar_extract_${layer}_tests)
+  add_executable(${_target} ${_sources})
+  target_include_directories(${_target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${_target} PRIVATE radar_extract_test_main radar_extract::radar_extract
+                                           radar_extract_warnings ${ARGN})
+  target_compile_definitions(${_target} PRIVATE
+    RADAR_EXTRACT_DEFAULT_DATA_DIR="${RADAR_EXTRACT_DATA_DIR}"
+    RADAR_EXTRACT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+  doctest_discover_tests(${_target} TEST_PREFIX "${layer}: " PROPERTIES LABELS "${layer}")
+endfunction()
+
+set(_common_libs)
+if(TARGET radar_extract::io)
+  list(APPEND _common_libs radar_extract::io)
+endif()
+if(TARGET fmt::fmt)
+  list(APPEND _common_libs fmt::fmt)
+endif()
+if(TARGET nlohmann_json::nlohmann_json)
+  list(APPEND _common_libs nlohmann_json::nlohmann_json)
+endif()
+
+radar_extract_add_test_layer(vocabulary ${_common_libs})
+radar_extract_add_test_layer(io ${_common_libs})
+radar_extract_add_test_layer(cfar ${_common_libs})
+radar_extract_add_test_layer(extractors ${_common_libs})
+radar_extract_add_test_layer(sim ${_common_libs})
+radar_extract_add_test_layer(eval ${_common_libs})
+if(TARGET radar_extract::odometry)
+  radar_extract_add_test_layer(odometry ${_common_libs} radar_extract::odometry)
+endif()
+
+# Concept checks: compiling is passing.
+file(GLOB _static_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/static/*.cpp")
+if(_static_sources)
+  add_library(radar_extract_static_checks OBJECT ${_static_sources})
+  target_link_libraries(radar_extract_static_checks PRIVATE radar_extract::radar_extract
+                                                            radar_extract_warnings ${_common_libs})
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/package/CMakeLists.txt)
+  add_subdirectory(package)
+endif()
