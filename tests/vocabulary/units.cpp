@@ -28,5 +28,5 @@ TEST_CASE("units: tables agree with the functions and invert") {
     }
   }
   const auto f = units::make_byte_table<float>(units::domain::normalised);
-  CHECK(f[51] == doctest::Approx(0.2F));
+  CHECK(static_cast<double>(f[51]) == doctest::Approx(0.2));
 }
