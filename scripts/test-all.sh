@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Everything CI checks, in order: dependencies, a warnings-as-errors g++ build of the library,
+# tests, examples and benchmarks with the full test suite (package consumer tests included),
+# a clang ASan+UBSan build running the tests, bounded libFuzzer smoke runs, and clang-format.
+# Usage: bash scripts/test-all.sh            (from the repository root)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+jobs=${RADAR_EXTRACT_JOBS:-$(nproc)}
+fuzz_seconds=${RADAR_EXTRACT_FUZZ_SECONDS:-20}
+start=$(date +%s)
+step() { printf '\n=== %s (%ds elapsed)\n' "$*" $(( $(date +%s) - start )); }
+
+step "dependencies"
+bash scripts/install-deps.sh
+
+step "clang-format check"
+git ls-files '*.hpp' '*.cpp' | xargs clang-format --dry-run --Werror
+
+mkdir -p build
+step "g++ build, warnings as errors (Release)"
+cmake -S . -B build/gcc -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++ \
+  -DRADAR_EXTRACT_WERROR=ON > build/gcc-configure.log || { cat build/gcc-configure.log; exit 1; }
+cmake --build build/gcc -j "$jobs"
+
+step "g++ tests (all, including package consumers)"
+ctest --test-dir build/gcc -j "$jobs" --output-on-failure
+
+step "clang ASan+UBSan build (Debug)"
+sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
+  -DRADAR_EXTRACT_WERROR=ON -DRADAR_EXTRACT_BUILD_BENCHMARKS=OFF \
+  -DRADAR_EXTRACT_BUILD_FUZZERS=ON > build/asan-configure.log || { cat build/asan-configure.log; exit 1; }
+cmake --build build/asan -j "$jobs"
+
+step "clang ASan+UBSan tests"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build/asan -j "$jobs" --output-on-failure -LE package
+
+if [ -x tests/fuzz/run_smoke.sh ] || [ -f tests/fuzz/run_smoke.sh ]; then
+  step "fuzz smoke runs (${fuzz_seconds}s each)"
+  bash tests/fuzz/run_smoke.sh build/asan "$fuzz_seconds"
+fi
+
+step "all checks passed"

@@ -1,0 +1,30 @@
+# A minimal downstream project. CONSUMER_MODE picks how it finds radar_extract:
+# build_tree | installed (find_package), add_subdirectory, fetchcontent (offline SOURCE_DIR).
+cmake_minimum_required(VERSION 3.21)
+project(radar_extract_consumer LANGUAGES CXX)
+
+if(CONSUMER_MODE STREQUAL "build_tree" OR CONSUMER_MODE STREQUAL "installed")
+  find_package(radar_extract 0.1 REQUIRED COMPONENTS io OPTIONAL_COMPONENTS odometry)
+elseif(CONSUMER_MODE STREQUAL "add_subdirectory")
+  add_subdirectory(${RADAR_EXTRACT_SOURCE_DIR} radar_extract)
+elseif(CONSUMER_MODE STREQUAL "fetchcontent")
+  include(FetchContent)
+  FetchContent_Declare(radar_extract SOURCE_DIR ${RADAR_EXTRACT_SOURCE_DIR})
+  FetchContent_MakeAvailable(radar_extract)
+else()
+  message(FATAL_ERROR "CONSUMER_MODE must be build_tree, installed, add_subdirectory or fetchcontent")
+endif()
+
+add_executable(consumer_core main_core.cpp)
+target_link_libraries(consumer_core PRIVATE radar_extract::radar_extract)
+add_executable(consumer_io main_io.cpp)
+target_link_libraries(consumer_io PRIVATE radar_extract::io)
+
+enable_testing()
+add_test(NAME consumer_core COMMAND consumer_core)
+add_test(NAME consumer_io COMMAND consumer_io ${CMAKE_CURRENT_BINARY_DIR}/roundtrip.png)
+if(TARGET radar_extract::odometry)
+  add_executable(consumer_odometry main_odometry.cpp)
+  target_link_libraries(consumer_odometry PRIVATE radar_extract::odometry)
+  add_test(NAME consumer_odometry COMMAND consumer_odometry)
+endif()
