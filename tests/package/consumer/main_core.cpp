@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Uses only the core target: vocabulary types and the unit conventions.
 #include <cstdio>
+
 #include <radar_extract/concepts.hpp>
 #include <radar_extract/units.hpp>
 #include <radar_extract/version.hpp>

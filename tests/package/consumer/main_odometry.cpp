@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Links the odometry target, which brings Ceres.
-#include <ceres/version.h>
 #include <cstdio>
+
+#include <ceres/version.h>
+
 #include <radar_extract/se2.hpp>
 
 int main() {
