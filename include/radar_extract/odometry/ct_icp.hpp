@@ -1,0 +1,493 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+#include <ceres/loss_function.h>
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+
+#include <radar_extract/error.hpp>
+#include <radar_extract/odometry/gp_interpolation.hpp>
+#include <radar_extract/odometry/point_to_point_cost.hpp>
+#include <radar_extract/odometry/scan_result.hpp>
+#include <radar_extract/odometry/se2_lie.hpp>
+#include <radar_extract/odometry/velocity_prior.hpp>
+#include <radar_extract/odometry/voxel_submap.hpp>
+#include <radar_extract/odometry/wnoa_prior.hpp>
+#include <radar_extract/point_cloud.hpp>
+
+namespace radar_extract::odometry {
+
+/// Robust loss on the point-to-point distance (applied as IRLS weights per point).
+enum class robust_loss { l2, cauchy, huber };
+
+/// @brief Continuous-time point-to-point ICP against a sub-map of recent scans, with a WNOA
+/// motion prior (paper Sec. III-A). One window per scan: knot k at the end of the previous
+/// scan (pose locked, velocity free under a weak prior) and knot k1 at the latest point time
+/// of this scan. Every point is placed with the pose interpolated at its azimuth's time.
+class ct_icp {
+ public:
+  /// Every tunable; the defaults follow the reference pipelines (docs/odometry.md).
+  struct settings {
+    double voxel_size_m = 1.0;         ///< sub-map voxel edge
+    int map_lifetime_scans = 3;        ///< scans a voxel lives without new points
+    double max_pair_distance_m = 5.0;  ///< association gate
+    robust_loss loss = robust_loss::cauchy;
+    double loss_scale_m = 1.0;  ///< Cauchy / Huber k
+    interpolation mode = interpolation::gp;
+    bool motion_compensation = true;  ///< false: every point uses the pose at the scan time
+    double doppler_beta = 0.0;        ///< range += beta * (ray . v): 0 turns the correction off
+    std::array<double, 3> qc = {1.0, 1e-3, 1e-2};  ///< WNOA PSD (forward, lateral, yaw)
+    std::array<double, 3> velocity_prior_sigma = {5.0, 5.0, 1.0};  ///< weak prior on knot k's twist
+    double min_range_m = 2.0;                                      ///< points nearer are dropped
+    double max_range_m = 200.0;                                    ///< points farther are dropped
+    std::size_t min_points = 20;     ///< fewer usable points: prior only
+    std::size_t min_matches = 15;    ///< fewer matches: prior only
+    double min_matched_ratio = 0.2;  ///< matches / points below this: prior only
+    int min_iterations = 2;          ///< ICP steps before convergence may be declared
+    int max_iterations = 30;         ///< ICP step cap
+    int solver_iterations = 3;       ///< Ceres iterations per ICP step
+    double converge_translation_m = 0.01;
+    double converge_rotation_rad = 0.1 * std::numbers::pi / 180.0;
+    double max_velocity_change_mps = 5.0;  ///< per scan; larger jumps count as divergence
+    double max_yaw_rate_change_rps = 1.5;  ///< per scan
+    double degeneracy_ratio = 0.03;  ///< min/max eigenvalue of sum(n n^T) below this: degenerate
+    bool bootstrap = true;           ///< re-solve the second scan after undistorting the first
+
+    /// Throws input_error naming the first bad field.
+    void validate() const {
+      auto bad = [](const char* field, const char* why) {
+        throw input_error(std::string("ct_icp::settings.") + field, why);
+      };
+      if (!(voxel_size_m > 0.0)) bad("voxel_size_m", "must be positive");
+      if (map_lifetime_scans < 1) bad("map_lifetime_scans", "must be >= 1");
+      if (!(max_pair_distance_m > 0.0)) bad("max_pair_distance_m", "must be positive");
+      if (!(loss_scale_m > 0.0)) bad("loss_scale_m", "must be positive");
+      if (!std::isfinite(doppler_beta)) bad("doppler_beta", "must be finite");
+      for (double q : qc)
+        if (!(q > 0.0) || !std::isfinite(q)) bad("qc", "entries must be positive");
+      for (double s : velocity_prior_sigma)
+        if (!(s > 0.0) || !std::isfinite(s))
+          bad("velocity_prior_sigma", "entries must be positive");
+      if (!(min_range_m >= 0.0) || !(max_range_m > min_range_m))
+        bad("min_range_m/max_range_m", "need 0 <= min < max");
+      if (min_iterations < 1 || max_iterations < min_iterations)
+        bad("min_iterations/max_iterations", "need 1 <= min <= max");
+      if (solver_iterations < 1) bad("solver_iterations", "must be >= 1");
+      if (!(converge_translation_m > 0.0) || !(converge_rotation_rad > 0.0))
+        bad("converge_*", "thresholds must be positive");
+      if (!(degeneracy_ratio >= 0.0) || degeneracy_ratio >= 1.0)
+        bad("degeneracy_ratio", "must be in [0, 1)");
+    }
+  };
+
+  /// A fresh odometry with default settings.
+  ct_icp() : ct_icp(settings{}) {}
+  /// A fresh odometry; throws input_error on bad settings.
+  explicit ct_icp(const settings& s) : s_(s), map_(s.voxel_size_m, s.map_lifetime_scans) {
+    s_.validate();
+    switch (s_.loss) {
+      case robust_loss::cauchy:
+        loss_ = std::make_unique<ceres::CauchyLoss>(s_.loss_scale_m);
+        break;
+      case robust_loss::huber:
+        loss_ = std::make_unique<ceres::HuberLoss>(s_.loss_scale_m);
+        break;
+      case robust_loss::l2:
+        break;
+    }
+  }
+
+  /// The settings in use.
+  [[nodiscard]] const settings& config() const noexcept { return s_; }
+  /// The sub-map (world = the first scan's sensor frame at its timestamp).
+  [[nodiscard]] const voxel_submap& submap() const noexcept { return map_; }
+
+  /// Registers one scan's cloud (timestamp `cloud.scan_timestamp_us`) and returns the pose
+  /// at that timestamp. Never throws for bad geometry: the result is flagged instead.
+  /// Throws input_error if time goes backwards.
+  [[nodiscard]] scan_result register_cloud(const point_cloud& cloud) {
+    const auto start = clock::now();
+    scan_result out;
+    out.timestamp_us = cloud.scan_timestamp_us;
+    prepared prep = prepare(cloud);
+    out.points_used = prep.q.size();
+
+    if (!prev_) {
+      // First scan: the origin; the scan's motion is unknown, so it enters the map as is.
+      const std::int64_t t_end = std::max(cloud.scan_timestamp_us, prep.t_max);
+      prev_ = knot{t_end, vec3<double>::Zero(), vec3<double>::Zero()};
+      first_ = prep;
+      first_t_scan_ = cloud.scan_timestamp_us;
+      const auto tm = clock::now();
+      update_map(prep, *prev_, window{}, true);
+      out.times.map_ms = ms_since(tm);
+      out.status = scan_status::first_scan;
+      out.converged = true;
+      out.times.total_ms = ms_since(start);
+      ++scans_;
+      return out;
+    }
+
+    const std::int64_t t_end = std::max({cloud.scan_timestamp_us, prep.t_max, prev_->t_us + 1});
+    if (cloud.scan_timestamp_us < prev_->t_us - max_overlap_us)
+      throw input_error("ct_icp::register_cloud: scan_timestamp_us",
+                        "time went backwards (" + std::to_string(cloud.scan_timestamp_us) +
+                            " after a scan ending at " + std::to_string(prev_->t_us) + ")");
+    window w = solve_window(prep, *prev_, t_end, out.times);
+
+    if (s_.bootstrap && scans_ == 1 && !w.fallback) {
+      // The first scan went into the map undistorted; now its end velocity is known, so
+      // re-anchor knot 0 (pose at the first timestamp = identity), rebuild and re-solve.
+      knot k0 = *prev_;
+      k0.vel = w.vel0;
+      k0.pose = cv_extrapolate_pose<double>(vec3<double>::Zero(), w.vel0,
+                                            1e-6 * static_cast<double>(k0.t_us - first_t_scan_));
+      map_.clear();
+      update_map(first_, k0, window{k0.t_us, k0.t_us, k0.pose, w.vel0, k0.pose, w.vel0}, false);
+      *prev_ = k0;
+      w = solve_window(prep, *prev_, t_end, out.times);
+    }
+    first_ = prepared{};
+
+    // The pose and twist at the scan's own timestamp.
+    const double dt = 1e-6 * static_cast<double>(t_end - prev_->t_us);
+    const window_time at_scan = window_time::at(
+        1e-6 * static_cast<double>(cloud.scan_timestamp_us - prev_->t_us), dt, s_.mode);
+    const vec3<double> pose = at_scan.pose<double>(prev_->pose, w.vel0, w.pose1, w.vel1);
+    const vec3<double> vel = velocity_at(at_scan, prev_->pose, w.vel0, w.pose1, w.vel1);
+    out.pose = to_se2(pose);
+    out.pose3 = out.pose.to_se3();
+    out.velocity = vel;
+    out.matches = w.matches;
+    out.iterations = w.iterations;
+    out.converged = w.converged;
+    out.status = w.status;
+
+    const auto tm = clock::now();
+    update_map(prep, *prev_, w, true);
+    out.times.map_ms = ms_since(tm);
+    *prev_ = knot{t_end, w.pose1, w.vel1};
+    ++scans_;
+    out.times.total_ms = ms_since(start);
+    return out;
+  }
+
+  /// Starts from a known state instead of the first scan: knot at `t_us` with `pose` and body
+  /// twist `velocity`, and a sub-map of world-frame points (e.g. for tests or relocalisation).
+  void start(std::int64_t t_us, const se2& pose, const Eigen::Vector3d& velocity,
+             const std::vector<Eigen::Vector2d>& map_points) {
+    reset();
+    prev_ = knot{t_us, to_vec(pose), velocity};
+    map_.insert(map_points);
+    scans_ = 2;  // no bootstrap: the state is given
+  }
+
+  /// Forgets the trajectory and the sub-map.
+  void reset() {
+    prev_.reset();
+    map_.clear();
+    first_ = prepared{};
+    scans_ = 0;
+  }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  static constexpr std::int64_t max_overlap_us = 1'000'000;
+
+  struct knot {
+    std::int64_t t_us = 0;
+    vec3<double> pose = vec3<double>::Zero();
+    vec3<double> vel = vec3<double>::Zero();
+  };
+  /// A solved window [t0, t1].
+  struct window {
+    std::int64_t t0 = 0, t1 = 0;
+    vec3<double> pose0 = vec3<double>::Zero(), vel0 = vec3<double>::Zero();
+    vec3<double> pose1 = vec3<double>::Zero(), vel1 = vec3<double>::Zero();
+    std::size_t matches = 0;
+    int iterations = 0;
+    bool converged = false;
+    bool fallback = false;
+    scan_status status = scan_status::ok;
+  };
+  /// Range-filtered points grouped by azimuth time.
+  struct prepared {
+    std::vector<Eigen::Vector2d> q;        ///< sensor-frame points
+    std::vector<Eigen::Vector2d> ray;      ///< unit rays (Doppler)
+    std::vector<std::int64_t> group_t;     ///< per group: time
+    std::vector<std::size_t> group_begin;  ///< per group: first point; size groups+1
+    std::int64_t t_max = 0;
+  };
+
+  static double ms_since(clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(clock::now() - t).count();
+  }
+
+  [[nodiscard]] prepared prepare(const point_cloud& cloud) const {
+    std::vector<const radar_point*> pts;
+    pts.reserve(cloud.size());
+    for (const auto& p : cloud) {
+      const double r = std::hypot(p.x_m, p.y_m);
+      if (!std::isfinite(r) || r < s_.min_range_m || r > s_.max_range_m || r <= 0.0) continue;
+      pts.push_back(&p);
+    }
+    const std::int64_t t_scan = cloud.scan_timestamp_us;
+    auto time_of = [&](const radar_point* p) {
+      return s_.motion_compensation ? p->timestamp_us : t_scan;
+    };
+    std::stable_sort(pts.begin(), pts.end(), [&](const radar_point* a, const radar_point* b) {
+      return time_of(a) < time_of(b);
+    });
+    prepared out;
+    out.t_max = t_scan;
+    out.q.reserve(pts.size());
+    out.ray.reserve(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Eigen::Vector2d q(pts[i]->x_m, pts[i]->y_m);
+      out.q.push_back(q);
+      out.ray.push_back(q.normalized());
+      const std::int64_t t = time_of(pts[i]);
+      out.t_max = std::max(out.t_max, pts[i]->timestamp_us);
+      if (out.group_t.empty() || out.group_t.back() != t) {
+        out.group_t.push_back(t);
+        out.group_begin.push_back(i);
+      }
+    }
+    out.group_begin.push_back(pts.size());
+    return out;
+  }
+
+  [[nodiscard]] static vec3<double> velocity_at(const window_time& w, const vec3<double>& pose0,
+                                                const vec3<double>& vel0, const vec3<double>& pose1,
+                                                const vec3<double>& vel1) {
+    switch (w.how) {
+      case window_time::kind::from_older:
+        return vel0;
+      case window_time::kind::from_newer:
+        return vel1;
+      case window_time::kind::gp:
+        break;
+    }
+    return gp_interpolate_velocity<double>(pose0, vel0, pose1, vel1, w.weights);
+  }
+
+  /// The sensor-frame point after the Doppler range correction.
+  [[nodiscard]] Eigen::Vector2d corrected(const prepared& p, std::size_t i,
+                                          const vec3<double>& vel) const {
+    if (s_.doppler_beta == 0.0) return p.q[i];
+    const double radial = p.ray[i].x() * vel[0] + p.ray[i].y() * vel[1];
+    return p.q[i] + s_.doppler_beta * radial * p.ray[i];
+  }
+
+  [[nodiscard]] double weight_of(double d2) const {
+    if (!loss_) return 1.0;
+    double rho[3];
+    loss_->Evaluate(d2, rho);
+    return rho[1];
+  }
+
+  [[nodiscard]] bool jumped(const vec3<double>& vel, const vec3<double>& ref) const {
+    return (vel.head<2>() - ref.head<2>()).norm() > s_.max_velocity_change_mps ||
+           std::abs(vel[2] - ref[2]) > s_.max_yaw_rate_change_rps;
+  }
+
+  window solve_window(const prepared& prep, const knot& k0, std::int64_t t1, stage_times& times) {
+    window w;
+    w.t0 = k0.t_us;
+    w.t1 = t1;
+    const double dt = 1e-6 * static_cast<double>(t1 - k0.t_us);
+    w.pose0 = k0.pose;
+    w.vel0 = k0.vel;
+    w.vel1 = k0.vel;
+    w.pose1 = cv_extrapolate_pose<double>(k0.pose, k0.vel, dt);  // constant-velocity guess
+    const vec3<double> pred_pose = w.pose1;
+    auto fall_back = [&](scan_status why) {
+      w.pose1 = pred_pose;
+      w.vel0 = k0.vel;
+      w.vel1 = k0.vel;
+      w.fallback = true;
+      w.converged = false;
+      w.status = w.status | why;
+    };
+    const std::size_t n = prep.q.size();
+    if (n < s_.min_points || map_.empty()) {
+      fall_back(scan_status::too_few_points);
+      return w;
+    }
+    const std::size_t groups = prep.group_t.size();
+    std::vector<window_time> when(groups);
+    for (std::size_t g = 0; g < groups; ++g)
+      when[g] = window_time::at(1e-6 * static_cast<double>(prep.group_t[g] - k0.t_us), dt, s_.mode);
+
+    ceres::Solver::Options options;
+    options.linear_solver_type = ceres::DENSE_QR;
+    options.max_num_iterations = s_.solver_iterations;
+    options.logging_type = ceres::SILENT;
+    options.minimizer_progress_to_stdout = false;
+    options.num_threads = 1;
+    const double gate = s_.max_pair_distance_m;
+    std::vector<std::vector<point_match>> matches(groups);
+    std::vector<Eigen::Vector2d> matched_map;
+    for (int it = 1; it <= s_.max_iterations; ++it) {
+      // Association: undistort every point with the current trajectory and find its neighbour.
+      auto ta = clock::now();
+      std::size_t count = 0;
+      matched_map.clear();
+      for (std::size_t g = 0; g < groups; ++g) {
+        matches[g].clear();
+        const vec3<double> pose = when[g].pose<double>(w.pose0, w.vel0, w.pose1, w.vel1);
+        const vec3<double> vel = s_.doppler_beta == 0.0
+                                     ? vec3<double>::Zero()
+                                     : velocity_at(when[g], w.pose0, w.vel0, w.pose1, w.vel1);
+        const double c = std::cos(pose[2]), s = std::sin(pose[2]);
+        for (std::size_t i = prep.group_begin[g]; i < prep.group_begin[g + 1]; ++i) {
+          const Eigen::Vector2d q = corrected(prep, i, vel);
+          const Eigen::Vector2d world(pose[0] + c * q.x() - s * q.y(),
+                                      pose[1] + s * q.x() + c * q.y());
+          const auto nb = map_.nearest(world, gate);
+          if (!nb) continue;
+          matches[g].push_back(
+              {q.x(), q.y(), nb->point.x(), nb->point.y(), std::sqrt(weight_of(nb->distance_sq))});
+          matched_map.push_back(nb->point);
+          ++count;
+        }
+      }
+      times.association_ms += ms_since(ta);
+      w.matches = count;
+      w.iterations = it;
+      if (count < s_.min_matches ||
+          static_cast<double>(count) < s_.min_matched_ratio * static_cast<double>(n)) {
+        fall_back(scan_status::too_few_matches);
+        return w;
+      }
+
+      // Solve: WNOA prior + weak prior on knot k's twist + one cost per matched azimuth.
+      auto ts = clock::now();
+      double p0[3] = {w.pose0[0], w.pose0[1], w.pose0[2]};
+      double v0[3] = {w.vel0[0], w.vel0[1], w.vel0[2]};
+      double p1[3] = {w.pose1[0], w.pose1[1], w.pose1[2]};
+      double v1[3] = {w.vel1[0], w.vel1[1], w.vel1[2]};
+      {
+        ceres::Problem problem;
+        problem.AddResidualBlock(wnoa_prior::make_cost(dt, s_.qc), nullptr, p0, v0, p1, v1);
+        problem.SetParameterBlockConstant(p0);
+        problem.AddResidualBlock(
+            velocity_prior::make_cost({k0.vel[0], k0.vel[1], k0.vel[2]}, s_.velocity_prior_sigma),
+            nullptr, v0);
+        for (std::size_t g = 0; g < groups; ++g) {
+          if (matches[g].empty()) continue;
+          problem.AddResidualBlock(
+              azimuth_points_cost::make_cost(w.pose0, when[g], std::move(matches[g])), nullptr, v0,
+              p1, v1);
+        }
+        ceres::Solver::Summary summary;
+        ceres::Solve(options, &problem, &summary);
+        times.solve_ms += ms_since(ts);
+        const vec3<double> np1(p1[0], p1[1], p1[2]), nv0(v0[0], v0[1], v0[2]),
+            nv1(v1[0], v1[1], v1[2]);
+        if (!summary.IsSolutionUsable() || !np1.allFinite() || !nv0.allFinite() ||
+            !nv1.allFinite()) {
+          fall_back(scan_status::diverged);
+          return w;
+        }
+        const vec3<double> step = se2_between<double>(w.pose1, np1);
+        w.pose1 = np1;
+        w.vel0 = nv0;
+        w.vel1 = nv1;
+        if (it >= s_.min_iterations && step.head<2>().norm() < s_.converge_translation_m &&
+            std::abs(wrap(step[2])) < s_.converge_rotation_rad) {
+          w.converged = true;
+          break;
+        }
+      }
+    }
+    if (jumped(w.vel1, k0.vel) || jumped(w.vel0, k0.vel)) {
+      fall_back(scan_status::diverged);
+      return w;
+    }
+    if (!w.converged) w.status = w.status | scan_status::not_converged;
+    check_degeneracy(matched_map, pred_pose, k0.vel, w);
+    return w;
+  }
+
+  /// Point-to-point ICP slides along a corridor; the structure's normals show it. The
+  /// unobserved direction is taken from the motion prior instead.
+  void check_degeneracy(const std::vector<Eigen::Vector2d>& matched_map,
+                        const vec3<double>& pred_pose, const vec3<double>& pred_vel,
+                        window& w) const {
+    Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
+    std::size_t normals = 0, examined = 0;
+    // A subsample is enough to see the structure.
+    const std::size_t stride = std::max<std::size_t>(1, matched_map.size() / 400);
+    for (std::size_t i = 0; i < matched_map.size(); i += stride) {
+      ++examined;
+      const auto nrm = map_.local_normal(matched_map[i]);
+      if (!nrm) continue;
+      info += *nrm * nrm->transpose();
+      ++normals;
+    }
+    // Scattered points (no lines) constrain every direction; only line-dominated scenes count.
+    if (normals < 10 || static_cast<double>(normals) < 0.5 * static_cast<double>(examined)) return;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(info);
+    if (!(eig.eigenvalues()[0] < s_.degeneracy_ratio * eig.eigenvalues()[1])) return;
+    const Eigen::Vector2d weak = eig.eigenvectors().col(0);
+    const Eigen::Vector2d d = w.pose1.head<2>() - pred_pose.head<2>();
+    w.pose1.head<2>() -= d.dot(weak) * weak;
+    // The same direction in the body frame for the twists.
+    const double c = std::cos(w.pose1[2]), s = std::sin(w.pose1[2]);
+    const Eigen::Vector2d weak_body(c * weak.x() + s * weak.y(), -s * weak.x() + c * weak.y());
+    for (vec3<double>* v : {&w.vel0, &w.vel1}) {
+      const Eigen::Vector2d dv = v->head<2>() - pred_vel.head<2>();
+      v->head<2>() -= dv.dot(weak_body) * weak_body;
+    }
+    w.status = w.status | scan_status::degenerate;
+  }
+
+  /// Ages the map, then inserts the scan placed with the window's trajectory (so the map
+  /// holds the last `map_lifetime_scans` scans). `as_is`: the first scan, unknown motion.
+  void update_map(const prepared& prep, const knot& k0, const window& w, bool age_first) {
+    if (age_first) map_.age();
+    std::vector<Eigen::Vector2d> world;
+    world.reserve(prep.q.size());
+    const bool as_is = (w.t1 == 0 && w.t0 == 0);
+    const double dt = as_is ? 1.0 : std::max(1e-9, 1e-6 * static_cast<double>(w.t1 - w.t0));
+    for (std::size_t g = 0; g + 1 < prep.group_begin.size(); ++g) {
+      vec3<double> pose = k0.pose, vel = vec3<double>::Zero();
+      if (!as_is) {
+        const window_time wt =
+            window_time::at(1e-6 * static_cast<double>(prep.group_t[g] - w.t0), dt, s_.mode);
+        pose = wt.pose<double>(w.pose0, w.vel0, w.pose1, w.vel1);
+        if (s_.doppler_beta != 0.0) vel = velocity_at(wt, w.pose0, w.vel0, w.pose1, w.vel1);
+      }
+      const double c = std::cos(pose[2]), s = std::sin(pose[2]);
+      for (std::size_t i = prep.group_begin[g]; i < prep.group_begin[g + 1]; ++i) {
+        const Eigen::Vector2d q = corrected(prep, i, vel);
+        world.emplace_back(pose[0] + c * q.x() - s * q.y(), pose[1] + s * q.x() + c * q.y());
+      }
+    }
+    map_.insert(world);
+  }
+
+  settings s_;
+  voxel_submap map_;
+  std::unique_ptr<ceres::LossFunction> loss_;
+  std::optional<knot> prev_;
+  prepared first_;
+  std::int64_t first_t_scan_ = 0;
+  std::size_t scans_ = 0;
+};
+
+}  // namespace radar_extract::odometry

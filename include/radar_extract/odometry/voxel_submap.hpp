@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include <radar_extract/error.hpp>
+
+namespace radar_extract::odometry {
+
+/// The nearest sub-map point of a query and its squared distance.
+struct neighbor {
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();
+  double distance_sq = 0.0;
+};
+
+/// @brief The sub-map: a 2D voxel hash (one point per voxel, the first one kept, as in vtr3)
+/// with point life times counted in scans, so it holds about the last `lifetime` scans.
+/// Nearest-neighbour search walks rings of voxels outward and stops as soon as no farther
+/// ring can hold a closer point, so it is exact within the gate.
+class voxel_submap {
+ public:
+  /// @param voxel_size_m voxel edge (> 0), 1 m by default
+  /// @param lifetime_scans scans a voxel survives without new points (>= 1), 3 by default
+  explicit voxel_submap(double voxel_size_m = 1.0, int lifetime_scans = 3)
+      : voxel_(voxel_size_m), inv_voxel_(1.0 / voxel_size_m), lifetime_(lifetime_scans) {
+    if (!(voxel_size_m > 0.0) || !std::isfinite(voxel_size_m))
+      throw input_error("voxel_submap: voxel_size_m", "must be positive and finite");
+    if (lifetime_scans < 1) throw input_error("voxel_submap: lifetime_scans", "must be >= 1");
+  }
+
+  /// Adds world-frame points; a voxel that receives a point gets a full life time.
+  void insert(const std::vector<Eigen::Vector2d>& points) {
+    for (const auto& p : points) {
+      if (!p.allFinite()) continue;
+      auto [it, fresh] = cells_.try_emplace(key_of(p), cell{p, lifetime_});
+      if (!fresh) it->second.life = lifetime_;
+    }
+  }
+
+  /// Ends a scan: every voxel loses one life; voxels at zero are removed.
+  void age() {
+    for (auto it = cells_.begin(); it != cells_.end();) {
+      if (--it->second.life <= 0)
+        it = cells_.erase(it);
+      else
+        ++it;
+    }
+  }
+
+  /// The nearest point within `gate_m` of `q`, if any (exact).
+  [[nodiscard]] std::optional<neighbor> nearest(const Eigen::Vector2d& q, double gate_m) const {
+    if (cells_.empty() || !q.allFinite()) return std::nullopt;
+    const std::int64_t cx = index_of(q.x()), cy = index_of(q.y());
+    const double gate_sq = gate_m * gate_m;
+    double best = gate_sq;
+    const Eigen::Vector2d* best_p = nullptr;
+    const auto rings = static_cast<std::int64_t>(std::ceil(gate_m * inv_voxel_)) + 1;
+    auto visit = [&](std::int64_t ix, std::int64_t iy) {
+      const auto it = cells_.find(pack(ix, iy));
+      if (it == cells_.end()) return;
+      const double d = (it->second.point - q).squaredNorm();
+      if (d <= best) {
+        best = d;
+        best_p = &it->second.point;
+      }
+    };
+    for (std::int64_t r = 0; r <= rings; ++r) {
+      if (r == 0) {
+        visit(cx, cy);
+      } else {
+        for (std::int64_t i = -r; i <= r; ++i) {
+          visit(cx + i, cy - r);
+          visit(cx + i, cy + r);
+        }
+        for (std::int64_t i = -r + 1; i <= r - 1; ++i) {
+          visit(cx - r, cy + i);
+          visit(cx + r, cy + i);
+        }
+      }
+      // Every point in ring r+1 or beyond is at least r voxels away.
+      const double bound = static_cast<double>(r) * voxel_;
+      if (best_p != nullptr && best <= bound * bound) break;
+      if (bound * bound > gate_sq) break;
+    }
+    if (best_p == nullptr) return std::nullopt;
+    return neighbor{*best_p, best};
+  }
+
+  /// The unit normal of the local structure around `q` (PCA of the points in the 3x3 voxels
+  /// around it) when it is line-like, else nothing; used to detect degenerate geometry.
+  [[nodiscard]] std::optional<Eigen::Vector2d> local_normal(const Eigen::Vector2d& q) const {
+    const std::int64_t cx = index_of(q.x()), cy = index_of(q.y());
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
+    int n = 0;
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = cells_.find(pack(cx + dx, cy + dy));
+        if (it == cells_.end()) continue;
+        sum += it->second.point;
+        outer += it->second.point * it->second.point.transpose();
+        ++n;
+      }
+    if (n < 3) return std::nullopt;
+    const Eigen::Vector2d mean = sum / n;
+    const Eigen::Matrix2d cov = outer / n - mean * mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+    // Line-like: the spread across is well below the spread along.
+    if (!(eig.eigenvalues()[0] < 0.1 * eig.eigenvalues()[1])) return std::nullopt;
+    return Eigen::Vector2d(eig.eigenvectors().col(0));
+  }
+
+  /// Every point in the map (unordered).
+  [[nodiscard]] std::vector<Eigen::Vector2d> points() const {
+    std::vector<Eigen::Vector2d> out;
+    out.reserve(cells_.size());
+    for (const auto& [k, c] : cells_) out.push_back(c.point);
+    return out;
+  }
+
+  /// Number of occupied voxels (= points).
+  [[nodiscard]] std::size_t size() const noexcept { return cells_.size(); }
+  /// True if the map holds no point.
+  [[nodiscard]] bool empty() const noexcept { return cells_.empty(); }
+  /// Removes every point.
+  void clear() noexcept { cells_.clear(); }
+  /// The voxel edge in metres.
+  [[nodiscard]] double voxel_size() const noexcept { return voxel_; }
+  /// Life time of a voxel in scans.
+  [[nodiscard]] int lifetime() const noexcept { return lifetime_; }
+
+ private:
+  struct cell {
+    Eigen::Vector2d point;
+    int life;
+  };
+  struct key_hash {
+    std::size_t operator()(std::uint64_t k) const noexcept {
+      k ^= k >> 33U;  // splitmix-style finaliser: neighbouring voxels spread over buckets
+      k *= 0xff51afd7ed558ccdULL;
+      k ^= k >> 33U;
+      return static_cast<std::size_t>(k);
+    }
+  };
+
+  // floor, not truncation: the voxel at the origin must not be twice as wide.
+  [[nodiscard]] std::int64_t index_of(double v) const noexcept {
+    return static_cast<std::int64_t>(std::floor(v * inv_voxel_));
+  }
+  [[nodiscard]] static std::uint64_t pack(std::int64_t ix, std::int64_t iy) noexcept {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32U) |
+           static_cast<std::uint64_t>(static_cast<std::uint32_t>(iy));
+  }
+  [[nodiscard]] std::uint64_t key_of(const Eigen::Vector2d& p) const noexcept {
+    return pack(index_of(p.x()), index_of(p.y()));
+  }
+
+  double voxel_;
+  double inv_voxel_;
+  int lifetime_;
+  std::unordered_map<std::uint64_t, cell, key_hash> cells_;
+};
+
+}  // namespace radar_extract::odometry

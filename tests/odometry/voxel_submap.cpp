@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <random>
+
+#include <doctest/doctest.h>
+
+#include <radar_extract/odometry/voxel_submap.hpp>
+
+using radar_extract::odometry::voxel_submap;
+
+namespace {
+
+// Plain reference: brute force over every map point.
+std::optional<double> brute_nearest_sq(const std::vector<Eigen::Vector2d>& pts,
+                                       const Eigen::Vector2d& q, double gate) {
+  std::optional<double> best;
+  for (const auto& p : pts) {
+    const double d = (p - q).squaredNorm();
+    if (d <= gate * gate && (!best || d < *best)) best = d;
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("voxel_submap: ring search equals brute force within the gate") {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-40.0, 40.0);
+  for (double voxel : {0.5, 1.0, 2.5}) {
+    voxel_submap map(voxel, 3);
+    std::vector<Eigen::Vector2d> pts;
+    for (int i = 0; i < 600; ++i) pts.emplace_back(u(rng), u(rng));
+    map.insert(pts);
+    const auto stored = map.points();
+    CHECK(stored.size() <= pts.size());
+    CHECK(stored.size() > 100);
+    for (int i = 0; i < 300; ++i) {
+      const Eigen::Vector2d q(u(rng), u(rng));
+      for (double gate : {0.7, 3.0, 6.0}) {
+        const auto got = map.nearest(q, gate);
+        const auto ref = brute_nearest_sq(stored, q, gate);
+        REQUIRE(got.has_value() == ref.has_value());
+        if (got) CHECK(got->distance_sq == doctest::Approx(*ref));
+      }
+    }
+  }
+}
+
+TEST_CASE("voxel_submap: one point per voxel, floor keys, life times") {
+  voxel_submap map(1.0, 3);
+  map.insert({{0.2, 0.2}, {0.7, 0.9}, {-0.2, 0.2}});  // (-0.2) is another voxel than (0.2)
+  CHECK(map.size() == 2);
+  map.age();  // life 2
+  map.insert({{10.5, 0.5}});
+  map.age();  // first two: 1, new one: 2
+  CHECK(map.size() == 3);
+  map.insert({{0.3, 0.3}});  // refreshes the voxel at the origin, keeps its first point
+  map.age();
+  CHECK(map.size() == 2);
+  const auto nb = map.nearest({0.3, 0.3}, 1.0);
+  REQUIRE(nb.has_value());
+  CHECK(nb->point.x() == doctest::Approx(0.2));
+  map.age();
+  map.age();
+  CHECK(map.empty());
+  CHECK_THROWS_AS(voxel_submap(0.0, 3), radar_extract::input_error);
+  CHECK_THROWS_AS(voxel_submap(1.0, 0), radar_extract::input_error);
+}
+
+TEST_CASE("voxel_submap: local normal of a line") {
+  voxel_submap map(1.0, 3);
+  std::vector<Eigen::Vector2d> wall;
+  for (int i = -20; i <= 20; ++i) wall.emplace_back(0.5 * i, 3.0);
+  map.insert(wall);
+  const auto n = map.local_normal({1.0, 3.0});
+  REQUIRE(n.has_value());
+  CHECK(std::abs(n->y()) == doctest::Approx(1.0));
+  CHECK_FALSE(map.local_normal({30.0, 30.0}).has_value());
+}
