@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <cstddef>
+#include <span>
+
+#include <radar_extract/cfar/cell_state.hpp>
+#include <radar_extract/cfar/fidelity.hpp>
+
+namespace radar_extract::cfar {
+
+/// @brief No grouping: every detected bin is a point.
+struct every_bin_grouping {
+  /// Same contract as mean_bin_grouping::group; `emit(double bin, std::size_t bin)`.
+  template <class Emit>
+  void group(std::span<const cell_state> states, std::size_t first,
+             std::span<const double> /*power*/, fidelity /*mode*/, Emit&& emit) const {
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      if (states[i] == cell_state::detected) emit(static_cast<double>(first + i), first + i);
+    }
+  }
+};
+
+}  // namespace radar_extract::cfar

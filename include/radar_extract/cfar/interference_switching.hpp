@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include <radar_extract/cfar/detail/sum.hpp>
+#include <radar_extract/cfar/reference_cells.hpp>
+#include <radar_extract/cfar/reference_window.hpp>
+#include <radar_extract/error.hpp>
+
+namespace radar_extract::cfar {
+
+/// @brief IS-CFAR: reference cells are split by `x < alpha * CUT`.
+/// as_coded (extractors-as-coded.md §2.7, precedence bugs kept): with n_a/n_b the counts of
+/// cells below alpha*CUT on the lagging/leading side and L0/R0 their sums,
+///   n_a<=n_ti && n_b<=n_ti: Z = ΣL + ΣR/(2w);   n_a>n_ti && n_b>n_ti: Z = L0 + R0/(n_a+n_b);
+///   n_a<=n_ti && n_b>n_ti:  Z = ΣL/w;           otherwise:           Z = ΣR/w.
+/// paper (Section III): cells above alpha*CUT are interferers; if both halves hold at most
+/// `interferers` of them, Z = mean of the non-interfering cells; if exactly one half exceeds
+/// it, Z = mean of that half; if both do, Z = mean of all cells.
+/// The paper's I relates to the code's N_TI by N_TI = w - I - 1 (I = 6 is N_TI = 43).
+struct interference_switching {
+  double alpha = 0.075;         ///< alpha_I
+  std::size_t n_ti = 43;        ///< as_coded: bound on the count of cells below alpha*CUT
+  std::size_t interferers = 6;  ///< paper: I, bound on the count of interferers per half
+
+  void validate(const reference_window& w, fidelity /*mode*/) const {
+    if (!(alpha > 0.0))
+      throw input_error("cfar::interference_switching::alpha", "must be positive");
+    if (interferers >= w.cells)
+      throw input_error("cfar::interference_switching::interferers",
+                        "I = " + std::to_string(interferers) + " must be below the half " +
+                            "window of " + std::to_string(w.cells));
+  }
+
+  [[nodiscard]] double estimate(const reference_cells& c) const noexcept {
+    const double thr = alpha * c.cut;
+    const auto w = static_cast<double>(c.lag.size());
+    if (c.mode == fidelity::as_coded) {
+      std::size_t na = 0;
+      std::size_t nb = 0;
+      double l0 = 0.0;
+      double r0 = 0.0;
+      double sl = 0.0;
+      double sr = 0.0;
+      for (const double x : c.lag) {
+        sl += x;
+        if (x < thr) {
+          ++na;
+          l0 += x;
+        }
+      }
+      for (const double x : c.lead) {
+        sr += x;
+        if (x < thr) {
+          ++nb;
+          r0 += x;
+        }
+      }
+      if (na <= n_ti && nb <= n_ti) return sl + sr / (2.0 * w);
+      if (na > n_ti && nb > n_ti) return l0 + r0 / static_cast<double>(na + nb);
+      if (na <= n_ti && nb > n_ti) return sl / w;
+      return sr / w;
+    }
+    std::size_t ia = 0;
+    std::size_t ib = 0;
+    double clean = 0.0;
+    for (const double x : c.lag) {
+      if (x > thr)
+        ++ia;
+      else
+        clean += x;
+    }
+    for (const double x : c.lead) {
+      if (x > thr)
+        ++ib;
+      else
+        clean += x;
+    }
+    if (ia <= interferers && ib <= interferers)
+      return clean / static_cast<double>(c.lag.size() + c.lead.size() - ia - ib);
+    if (ia > interferers && ib > interferers)
+      return (detail::sum(c.lag) + detail::sum(c.lead)) / (2.0 * w);
+    return (ia > interferers ? detail::sum(c.lag) : detail::sum(c.lead)) / w;
+  }
+};
+
+}  // namespace radar_extract::cfar

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <radar_extract/cfar/cell_state.hpp>
+#include <radar_extract/cfar/fidelity.hpp>
+
+namespace radar_extract::cfar {
+
+/// @brief `S = T*Z`; a cell is detected when its power is strictly greater than S.
+/// For T from a target Pfa see cfar/analysis.hpp (e.g. `analysis::ca_scale(pfa, n)`).
+struct scaled_threshold {
+  double scale = 1.0;  ///< T
+
+  /// The rule bound to a detector law and fidelity (nothing to precompute here).
+  struct bound {
+    double scale;
+    [[nodiscard]] cell_state decide(double cut, double z) const noexcept {
+      return cut > scale * z ? cell_state::detected : cell_state::clear;
+    }
+  };
+  template <class Law>
+  [[nodiscard]] bound bind(const Law& /*law*/, fidelity /*mode*/) const noexcept {
+    return {scale};
+  }
+};
+
+}  // namespace radar_extract::cfar
