@@ -1,0 +1,309 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+
+#include <radar_extract/concepts.hpp>
+#include <radar_extract/error.hpp>
+#include <radar_extract/extractors/detail/columns.hpp>
+#include <radar_extract/extractors/detail/top_k.hpp>
+#include <radar_extract/extractors/fidelity.hpp>
+#include <radar_extract/point_cloud.hpp>
+#include <radar_extract/polar_scan.hpp>
+
+namespace radar_extract::extractors {
+
+/// @brief CFEAR feature filtering (paper §III-13; vtr3 `CFEAR_KStrong`):
+/// 1. K-strongest (`k`, `z_min` on z = b/255; nearer bin wins ties) to Cartesian points P_f;
+/// 2. a Cartesian grid; for each occupied cell centre, the P_f within `r` of it;
+/// 3. reject neighbourhoods of fewer than 6 points and degenerate ones
+///    (`lambda_max / lambda_min > 1e6` of the unbiased 2x2 covariance);
+/// 4. one point per surviving cell: the neighbourhood mean, with `range = |mean|`,
+///    `azimuth = atan2` wrapped to [0, 2 pi) and a timestamp interpolated between the azimuths
+///    that bracket it. `intensity` is the neighbourhood's mean sample (byte scale).
+///
+/// `as_coded`: grid 0.5 m whatever `r` and `f`, cell index `int(x / 0.5)` truncating toward zero
+/// (cell 0 spans (-0.5, 0.5); centre `idx*0.5 + 0.25`), float arithmetic as in the code, the
+/// eigenvalue test only (an all-zero covariance passes, as it does there), the out-of-bounds
+/// azimuth read guarded. `paper`: grid `r/f` with floor cells and true centres, double
+/// arithmetic, and additionally a neighbourhood whose points all come from one azimuth is
+/// rejected ("lined up along an azimuth"), as is any non-positive smallest eigenvalue.
+struct cfear {
+  std::size_t k = 20;   ///< K-strongest points per azimuth (Table I: 20)
+  double z_min = 0.35;  ///< static floor on z = b/255
+  double r = 0.5;       ///< neighbourhood radius in metres (Table I: 0.5)
+  double f = 1.0;       ///< paper-mode resampling factor: grid side r/f
+  double min_range_m = 2.0;
+  double max_range_m = 80.0;
+  fidelity mode = fidelity::as_coded;
+
+  static constexpr std::size_t min_points = 6;    ///< fewer points: rejected
+  static constexpr double max_condition = 10e5;   ///< lambda_max/lambda_min above: rejected
+  static constexpr float as_coded_grid_m = 0.5F;  ///< vtr3's hard-coded grid
+
+  /// Throws input_error naming the first bad parameter.
+  void validate() const {
+    if (k == 0 || k > 100000) throw input_error("cfear.k", "must be in 1..100000");
+    if (!(z_min >= 0.0 && z_min <= 1.0))
+      throw input_error("cfear.z_min", "must be a normalised value in [0, 1]");
+    if (!(r > 0.0 && r < 1e6)) throw input_error("cfear.r", "must be a positive radius in metres");
+    if (!(f > 0.0 && f < 1e6)) throw input_error("cfear.f", "must be a positive factor");
+    detail::check_range_limits("cfear", min_range_m, max_range_m);
+  }
+
+  [[nodiscard]] bool passes(double sample) const noexcept {
+    return static_cast<float>(sample / 255.0) >= static_cast<float>(z_min);
+  }
+
+  /// Appends the points of `scan` to `out` (sorted by azimuth index, then range).
+  template <ScanSample Sample>
+  void extract(const polar_scan_view<Sample>& scan, point_cloud& out) const;
+
+  /// Interpolated timestamp and bracketing azimuth index of an angle in [0, 2 pi), following
+  /// the vtr3 procedure (index guess from an even spacing, one step either way) with the
+  /// out-of-bounds read `azimuth[rows]` guarded and equal bracketing angles handled.
+  template <ScanSample Sample>
+  [[nodiscard]] static std::pair<std::int64_t, std::size_t> interpolate_time(
+      const polar_scan_view<Sample>& scan, double angle);
+};
+
+template <ScanSample Sample>
+std::pair<std::int64_t, std::size_t> cfear::interpolate_time(const polar_scan_view<Sample>& scan,
+                                                             double angle) {
+  const auto rows = static_cast<long>(scan.azimuth_count);
+  const auto az = [&](long i) {
+    return i < rows ? scan.azimuths_rad[static_cast<std::size_t>(i)]
+                    : std::numeric_limits<double>::infinity();
+  };
+  long index =
+      static_cast<long>(std::floor(angle * static_cast<double>(rows) / (2 * std::numbers::pi))) %
+      rows;
+  double a1 = az(index);
+  double a2 = az(index + 1);
+  if (a1 > angle && index >= 1) {
+    --index;
+    a1 = az(index);
+    a2 = az(index + 1);
+  }
+  if (a2 < angle && index < rows - 1) {
+    ++index;
+    a1 = az(index);
+    a2 = az(index + 1);
+  }
+  const auto& times = scan.timestamps_us;
+  if (index <= 0) return {times[0], 0};
+  if (index >= rows - 1)
+    return {times[static_cast<std::size_t>(rows - 1)], static_cast<std::size_t>(rows - 1)};
+  const std::int64_t t1 = times[static_cast<std::size_t>(index)];
+  const std::int64_t t2 = times[static_cast<std::size_t>(index + 1)];
+  if (!(a2 != a1)) return {t1, static_cast<std::size_t>(index)};
+  const double t =
+      static_cast<double>(t1) + static_cast<double>(t2 - t1) * (angle - a1) / (a2 - a1);
+  return {static_cast<std::int64_t>(t), static_cast<std::size_t>(index)};
+}
+
+template <ScanSample Sample>
+void cfear::extract(const polar_scan_view<Sample>& scan, point_cloud& out) const {
+  validate();
+  if (scan.empty()) return;
+  const auto cols = detail::plain_columns(mode, min_range_m, max_range_m, scan.range_resolution,
+                                          scan.range_offset, scan.bin_count);
+  if (cols.empty()) return;
+  const bool coded = mode == fidelity::as_coded;
+  // 1. K-strongest, best first per row (the order the authors' sort leaves, ties aside).
+  struct fpoint {
+    double x;
+    double y;
+    float intensity;
+    std::uint32_t azimuth;
+  };
+  std::vector<fpoint> pf;
+  pf.reserve(scan.azimuth_count * k);
+  {
+    const int floor_byte = detail::smallest_passing_byte([this](double v) { return passes(v); });
+    if (std::is_same_v<Sample, std::uint8_t> && floor_byte > 255) return;
+    const auto byte_floor = static_cast<std::uint8_t>(floor_byte > 255 ? 255 : floor_byte);
+    std::vector<detail::ranked_bin<Sample>> top;
+    top.reserve(k + 1);
+    const auto res_f = static_cast<float>(scan.range_resolution);
+    for (std::size_t a = 0; a < scan.azimuth_count; ++a) {
+      detail::top_k_row(
+          scan.row(a).data(), cols, k, byte_floor, [this](double v) { return passes(v); }, top);
+      const double az = scan.azimuths_rad[a];
+      const double c = std::cos(az);
+      const double s = std::sin(az);
+      for (const auto& e : top) {
+        double x = 0.0;
+        double y = 0.0;
+        if (coded) {  // (int * float res + double offset) * cos, stored as float
+          const double rho =
+              static_cast<double>(static_cast<float>(e.bin) * res_f) + scan.range_offset;
+          x = static_cast<double>(static_cast<float>(rho * c));
+          y = static_cast<double>(static_cast<float>(rho * s));
+        } else {
+          const double rho = scan.range_of_bin(static_cast<double>(e.bin));
+          x = rho * c;
+          y = rho * s;
+        }
+        pf.push_back({x, y, static_cast<float>(e.value), static_cast<std::uint32_t>(a)});
+      }
+    }
+  }
+  if (pf.empty()) return;
+  // 2. occupied cells, unique, in first-occurrence order does not matter (output is sorted).
+  const double grid = coded ? static_cast<double>(as_coded_grid_m) : r / f;
+  std::vector<std::pair<long, long>> cells(pf.size());
+  for (std::size_t i = 0; i < pf.size(); ++i) {
+    if (coded) {
+      cells[i] = {static_cast<long>(static_cast<float>(pf[i].x) / as_coded_grid_m),
+                  static_cast<long>(static_cast<float>(pf[i].y) / as_coded_grid_m)};
+    } else {
+      cells[i] = {static_cast<long>(std::floor(pf[i].x / grid)),
+                  static_cast<long>(std::floor(pf[i].y / grid))};
+    }
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  // Bucket P_f by cells a little larger than r, so every neighbour is in the 3x3 block.
+  const double bucket = r * 1.0001;
+  std::vector<std::pair<std::pair<long, long>, std::uint32_t>> buckets(pf.size());
+  for (std::size_t i = 0; i < pf.size(); ++i) {
+    buckets[i] = {{static_cast<long>(std::floor(pf[i].x / bucket)),
+                   static_cast<long>(std::floor(pf[i].y / bucket))},
+                  static_cast<std::uint32_t>(i)};
+  }
+  std::sort(buckets.begin(), buckets.end());
+  std::vector<std::uint32_t> members;
+  const std::size_t first_out = out.size();
+  for (const auto& [gx, gy] : cells) {
+    double cx = 0.0;
+    double cy = 0.0;
+    if (coded) {
+      cx = static_cast<double>(static_cast<float>(gx) * as_coded_grid_m + as_coded_grid_m / 2);
+      cy = static_cast<double>(static_cast<float>(gy) * as_coded_grid_m + as_coded_grid_m / 2);
+    } else {
+      cx = (static_cast<double>(gx) + 0.5) * grid;
+      cy = (static_cast<double>(gy) + 0.5) * grid;
+    }
+    // 3. neighbours within r, in P_f order (the authors' brute-force order).
+    members.clear();
+    const auto bx = static_cast<long>(std::floor(cx / bucket));
+    const auto by = static_cast<long>(std::floor(cy / bucket));
+    for (long ix = bx - 1; ix <= bx + 1; ++ix) {
+      for (long iy = by - 1; iy <= by + 1; ++iy) {
+        auto it = std::lower_bound(buckets.begin(), buckets.end(),
+                                   std::make_pair(std::make_pair(ix, iy), std::uint32_t{0}));
+        for (; it != buckets.end() && it->first == std::make_pair(ix, iy); ++it) {
+          const fpoint& p = pf[it->second];
+          bool inside = false;
+          if (coded) {
+            const float dx = static_cast<float>(cx) - static_cast<float>(p.x);
+            const float dy = static_cast<float>(cy) - static_cast<float>(p.y);
+            inside = static_cast<double>(std::sqrt(dx * dx + dy * dy)) < r;
+          } else {
+            inside = std::hypot(cx - p.x, cy - p.y) < r;
+          }
+          if (inside) members.push_back(it->second);
+        }
+      }
+    }
+    if (members.size() < min_points) continue;
+    std::sort(members.begin(), members.end());
+    const auto n = static_cast<int>(members.size());
+    double mx = 0.0;
+    double my = 0.0;
+    Eigen::Matrix2d cov;
+    double isum = 0.0;
+    for (const auto m : members) isum += static_cast<double>(pf[m].intensity);
+    if (coded) {  // float sums in P_f order, as in the code
+      float sx = 0.0F;
+      float sy = 0.0F;
+      for (const auto m : members) {
+        sx += static_cast<float>(pf[m].x);
+        sy += static_cast<float>(pf[m].y);
+      }
+      sx /= static_cast<float>(n);
+      sy /= static_cast<float>(n);
+      float sxx = 0.0F;
+      float syy = 0.0F;
+      float sxy = 0.0F;
+      for (const auto m : members) {
+        const float dx = static_cast<float>(pf[m].x) - sx;
+        const float dy = static_cast<float>(pf[m].y) - sy;
+        sxx += dx * dx;
+        syy += dy * dy;
+        sxy += dx * dy;
+      }
+      const auto nm1 = static_cast<float>(n - 1);
+      cov << static_cast<double>(sxx / nm1), static_cast<double>(sxy / nm1),
+          static_cast<double>(sxy / nm1), static_cast<double>(syy / nm1);
+      mx = static_cast<double>(sx);
+      my = static_cast<double>(sy);
+    } else {
+      for (const auto m : members) {
+        mx += pf[m].x;
+        my += pf[m].y;
+      }
+      mx /= n;
+      my /= n;
+      double sxx = 0.0;
+      double syy = 0.0;
+      double sxy = 0.0;
+      for (const auto m : members) {
+        sxx += (pf[m].x - mx) * (pf[m].x - mx);
+        syy += (pf[m].y - my) * (pf[m].y - my);
+        sxy += (pf[m].x - mx) * (pf[m].y - my);
+      }
+      cov << sxx / (n - 1), sxy / (n - 1), sxy / (n - 1), syy / (n - 1);
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(cov, Eigen::EigenvaluesOnly);
+    const Eigen::Vector2d ev = solver.eigenvalues();
+    if (coded) {
+      const auto emax = static_cast<float>(ev.maxCoeff());
+      const auto emin = static_cast<float>(ev.minCoeff());
+      if (static_cast<double>(emax / emin) > max_condition) continue;
+    } else {
+      if (!(ev.minCoeff() > 0.0) || ev.maxCoeff() / ev.minCoeff() > max_condition) continue;
+      const auto az0 = pf[members.front()].azimuth;
+      const bool one_azimuth = std::all_of(members.begin(), members.end(),
+                                           [&](std::uint32_t m) { return pf[m].azimuth == az0; });
+      if (one_azimuth) continue;
+    }
+    // 4. the mean as the point.
+    double dist = 0.0;
+    double theta = 0.0;
+    if (coded) {
+      const auto fx = static_cast<float>(mx);
+      const auto fy = static_cast<float>(my);
+      dist = static_cast<double>(std::sqrt(fx * fx + fy * fy));
+      theta = std::atan2(static_cast<double>(fy), static_cast<double>(fx));
+    } else {
+      dist = std::hypot(mx, my);
+      theta = std::atan2(my, mx);
+    }
+    double angle = std::fmod(theta, 2 * std::numbers::pi);
+    if (angle < 0) angle += 2 * std::numbers::pi;
+    const auto [time, index] = interpolate_time(scan, angle);
+    out.push_back(make_point(dist, angle, time, static_cast<std::uint32_t>(index),
+                             static_cast<float>(isum / n)));
+  }
+  std::sort(out.points.begin() + static_cast<std::ptrdiff_t>(first_out), out.points.end(),
+            [](const radar_point& x, const radar_point& y) {
+              return x.azimuth_index != y.azimuth_index ? x.azimuth_index < y.azimuth_index
+                                                        : x.range_m < y.range_m;
+            });
+}
+
+static_assert(Extractor<cfear, std::uint8_t> && Extractor<cfear, float>);
+
+}  // namespace radar_extract::extractors

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+#include <radar_extract/extractors/detail/gaussian_kernel.hpp>
+#include <radar_extract/polar_scan.hpp>
+
+namespace radar_extract::extractors::detail {
+
+/// Prewitt magnitude^2 of the dB image at (up, mid, down rows; columns jm, j, jp), in the one
+/// evaluation order the reference implementation uses too (exact for 8-bit input anyway).
+[[nodiscard]] inline float prewitt_mag2(const float* u, const float* m, const float* d,
+                                        std::size_t jm, std::size_t j, std::size_t jp) noexcept {
+  const float gx = ((u[jm] + u[j]) + u[jp]) - ((d[jm] + d[j]) + d[jp]);
+  const float gy = ((u[jm] + m[jm]) + d[jm]) - ((u[jp] + m[jp]) + d[jp]);
+  return gx * gx + gy * gy;
+}
+
+/// Sort key whose unsigned order is the float order (and -0 == +0).
+[[nodiscard]] inline std::uint32_t descending_key(float h) noexcept {
+  if (h == 0.0F) h = 0.0F;
+  const auto bits = std::bit_cast<std::uint32_t>(h);
+  return (bits & 0x80000000U) != 0 ? ~bits : bits | 0x80000000U;
+}
+
+/// @brief Cen 2019's per-pixel images: s' and H over columns [c_first-1, c_last+1) (clamped),
+/// with the min/max gradient normalisation and the mean taken over the whole image.
+class cen2019_image {
+ public:
+  template <ScanSample Sample>
+  cen2019_image(const polar_scan_view<Sample>& scan, std::size_t c_first, std::size_t c_last)
+      : rows_(scan.azimuth_count), cols_(scan.bin_count) {
+    e_first_ = c_first > 0 ? c_first - 1 : 0;
+    e_last_ = std::min(cols_, c_last + 1);
+    ew_ = e_last_ - e_first_;
+    c_first_off_ = c_first - e_first_;
+    // Mean of s = b/2 over the whole image.
+    double sum = 0.0;
+    if constexpr (std::is_same_v<Sample, std::uint8_t>) {
+      std::uint64_t isum = 0;
+      for (const std::uint8_t b : scan.samples) isum += b;
+      sum = static_cast<double>(isum) / 2.0;
+    } else {
+      for (const float b : scan.samples) sum += static_cast<double>(b * 0.5F);
+    }
+    const double mean = sum / static_cast<double>(scan.samples.size());
+    // dB rows, three at a time, for the whole-image gradient extremes.
+    std::vector<float> db(rows_ * cols_);
+    for (std::size_t i = 0; i < db.size(); ++i) db[i] = static_cast<float>(scan.samples[i]) * 0.5F;
+    std::vector<float> mag(rows_ * ew_);
+    float lo = std::numeric_limits<float>::infinity();
+    float hi = -std::numeric_limits<float>::infinity();
+    for (std::size_t a = 0; a < rows_; ++a) {
+      const float* u = db.data() + reflect_101(static_cast<std::ptrdiff_t>(a) - 1, rows_) * cols_;
+      const float* m = db.data() + a * cols_;
+      const float* d = db.data() + reflect_101(static_cast<std::ptrdiff_t>(a) + 1, rows_) * cols_;
+      if (cols_ == 1) {
+        const float v = prewitt_mag2(u, m, d, 0, 0, 0);
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+        mag[a * ew_] = v;
+        continue;
+      }
+      const float e0 = prewitt_mag2(u, m, d, 1, 0, 1);
+      const float e1 = prewitt_mag2(u, m, d, cols_ - 2, cols_ - 1, cols_ - 2);
+      float rlo = std::min(e0, e1);
+      float rhi = std::max(e0, e1);
+      for (std::size_t j = 1; j + 1 < cols_; ++j) {
+        const float v = prewitt_mag2(u, m, d, j - 1, j, j + 1);
+        rlo = v < rlo ? v : rlo;
+        rhi = v > rhi ? v : rhi;
+      }
+      lo = std::min(lo, rlo);
+      hi = std::max(hi, rhi);
+      for (std::size_t c = 0; c < ew_; ++c) {
+        const std::size_t j = e_first_ + c;
+        const std::size_t jm = reflect_101(static_cast<std::ptrdiff_t>(j) - 1, cols_);
+        const std::size_t jp = reflect_101(static_cast<std::ptrdiff_t>(j) + 1, cols_);
+        mag[a * ew_ + c] = prewitt_mag2(u, m, d, jm, j, jp);
+      }
+    }
+    const double gmin = static_cast<double>(std::sqrt(lo));
+    const double gmax = static_cast<double>(std::sqrt(hi));
+    const double scale =
+        gmax - gmin > std::numeric_limits<double>::epsilon() ? 1.0 / (gmax - gmin) : 0.0;
+    const double shift = -gmin * scale;
+    sp_.resize(rows_ * ew_);
+    h_.resize(rows_ * ew_);
+    for (std::size_t a = 0; a < rows_; ++a) {
+      for (std::size_t c = 0; c < ew_; ++c) {
+        const std::size_t i = a * ew_ + c;
+        const float g = static_cast<float>(static_cast<double>(std::sqrt(mag[i])) * scale + shift);
+        const float s =
+            static_cast<float>(static_cast<double>(db[a * cols_ + e_first_ + c]) - mean);
+        sp_[i] = s;
+        h_[i] = (1.0F - g) * s;
+      }
+    }
+  }
+
+  /// H at candidate column index c (0 = c_first).
+  [[nodiscard]] float h(std::size_t a, std::size_t c) const noexcept {
+    return h_[a * ew_ + c + c_first_off_];
+  }
+  /// H at absolute column k (inside [c_first-1, c_last+1)).
+  [[nodiscard]] float h_any(std::size_t a, long k) const noexcept {
+    return h_[a * ew_ + static_cast<std::size_t>(k) - e_first_];
+  }
+  /// s' at absolute column k (inside [c_first-1, c_last+1)).
+  [[nodiscard]] float s_prime(std::size_t a, long k) const noexcept {
+    return sp_[a * ew_ + static_cast<std::size_t>(k) - e_first_];
+  }
+
+ private:
+  std::size_t rows_;
+  std::size_t cols_;
+  std::size_t e_first_ = 0;
+  std::size_t e_last_ = 0;
+  std::size_t ew_ = 0;
+  std::size_t c_first_off_ = 0;
+  std::vector<float> sp_;
+  std::vector<float> h_;
+};
+
+}  // namespace radar_extract::extractors::detail

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include <radar_extract/concepts.hpp>
+#include <radar_extract/error.hpp>
+#include <radar_extract/extractors/detail/columns.hpp>
+#include <radar_extract/extractors/detail/top_k.hpp>
+#include <radar_extract/extractors/fidelity.hpp>
+#include <radar_extract/point_cloud.hpp>
+#include <radar_extract/polar_scan.hpp>
+
+namespace radar_extract::extractors {
+
+/// @brief K-strongest (paper §III-10; vtr3 `KStrongest`): per azimuth, the `k` strongest bins
+/// whose normalised value `z = b/255` is at least `z_min`, each emitted as its own point at
+/// `range = j*res + offset` (no peak grouping).
+///
+/// Tie-break (documented, deterministic): among bins of equal intensity the nearer one (lower
+/// bin index) wins. The authors' `std::sort` leaves tie order unspecified; any tie order gives
+/// the same count and the same multiset of intensities, which is what the as-coded tests check.
+/// Points come out per azimuth in ascending range. `intensity` is the sample on the byte scale.
+///
+/// Fidelity: `as_coded` tests bins `[int(minr/res), maxr/res)` ignoring the range offset, as
+/// the code does; `paper` tests the bins whose range lies in [min_range_m, max_range_m].
+struct k_strongest {
+  std::size_t k = 3;          ///< points per azimuth (Table I: F1 5, F2 3)
+  double z_min = 0.35;        ///< static floor on z = b/255 (vtr3 config; 0.25 old firmware)
+  double min_range_m = 2.0;   ///< closest range tested
+  double max_range_m = 80.0;  ///< farthest range tested
+  fidelity mode = fidelity::as_coded;  ///< paper or as-coded range gate
+
+  /// Throws input_error naming the first bad parameter.
+  void validate() const {
+    if (k == 0 || k > 100000) throw input_error("kstrong.k", "must be in 1..100000");
+    if (!(z_min >= 0.0 && z_min <= 1.0))
+      throw input_error("kstrong.z_min", "must be a normalised value in [0, 1]");
+    detail::check_range_limits("kstrong", min_range_m, max_range_m);
+  }
+
+  /// Whether a sample on the byte scale passes the floor, with the authors' float arithmetic.
+  [[nodiscard]] bool passes(double sample) const noexcept {
+    return static_cast<float>(sample / 255.0) >= static_cast<float>(z_min);
+  }
+
+  /// Appends the points of `scan` to `out`.
+  template <ScanSample Sample>
+  void extract(const polar_scan_view<Sample>& scan, point_cloud& out) const {
+    validate();
+    if (scan.empty()) return;
+    const auto cols = detail::plain_columns(mode, min_range_m, max_range_m, scan.range_resolution,
+                                            scan.range_offset, scan.bin_count);
+    if (cols.empty()) return;
+    const int floor_byte = detail::smallest_passing_byte([this](double v) { return passes(v); });
+    if (std::is_same_v<Sample, std::uint8_t> && floor_byte > 255) return;
+    const auto byte_floor = static_cast<std::uint8_t>(floor_byte > 255 ? 255 : floor_byte);
+    using entry = detail::ranked_bin<Sample>;
+    std::vector<entry> top;
+    top.reserve(k + 1);
+    for (std::size_t a = 0; a < scan.azimuth_count; ++a) {
+      detail::top_k_row(
+          scan.row(a).data(), cols, k, byte_floor, [this](double v) { return passes(v); }, top);
+      std::sort(top.begin(), top.end(),
+                [](const entry& x, const entry& y) { return x.bin < y.bin; });
+      for (const entry& e : top) {
+        out.push_back(make_point(scan.range_of_bin(static_cast<double>(e.bin)),
+                                 scan.azimuths_rad[a], scan.timestamps_us[a],
+                                 static_cast<std::uint32_t>(a), static_cast<float>(e.value)));
+      }
+    }
+  }
+};
+
+static_assert(Extractor<k_strongest, std::uint8_t> && Extractor<k_strongest, float>);
+
+}  // namespace radar_extract::extractors
