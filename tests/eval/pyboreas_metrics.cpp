@@ -10,6 +10,8 @@
 
 #include <radar_extract/eval/kitti_metrics.hpp>
 #include <radar_extract/eval/pyboreas_metrics.hpp>
+#include <radar_extract/io/boreas_benchmark_poses.hpp>
+#include <radar_extract/io/boreas_poses.hpp>
 
 #include "support/data.hpp"
 
@@ -24,23 +26,8 @@ std::vector<Eigen::Matrix4d> straight(std::size_t n, double scale) {
   return p;
 }
 
-// --- pyboreas' own construction of the 3D ground truth (pyboreas/utils/utils.py), kept here
-// so the test reproduces its published number independently of the io layer.
-Eigen::Matrix3d rot_roll(double r) {
-  Eigen::Matrix3d m;
-  m << 1, 0, 0, 0, std::cos(r), std::sin(r), 0, -std::sin(r), std::cos(r);
-  return m;
-}
-Eigen::Matrix3d rot_pitch(double p) {
-  Eigen::Matrix3d m;
-  m << std::cos(p), 0, -std::sin(p), 0, 1, 0, std::sin(p), 0, std::cos(p);
-  return m;
-}
-Eigen::Matrix3d rot_yaw(double y) {
-  Eigen::Matrix3d m;
-  m << std::cos(y), std::sin(y), 0, -std::sin(y), std::cos(y), 0, 0, 0, 1;
-  return m;
-}
+// pyboreas' construction of the 3D ground truth (pyboreas/utils/odometry.py read_traj_file_gt):
+// the io layer gives T_iv; the calibration and its orthogonalisation are pyboreas-specific.
 // enforce_orthog (3D): rebuild columns 0 and 1 from the normalised columns 1 and 2.
 Eigen::Matrix4d enforce_orthog(Eigen::Matrix4d t) {
   if (std::abs(t.block<3, 3>(0, 0).determinant() - 1.0) < 1e-10) return t;
@@ -60,39 +47,23 @@ std::vector<Eigen::Matrix4d> pyboreas_gt(const std::filesystem::path& csv,
     std::ifstream in(calib);
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) in >> t_al(r, c);
+    REQUIRE(in);
   }
   t_al = enforce_orthog(t_al);
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);  // header
   std::vector<Eigen::Matrix4d> out;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::stringstream ss(line);
-    std::string field;
-    while (std::getline(ss, field, ',')) v.push_back(std::stod(field));
-    Eigen::Matrix4d t_iv = Eigen::Matrix4d::Identity();
-    t_iv.block<3, 3>(0, 0) = rot_roll(v[7]) * rot_pitch(v[8]) * rot_yaw(v[9]);
-    t_iv.block<3, 1>(0, 3) = Eigen::Vector3d(v[1], v[2], v[3]);
-    const Eigen::Matrix4d t_vi = enforce_orthog(t_al * eval::detail::rigid_inverse(t_iv));
+  for (const auto& rec : radar_extract::io::read_boreas_poses(csv)) {
+    // rec.pose() is pyboreas' T_iv; its T_vi = enforce_orthog(T_applanix_lidar inv(T_iv)).
+    const Eigen::Matrix4d t_vi =
+        enforce_orthog(t_al * eval::detail::rigid_inverse(rec.pose().matrix()));
     out.push_back(t_vi.inverse());  // our API takes T_world_k
   }
   return out;
 }
 
 std::vector<Eigen::Matrix4d> pyboreas_pred(const std::filesystem::path& file) {
-  std::ifstream in(file);
   std::vector<Eigen::Matrix4d> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ss(line);
-    long long t = 0;
-    ss >> t;
-    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) ss >> m(r, c);
-    out.push_back(enforce_orthog(m).inverse());  // the file holds T_k_0
-  }
+  for (const auto& p : radar_extract::io::read_boreas_benchmark_poses(file))
+    out.push_back(enforce_orthog(p.pose.matrix()).inverse());  // the file holds T_k_0
   return out;
 }
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-// Minimal readers for the reference files the eval tests use (KITTI pose rows, devkit error
-// rows). Kept test-local so the eval tests do not depend on the io layer's readers.
+// Readers for the devkit's reference outputs (error rows, stats), which are test data only;
+// pose files go through the io layer.
 
 #include <cstddef>
 #include <filesystem>
@@ -14,23 +14,15 @@
 
 #include <Eigen/Core>
 
+#include <radar_extract/io/kitti_poses.hpp>
+
 namespace radar_extract::test {
 
-/// KITTI pose file: 12 values a line (row-major 3x4 T_world_cam), as 4x4 matrices.
+/// KITTI pose file (through the io layer's reader) as 4x4 matrices.
 inline std::vector<Eigen::Matrix4d> read_kitti_matrices(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::vector<Eigen::Matrix4d> poses;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::istringstream ss(line);
-    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) ss >> m(r, c);
-    if (!ss) throw std::runtime_error("bad KITTI pose line in " + file.string());
-    poses.push_back(m);
-  }
-  return poses;
+  std::vector<Eigen::Matrix4d> out;
+  for (const auto& p : io::read_kitti_poses(file)) out.push_back(p.matrix());
+  return out;
 }
 
 /// One row of the devkit's errors/<seq>.txt.
