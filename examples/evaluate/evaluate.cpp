@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// evaluate: KITTI odometry metrics of an estimated trajectory against ground truth.
+//
+//   evaluate --gt FILE --est FILE [--format kitti|tum|boreas] [--plot errors.svg]
+//
+// kitti : both files are KITTI pose rows (T_world_k), one to one; the devkit procedure exactly.
+// tum   : both TUM files; the ground truth is interpolated to the estimate's timestamps.
+// boreas: --gt is a Boreas applanix/radar_poses.csv, --est a Boreas benchmark file
+//         (timestamp_us + T_k_0); pyboreas' planar (radar) metric, step 4.
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <radar_extract/eval/kitti_metrics.hpp>
+#include <radar_extract/eval/pyboreas_metrics.hpp>
+#include <radar_extract/eval/svg_plot.hpp>
+#include <radar_extract/eval/trajectory_interpolation.hpp>
+#include <radar_extract/eval/trajectory_plot.hpp>
+#include <radar_extract/io/boreas_benchmark_poses.hpp>
+#include <radar_extract/io/boreas_poses.hpp>
+#include <radar_extract/io/kitti_poses.hpp>
+#include <radar_extract/io/tum_poses.hpp>
+
+namespace eval = radar_extract::eval;
+namespace io = radar_extract::io;
+using radar_extract::stamped_pose;
+using radar_extract::trajectory;
+
+namespace {
+
+trajectory from_isometries(const std::vector<Eigen::Isometry3d>& poses) {
+  trajectory t;
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    t.push_back(stamped_pose{static_cast<std::int64_t>(i), poses[i]});
+  return t;
+}
+
+/// The estimate poses inside the ground truth's time span, and the ground truth there.
+void align_by_time(const trajectory& gt, trajectory& est, trajectory& gt_at_est) {
+  trajectory kept;
+  std::vector<std::int64_t> times;
+  for (const auto& p : est)
+    if (!gt.empty() && p.timestamp_us >= gt.front().timestamp_us &&
+        p.timestamp_us <= gt.back().timestamp_us) {
+      kept.push_back(p);
+      times.push_back(p.timestamp_us);
+    }
+  if (kept.size() < est.size())
+    fmt::print(stderr, "evaluate: {} estimate poses outside the ground truth's time span dropped\n",
+               est.size() - kept.size());
+  est = std::move(kept);
+  gt_at_est = eval::interpolate(gt, times);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"KITTI odometry metrics (t_err %, r_err deg/m) of an estimate against ground truth"};
+  std::string gt_file, est_file, format = "kitti", plot_file, path_plot_file;
+  std::size_t step = 0;
+  bool planar = false, double_precision = false;
+  double expect_t = std::nan(""), expect_r = std::nan(""), tolerance = 1e-6;
+  app.add_option("--gt", gt_file, "ground-truth trajectory file")->required();
+  app.add_option("--est", est_file, "estimated trajectory file")->required();
+  app.add_option("--format", format, "kitti | tum | boreas")
+      ->check(CLI::IsMember({"kitti", "tum", "boreas"}));
+  app.add_option("--plot", plot_file, "write errors vs segment length to this SVG");
+  app.add_option("--trajectory-plot", path_plot_file, "write the x-y paths to this SVG");
+  app.add_option("--step", step, "first-frame step (default: 10; boreas: 4)");
+  app.add_flag("--planar", planar, "evaluate the SE(2) projections of the poses");
+  app.add_flag("--double", double_precision, "double arithmetic instead of the devkit's floats");
+  app.add_option("--expect-t", expect_t, "check: expected mean t_err/L (ratio); exit 1 if off");
+  app.add_option("--expect-r", expect_r, "check: expected mean r_err/L (rad/m); exit 1 if off");
+  app.add_option("--tolerance", tolerance, "absolute tolerance of the checks");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    trajectory gt, est;
+    eval::kitti_result r;
+    if (format == "boreas") {
+      for (const auto& rec : io::read_boreas_poses(std::filesystem::path(gt_file)))
+        gt.push_back(rec.to_stamped_pose(true));
+      trajectory raw = io::read_boreas_benchmark_poses(std::filesystem::path(est_file));
+      for (auto& p : raw) p.pose = p.pose.inverse();  // T_k_0 -> T_0_k
+      trajectory gt_at;
+      align_by_time(gt, raw, gt_at);
+      gt = std::move(gt_at);
+      est = std::move(raw);
+      eval::pyboreas_options o;
+      o.step_frames = step;
+      r = eval::pyboreas_errors(gt, est, o);
+    } else {
+      if (format == "kitti") {
+        gt = from_isometries(io::read_kitti_poses(std::filesystem::path(gt_file)));
+        est = from_isometries(io::read_kitti_poses(std::filesystem::path(est_file)));
+      } else {
+        const trajectory g = io::read_tum_poses(std::filesystem::path(gt_file));
+        est = io::read_tum_poses(std::filesystem::path(est_file));
+        align_by_time(g, est, gt);
+      }
+      eval::kitti_options o;
+      if (step != 0) o.step_frames = step;
+      if (double_precision) o.arithmetic = eval::kitti_arithmetic::double_precision;
+      r = planar ? eval::kitti_errors_planar(gt, est, o) : eval::kitti_errors(gt, est, o);
+    }
+    fmt::print("poses:    {}\n", gt.size());
+    fmt::print("segments: {}\n", r.segments.size());
+    if (r.empty()) {
+      fmt::print(stderr, "evaluate: no segment of 100 m or more: the trajectory is too short\n");
+      return 2;
+    }
+    fmt::print("t_err:    {:.6f} %   (mean t_err/L = {:.6f})\n", r.translation_percent(),
+               r.translation_error);
+    fmt::print("r_err:    {:.6f} deg/m   ({:.4f} 1e-3 deg/m, {:.6f} rad/m)\n",
+               r.rotation_deg_per_m(), 1000.0 * r.rotation_deg_per_m(), r.rotation_error);
+    const auto by_length = eval::errors_by_length(r);
+    fmt::print("\n| length [m] | segments | t_err [%] | r_err [1e-3 deg/m] |\n|---|---|---|---|\n");
+    eval::plot_series t_series, r_series;
+    t_series.label = "t_err [%]";
+    r_series.label = "r_err [1e-3 deg/m]";
+    t_series.markers = r_series.markers = true;
+    for (const auto& b : by_length) {
+      const double t = 100.0 * b.translation_error,
+                   q = 1000.0 * b.rotation_error * 180.0 / std::numbers::pi;
+      fmt::print("| {:.0f} | {} | {:.4f} | {:.4f} |\n", b.key, b.count, t, q);
+      t_series.x.push_back(b.key);
+      t_series.y.push_back(t);
+      r_series.x.push_back(b.key);
+      r_series.y.push_back(q);
+    }
+    if (!plot_file.empty()) {
+      eval::line_plot p;
+      p.title(fmt::format("t_err {:.3f} %, r_err {:.3f} 1e-3 deg/m", r.translation_percent(),
+                          1000.0 * r.rotation_deg_per_m()))
+          .x_label("segment length [m]")
+          .y_label("error");
+      p.add(t_series).add(r_series);
+      p.save(plot_file);
+      fmt::print("\nwrote {}\n", plot_file);
+    }
+    if (!path_plot_file.empty()) {
+      // KITTI camera frames are y-down: plot the x-z plane there.
+      trajectory g = gt, e = est;
+      if (format == "kitti")
+        for (auto* t : {&g, &e})
+          for (auto& p : *t) {
+            const Eigen::Vector3d v = p.pose.translation();
+            p.pose.translation() = Eigen::Vector3d(v.x(), v.z(), 0.0);
+          }
+      eval::trajectory_plot(g, {{"estimate", e}}, "trajectory").save(path_plot_file);
+      fmt::print("wrote {}\n", path_plot_file);
+    }
+    bool ok = true;
+    if (std::isfinite(expect_t) && std::abs(r.translation_error - expect_t) > tolerance) {
+      fmt::print(stderr, "CHECK FAILED: t_err/L {:.9f} expected {:.9f} +- {}\n",
+                 r.translation_error, expect_t, tolerance);
+      ok = false;
+    }
+    if (std::isfinite(expect_r) && std::abs(r.rotation_error - expect_r) > tolerance) {
+      fmt::print(stderr, "CHECK FAILED: r_err/L {:.9f} rad/m expected {:.9f} +- {}\n",
+                 r.rotation_error, expect_r, tolerance);
+      ok = false;
+    }
+    if (std::isfinite(expect_t) || std::isfinite(expect_r))
+      fmt::print("{}\n", ok ? "checks passed" : "checks FAILED");
+    return ok ? 0 : 1;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "evaluate: {}\n", e.what());
+    return 1;
+  }
+}
