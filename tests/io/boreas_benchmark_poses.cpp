@@ -32,10 +32,10 @@ TEST_CASE("boreas_benchmark_poses: write then read is exact") {
 
 TEST_CASE("boreas_benchmark_poses: bad lines name the file, line and field") {
   std::istringstream few("1630597331027681 1 0 0 0 0 1 0 0 0 0 1\n");
-  CHECK_THROWS_WITH_AS(io::read_boreas_benchmark_poses(few, "p.txt"),
+  CHECK_THROWS_WITH_AS((void)io::read_boreas_benchmark_poses(few, "p.txt"),
                        doctest::Contains("p.txt:1: expected 13 fields, found 12"), input_error);
   std::istringstream stamp("16305973.5 1 0 0 0 0 1 0 0 0 0 1 0\n");
-  CHECK_THROWS_WITH_AS(io::read_boreas_benchmark_poses(stamp, "p.txt"),
+  CHECK_THROWS_WITH_AS((void)io::read_boreas_benchmark_poses(stamp, "p.txt"),
                        doctest::Contains("'timestamp_us' is not an integer"), input_error);
 }
 

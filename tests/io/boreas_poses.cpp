@@ -117,10 +117,11 @@ TEST_CASE("boreas_poses: bad rows name the file, line and field") {
                            "1630597331060160000,1,2,3,4,5,6,7,8,9,10,11,12\n"),
                        doctest::Contains("bad.csv:3"), input_error);
   std::istringstream no_col("GPSTime,easting\n");
-  CHECK_THROWS_WITH_AS(io::read_boreas_poses(no_col, "h.csv"), doctest::Contains("northing"),
+  CHECK_THROWS_WITH_AS((void)io::read_boreas_poses(no_col, "h.csv"), doctest::Contains("northing"),
                        input_error);
-  CHECK_THROWS_WITH_AS(io::read_boreas_poses(std::filesystem::path("/nonexistent/radar_poses.csv")),
-                       doctest::Contains("file not found"), input_error);
+  CHECK_THROWS_WITH_AS(
+      (void)io::read_boreas_poses(std::filesystem::path("/nonexistent/radar_poses.csv")),
+      doctest::Contains("file not found"), input_error);
 }
 
 TEST_CASE("boreas_poses: the pyboreas demo files load in both units") {

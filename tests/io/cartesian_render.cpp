@@ -151,15 +151,16 @@ TEST_CASE("cartesian_render: bad options throw input_error") {
   const auto scan = rotated_scan(10, 10, 1.0);
   io::cartesian_render_options o;
   o.metres_per_pixel = 0.0;
-  CHECK_THROWS_AS(io::render_cartesian(scan.view(), o), input_error);
+  CHECK_THROWS_AS((void)io::render_cartesian(scan.view(), o), input_error);
   o.metres_per_pixel = 1e-6;
-  CHECK_THROWS_WITH_AS(io::render_cartesian(scan.view(), o), doctest::Contains("16384"),
+  CHECK_THROWS_WITH_AS((void)io::render_cartesian(scan.view(), o), doctest::Contains("16384"),
                        input_error);
   o = {};
   o.contrast.white_level = o.contrast.black_level;
-  CHECK_THROWS_AS(io::render_cartesian(scan.view(), o), input_error);
+  CHECK_THROWS_AS((void)io::render_cartesian(scan.view(), o), input_error);
   io::image grey(4, 4, io::pixel_format::grey8);
-  CHECK_THROWS_AS(io::draw_point_cloud(grey, {}, io::cartesian_render_options{}), input_error);
+  CHECK_THROWS_AS((void)io::draw_point_cloud(grey, {}, io::cartesian_render_options{}),
+                  input_error);
 }
 
 TEST_CASE("cartesian_render: a real Oxford scan renders and is written") {

@@ -30,14 +30,14 @@ TEST_CASE("kitti_poses: write then read gives the same poses exactly") {
 
 TEST_CASE("kitti_poses: bad lines name the file, line and field") {
   std::istringstream short_line("1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0 0 1 0 0 0 0 1\n");
-  CHECK_THROWS_WITH_AS(io::read_kitti_poses(short_line, "k.txt"),
+  CHECK_THROWS_WITH_AS((void)io::read_kitti_poses(short_line, "k.txt"),
                        doctest::Contains("k.txt:2: expected 12 fields, found 11"), input_error);
   std::istringstream word("1 0 0 0 0 1 0 zero 0 0 1 0\n");
-  CHECK_THROWS_WITH_AS(io::read_kitti_poses(word, "k.txt"),
+  CHECK_THROWS_WITH_AS((void)io::read_kitti_poses(word, "k.txt"),
                        doctest::Contains("k.txt:1: field 't1' is not a finite number"),
                        input_error);
   std::istringstream not_rot("2 0 0 0 0 1 0 0 0 0 1 0\n");
-  CHECK_THROWS_WITH_AS(io::read_kitti_poses(not_rot, "k.txt"), doctest::Contains("rotation"),
+  CHECK_THROWS_WITH_AS((void)io::read_kitti_poses(not_rot, "k.txt"), doctest::Contains("rotation"),
                        input_error);
 }
 

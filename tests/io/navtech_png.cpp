@@ -113,14 +113,14 @@ TEST_CASE("navtech_png: overrides and encoder size") {
   CHECK(small.encoder_size() == 8192);
   CHECK(small.azimuths_rad()[1] == doctest::Approx(1400.0 * 2.0 * std::numbers::pi / 8192.0));
   opt.encoder_size = 0;
-  CHECK_THROWS_WITH_AS(io::read_navtech_png_memory(bytes, "x.png", opt),
+  CHECK_THROWS_WITH_AS((void)io::read_navtech_png_memory(bytes, "x.png", opt),
                        doctest::Contains("encoder_size"), input_error);
 }
 
 TEST_CASE("navtech_png: unknown widths need an explicit resolution") {
   const auto scan = synthetic_scan(3, 100, 0.2, 0.0, 5);
   const auto bytes = io::write_navtech_png_memory(scan);
-  CHECK_THROWS_WITH_AS(io::read_navtech_png_memory(bytes, "odd.png"),
+  CHECK_THROWS_WITH_AS((void)io::read_navtech_png_memory(bytes, "odd.png"),
                        doctest::Contains("range_resolution"), input_error);
   io::navtech_png_options opt;
   opt.range_resolution = 0.2;
@@ -129,7 +129,7 @@ TEST_CASE("navtech_png: unknown widths need an explicit resolution") {
 
 TEST_CASE("navtech_png: every bad input throws input_error naming the file and the reason") {
   SUBCASE("missing file") {
-    CHECK_THROWS_WITH_AS(io::read_navtech_png(out("no_such_scan.png")),
+    CHECK_THROWS_WITH_AS((void)io::read_navtech_png(out("no_such_scan.png")),
                          doctest::Contains("no_such_scan.png: file not found"), input_error);
   }
   SUBCASE("not a PNG") {
@@ -138,7 +138,8 @@ TEST_CASE("navtech_png: every bad input throws input_error naming the file and t
       std::ofstream f(path);
       f << "GIF89a definitely not a png";
     }
-    CHECK_THROWS_WITH_AS(io::read_navtech_png(path), doctest::Contains("not a PNG"), input_error);
+    CHECK_THROWS_WITH_AS((void)io::read_navtech_png(path), doctest::Contains("not a PNG"),
+                         input_error);
   }
   SUBCASE("truncated data") {
     const auto scan = synthetic_scan(50, io::oxford_bin_count, 0.0432, 0.0, 5);
@@ -147,25 +148,28 @@ TEST_CASE("navtech_png: every bad input throws input_error naming the file and t
          {std::size_t{9}, std::size_t{40}, bytes.size() / 2, bytes.size() - 13}) {
       CAPTURE(keep);
       const std::span<const std::byte> cut(bytes.data(), keep);
-      CHECK_THROWS_WITH_AS(io::read_navtech_png_memory(cut, "cut.png"),
+      CHECK_THROWS_WITH_AS((void)io::read_navtech_png_memory(cut, "cut.png"),
                            doctest::Contains("cut.png"), input_error);
     }
   }
   SUBCASE("colour image") {
     const auto path = out("colour.png");
     io::write_png(path, io::image(40, 4, io::pixel_format::rgb8));
-    CHECK_THROWS_WITH_AS(io::read_navtech_png(path), doctest::Contains("colour"), input_error);
+    CHECK_THROWS_WITH_AS((void)io::read_navtech_png(path), doctest::Contains("colour"),
+                         input_error);
   }
   SUBCASE("16-bit image") {
     const auto path = out("sixteen.png");
     write_16bit_png(path, 40, 4);
-    CHECK_THROWS_WITH_AS(io::read_navtech_png(path), doctest::Contains("16-bit"), input_error);
+    CHECK_THROWS_WITH_AS((void)io::read_navtech_png(path), doctest::Contains("16-bit"),
+                         input_error);
   }
   SUBCASE("11 columns or fewer") {
     for (const std::size_t w : {std::size_t{1}, std::size_t{11}}) {
       const auto path = out("narrow.png");
       io::write_png(path, io::image(w, 4, io::pixel_format::grey8));
-      CHECK_THROWS_WITH_AS(io::read_navtech_png(path), doctest::Contains("columns"), input_error);
+      CHECK_THROWS_WITH_AS((void)io::read_navtech_png(path), doctest::Contains("columns"),
+                           input_error);
     }
   }
   SUBCASE("encoder beyond the encoder size") {
@@ -175,8 +179,8 @@ TEST_CASE("navtech_png: every bad input throws input_error naming the file and t
     io::write_navtech_png(path, scan);
     io::navtech_png_options opt;
     opt.range_resolution = 0.1;
-    CHECK_THROWS_WITH_AS(io::read_navtech_png(path, opt), doctest::Contains("encoder value 5600"),
-                         input_error);
+    CHECK_THROWS_WITH_AS((void)io::read_navtech_png(path, opt),
+                         doctest::Contains("encoder value 5600"), input_error);
   }
   SUBCASE("timestamps going backwards") {
     auto scan = synthetic_scan(4, 20, 0.1, 0.0, 5000);
@@ -185,7 +189,7 @@ TEST_CASE("navtech_png: every bad input throws input_error naming the file and t
     io::write_navtech_png(path, scan);
     io::navtech_png_options opt;
     opt.range_resolution = 0.1;
-    CHECK_THROWS_WITH_AS(io::read_navtech_png(path, opt),
+    CHECK_THROWS_WITH_AS((void)io::read_navtech_png(path, opt),
                          doctest::Contains("backwards.png: timestamps go backwards at azimuth 3"),
                          input_error);
   }

@@ -66,7 +66,7 @@ TEST_CASE("oxford_odometry: chaining, joining on radar timestamps, round trip") 
   CHECK(got.theta == doctest::Approx(0.25));
   CHECK(traj[2].timestamp_us == 300);
   const std::vector<std::int64_t> gap{100, 300};
-  CHECK_THROWS_WITH_AS(io::chain_oxford_odometry(recs, gap, "gt.csv"),
+  CHECK_THROWS_WITH_AS((void)io::chain_oxford_odometry(recs, gap, "gt.csv"),
                        doctest::Contains("gt.csv: no ground-truth row from scan 100 to scan 300"),
                        input_error);
   std::stringstream s;
@@ -88,9 +88,9 @@ TEST_CASE("oxford_odometry: bad rows name the file, line and field") {
                        doctest::Contains("'source_radar_timestamp' is not an integer"),
                        input_error);
   std::istringstream empty;
-  CHECK_THROWS_AS(io::read_oxford_odometry(empty, "e.csv"), input_error);
+  CHECK_THROWS_AS((void)io::read_oxford_odometry(empty, "e.csv"), input_error);
   std::istringstream wrong("a,b,c\n");
-  CHECK_THROWS_WITH_AS(io::read_oxford_odometry(wrong, "w.csv"),
+  CHECK_THROWS_WITH_AS((void)io::read_oxford_odometry(wrong, "w.csv"),
                        doctest::Contains("no column 'source_timestamp'"), input_error);
 }
 

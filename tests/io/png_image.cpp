@@ -47,18 +47,18 @@ TEST_CASE("png_image: pixel access addresses row-major storage") {
 
 TEST_CASE("png_image: bad input throws input_error naming the source") {
   const auto dir = radar_extract::test::output_dir();
-  CHECK_THROWS_WITH_AS(io::read_png(dir / "does_not_exist.png"),
+  CHECK_THROWS_WITH_AS((void)io::read_png(dir / "does_not_exist.png"),
                        doctest::Contains("file not found"), input_error);
   const std::string text = "hello, this is not a png file at all";
   std::vector<std::byte> bytes(text.size());
   for (std::size_t i = 0; i < text.size(); ++i) bytes[i] = static_cast<std::byte>(text[i]);
-  CHECK_THROWS_WITH_AS(io::read_png_memory(bytes, "text.png"),
+  CHECK_THROWS_WITH_AS((void)io::read_png_memory(bytes, "text.png"),
                        doctest::Contains("text.png: not a PNG"), input_error);
   auto good = io::write_png_memory(pattern(50, 40, io::pixel_format::grey8));
   good.resize(good.size() / 2);
-  CHECK_THROWS_AS(io::read_png_memory(good, "half.png"), input_error);
+  CHECK_THROWS_AS((void)io::read_png_memory(good, "half.png"), input_error);
   io::image broken(4, 4, io::pixel_format::grey8);
   broken.pixels.pop_back();
-  CHECK_THROWS_AS(io::write_png_memory(broken), input_error);
-  CHECK_THROWS_AS(io::write_png_memory(io::image{}), input_error);
+  CHECK_THROWS_AS((void)io::write_png_memory(broken), input_error);
+  CHECK_THROWS_AS((void)io::write_png_memory(io::image{}), input_error);
 }

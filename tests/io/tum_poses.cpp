@@ -46,16 +46,16 @@ TEST_CASE("tum_poses: comments, short fractions and exponents") {
 
 TEST_CASE("tum_poses: bad lines name the file, line and field") {
   std::istringstream few("1.0 1 2 3 0 0 0\n");
-  CHECK_THROWS_WITH_AS(io::read_tum_poses(few, "t.txt"),
+  CHECK_THROWS_WITH_AS((void)io::read_tum_poses(few, "t.txt"),
                        doctest::Contains("t.txt:1: expected 8 fields, found 7"), input_error);
   std::istringstream word("# c\n1.0 1 2 3 0 0 q 1\n");
-  CHECK_THROWS_WITH_AS(io::read_tum_poses(word, "t.txt"),
+  CHECK_THROWS_WITH_AS((void)io::read_tum_poses(word, "t.txt"),
                        doctest::Contains("t.txt:2: field 'qz' is not a finite number"),
                        input_error);
   std::istringstream stamp("1.x 1 2 3 0 0 0 1\n");
-  CHECK_THROWS_WITH_AS(io::read_tum_poses(stamp, "t.txt"), doctest::Contains("'timestamp'"),
+  CHECK_THROWS_WITH_AS((void)io::read_tum_poses(stamp, "t.txt"), doctest::Contains("'timestamp'"),
                        input_error);
   std::istringstream zero("1.0 1 2 3 0 0 0 0\n");
-  CHECK_THROWS_WITH_AS(io::read_tum_poses(zero, "t.txt"), doctest::Contains("quaternion"),
+  CHECK_THROWS_WITH_AS((void)io::read_tum_poses(zero, "t.txt"), doctest::Contains("quaternion"),
                        input_error);
 }

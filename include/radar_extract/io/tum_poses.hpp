@@ -21,36 +21,6 @@
 
 namespace radar_extract::io {
 
-namespace detail {
-
-/// Seconds with up to 6 decimals to exact microseconds; longer or exponent forms go
-/// through double and are rounded to the nearest microsecond.
-inline std::int64_t parse_seconds_to_us(std::string_view field, const std::string& where) {
-  const auto dot = field.find('.');
-  const bool plain = field.find_first_of("eE") == std::string_view::npos &&
-                     (dot == std::string_view::npos || field.size() - dot - 1 <= 6);
-  if (plain && !field.empty() && field.front() != '-') {
-    const std::string_view whole = field.substr(0, dot);
-    const std::int64_t s = whole.empty() ? 0 : parse_int64(whole, where, "timestamp");
-    std::int64_t frac = 0;
-    if (dot != std::string_view::npos && dot + 1 < field.size()) {
-      const std::string_view digits = field.substr(dot + 1);
-      frac = parse_int64(digits, where, "timestamp");
-      if (digits.front() == '-' || digits.front() == '+')
-        throw input_error(where, "field 'timestamp' is not a number: " + quoted(field));
-      for (std::size_t k = digits.size(); k < 6; ++k) frac *= 10;
-    }
-    constexpr std::int64_t limit = 9'000'000'000'000;  // seconds; keeps s * 1e6 in range
-    if (s > limit) throw input_error(where, "field 'timestamp' is out of range");
-    return s * 1'000'000 + frac;
-  }
-  const double seconds = parse_double(field, where, "timestamp");
-  if (std::abs(seconds) > 9.0e12) throw input_error(where, "field 'timestamp' is out of range");
-  return static_cast<std::int64_t>(std::llround(seconds * 1e6));
-}
-
-}  // namespace detail
-
 /// @brief Reads a TUM trajectory: `timestamp x y z qx qy qz qw` per line (timestamp in
 /// seconds, converted to microseconds), `#` comment lines and blank lines skipped. The
 /// quaternion is normalised; a zero quaternion is an error.

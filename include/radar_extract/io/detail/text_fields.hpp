@@ -130,6 +130,42 @@ inline void split_whitespace(std::string_view line, std::vector<std::string_view
   return value;
 }
 
+/// Decimal seconds to microseconds. Plain decimals ("1574859771.744660272") are converted
+/// exactly, digits beyond the sixth decimal truncated (as nanosecond stamps become
+/// microsecond file names); exponent forms go through double, rounded to the nearest us.
+[[nodiscard]] inline std::int64_t parse_seconds_to_us(std::string_view field,
+                                                      const std::string& where,
+                                                      std::string_view field_name = "timestamp") {
+  const auto dot = field.find('.');
+  const bool plain = field.find_first_of("eEnNiI") == std::string_view::npos && !field.empty() &&
+                     field.front() != '-' && field.front() != '+';
+  if (plain) {
+    const std::string_view whole = field.substr(0, dot);
+    const std::int64_t s = whole.empty() ? 0 : parse_int64(whole, where, field_name);
+    std::int64_t frac = 0;
+    if (dot != std::string_view::npos && dot + 1 < field.size()) {
+      std::string_view digits = field.substr(dot + 1);
+      for (const char c : digits) {
+        if (c < '0' || c > '9') {
+          throw input_error(
+              where, "field '" + std::string(field_name) + "' is not a number: " + quoted(field));
+        }
+      }
+      if (digits.size() > 6) digits = digits.substr(0, 6);
+      frac = parse_int64(digits, where, field_name);
+      for (std::size_t k = digits.size(); k < 6; ++k) frac *= 10;
+    }
+    constexpr std::int64_t limit = 9'000'000'000'000;  // seconds; keeps s * 1e6 in range
+    if (s > limit)
+      throw input_error(where, "field '" + std::string(field_name) + "' is out of range");
+    return s * 1'000'000 + frac;
+  }
+  const double seconds = parse_double(field, where, field_name);
+  if (std::abs(seconds) > 9.0e12)
+    throw input_error(where, "field '" + std::string(field_name) + "' is out of range");
+  return static_cast<std::int64_t>(std::llround(seconds * 1e6));
+}
+
 /// Throws unless the line has exactly `expected` fields.
 inline void expect_fields(std::size_t got, std::size_t expected, const std::string& where) {
   if (got < expected) {
