@@ -30,6 +30,8 @@ struct affine_threshold {
       if (skip_below_offset && cut < offset) return cell_state::skipped;
       return cut > scale * z + offset ? cell_state::detected : cell_state::clear;
     }
+    /// The threshold S for clutter z (lets the detector spot near-ties).
+    [[nodiscard]] double level(double z) const noexcept { return scale * z + offset; }
   };
   template <class Law>
   [[nodiscard]] bound bind(const Law& law, fidelity mode) const {

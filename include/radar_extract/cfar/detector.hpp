@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -79,31 +80,199 @@ struct detector {
     const auto rule = threshold.bind(law, mode);
     const std::size_t lo = cuts.first - 1 - w.reach();
     const std::size_t hi = cuts.last + w.reach();
-    const std::span<double> power(ws.power.data(), scan.bin_count);
-    const std::span<double> z(ws.z.data(), cuts.size());
+    const std::size_t bins = scan.bin_count;
     const std::span<cell_state> state(ws.state.data(), cuts.size());
-    for (std::size_t a = 0; a < scan.azimuth_count; ++a) {
-      const std::span<const Sample> row = scan.row(a);
-      if constexpr (std::is_same_v<Sample, std::uint8_t>) {
-        const auto& table = Law::table();
-        for (std::size_t j = lo; j < hi; ++j) power[j] = table[row[j]];
-      } else {
-        for (std::size_t j = lo; j < hi; ++j) power[j] = law.power(static_cast<double>(row[j]));
+    // Rows are processed in blocks so that the running sums of several azimuths advance
+    // together: each row's sum is a serial chain of adds, and interleaving independent
+    // rows hides its latency while keeping every row's operations (and result) unchanged.
+    constexpr std::size_t block = detail::workspace::rows;
+    for (std::size_t a0 = 0; a0 < scan.azimuth_count; a0 += block) {
+      const std::size_t nb = std::min(block, scan.azimuth_count - a0);
+      for (std::size_t r = 0; r < nb; ++r) {
+        const std::span<const Sample> row = scan.row(a0 + r);
+        double* power = ws.power.data() + r * bins;
+        if constexpr (std::is_same_v<Sample, std::uint8_t>) {
+          const auto& table = Law::table();
+          for (std::size_t j = lo; j < hi; ++j) power[j] = table[row[j]];
+        } else {
+          for (std::size_t j = lo; j < hi; ++j) power[j] = law.power(static_cast<double>(row[j]));
+        }
       }
-      estimate_row(row, power, cuts, w, z, ws);
-      for (std::size_t i = 0; i < cuts.size(); ++i)
-        state[i] = rule.decide(power[cuts.first + i], z[i]);
-      const auto azimuth_index = static_cast<std::uint32_t>(a);
-      grouping.group(std::span<const cell_state>(state), cuts.first, std::span<const double>(power),
-                     mode, [&](double bin, std::size_t peak) {
-                       out.push_back(make_point(scan.range_of_bin(bin), scan.azimuths_rad[a],
-                                                scan.timestamps_us[a], azimuth_index,
-                                                static_cast<float>(row[peak])));
-                     });
+      constexpr bool plain_sums =
+          RunningSumEstimator<Estimator> && !RowEstimator<Estimator> && !requires {
+        requires Estimator::needs_squares;
+      };
+      constexpr bool ranked_bytes = RankedEstimator<Estimator> && !RowEstimator<Estimator> &&
+                                    !RunningSumEstimator<Estimator> &&
+                                    std::is_same_v<Sample, std::uint8_t> && Law::is_monotone;
+      constexpr bool fused = plain_sums || ranked_bytes;
+      if constexpr (ranked_bytes) {
+        if (nb == block) {
+          ranked_rows<block>(scan, a0, ws, bins, cuts, w, rule);
+        } else {
+          for (std::size_t r = 0; r < nb; ++r)
+            ranked_rows<1>(scan, a0 + r, ws, bins, cuts, w, rule, r);
+        }
+      }
+      if constexpr (plain_sums) {
+        if (nb == block) {
+          running_sums<block>(ws, bins, cuts, w, rule);
+        } else {
+          for (std::size_t r = 0; r < nb; ++r) running_sums<1>(ws, bins, cuts, w, rule, r);
+        }
+      }
+      for (std::size_t r = 0; r < nb; ++r) {
+        const std::size_t a = a0 + r;
+        const std::span<const Sample> row = scan.row(a);
+        const std::span<const double> power(ws.power.data() + r * bins, bins);
+        const std::span<double> z(ws.z.data() + r * bins, cuts.size());
+        // (fused paths decided their cells already, into ws.states of each row)
+        const std::span<cell_state> st =
+            fused ? std::span<cell_state>(ws.states.data() + r * bins, cuts.size()) : state;
+        if constexpr (!fused) {
+          estimate_row(row, power, cuts, w, z, ws);
+          for (std::size_t i = 0; i < cuts.size(); ++i)
+            st[i] = decide_checked(rule, power.data(), cuts.first + i, z[i], w);
+        }
+        const auto azimuth_index = static_cast<std::uint32_t>(a);
+        grouping.group(std::span<const cell_state>(st), cuts.first, power, mode,
+                       [&](double bin, std::size_t peak) {
+                         out.push_back(make_point(scan.range_of_bin(bin), scan.azimuths_rad[a],
+                                                  scan.timestamps_us[a], azimuth_index,
+                                                  static_cast<float>(row[peak])));
+                       });
+      }
     }
   }
 
  private:
+  /// Decides a cell whose Z came from a fast path whose rounding differs from the plain
+  /// per-cell computation: when S is within 1e-10 (relative) of the CUT, the tie is settled
+  /// with `estimator.estimate` on the actual cells, in the plain evaluation order (exact
+  /// ties are common with 8-bit data, e.g. T = 100 is exactly 20 byte steps).
+  /// `z_err` bounds the fast path's absolute error on z beyond ordinary rounding.
+  template <class Rule>
+  [[nodiscard]] cell_state decide_checked(const Rule& rule, const double* p, std::size_t j,
+                                          double z, const reference_window& w,
+                                          double z_err = 0.0) const {
+    const double cut = p[j];
+    if constexpr (requires { rule.level(z); }) {
+      const double s = rule.level(z);
+      const double scale = std::max(std::abs(cut), std::abs(s));
+      const double slack = z_err > 0.0 ? std::abs(rule.level(z + z_err) - s) : 0.0;
+      if (std::abs(cut - s) <= 1e-10 * scale + slack) {
+        const std::size_t g = w.guard;
+        const std::size_t n = w.cells;
+        const reference_cells c{std::span<const double>(p + (j - g - n), n),
+                                std::span<const double>(p + (j + g + 1), n), cut, mode};
+        return rule.decide(cut, static_cast<double>(estimator.estimate(c)));
+      }
+    }
+    return rule.decide(cut, z);
+  }
+
+  /// Exact order statistics / trimmed means of NB 8-bit rows at once from sliding 256-level
+  /// histograms (the law is monotone, so ranking bytes ranks powers). The ranked mean over
+  /// [first, last) is S(last) - S(first) from two cursors (one when it is a single rank).
+  template <std::size_t NB, class Sample, class Rule>
+  void ranked_rows(const polar_scan_view<Sample>& scan, std::size_t a0, detail::workspace& ws,
+                   std::size_t bins, bin_span cuts, const reference_window& w, const Rule& rule,
+                   std::size_t first_row = 0) const {
+    const std::size_t g = w.guard;
+    const std::size_t n = w.cells;
+    const rank_range rr = estimator.ranks(2 * n, mode);
+    const bool single = rr.last == rr.first + 1;
+    const auto& v = Law::table();
+    const std::size_t j0 = cuts.first - 1;
+    const std::uint8_t* b[NB];
+    const double* p[NB];
+    cell_state* st[NB];
+    detail::rank_cursor<true> lo[NB];
+    detail::rank_cursor<true> hi[NB];
+    for (std::size_t r = 0; r < NB; ++r) {
+      b[r] = scan.row(a0 + r).data();
+      p[r] = ws.power.data() + (first_row + r) * bins;
+      st[r] = ws.states.data() + (first_row + r) * bins;
+      auto& c = ws.counts[r];
+      c.fill(0);
+      for (std::size_t i = j0 - g - n; i < j0 - g; ++i) ++c[b[r][i]];
+      for (std::size_t i = j0 + g + 1; i <= j0 + g + n; ++i) ++c[b[r][i]];
+      lo[r].reset(rr.first);
+      hi[r].reset(rr.last - 1);
+      lo[r].settle(c, v);
+      hi[r].settle(c, v);
+    }
+    const double denom = static_cast<double>(rr.last - rr.first);
+    for (std::size_t j = cuts.first; j < cuts.last; ++j) {
+      for (std::size_t r = 0; r < NB; ++r) {
+        auto& c = ws.counts[r];
+        const std::uint8_t out1 = b[r][j - g - n - 1];
+        const std::uint8_t in1 = b[r][j - g - 1];
+        const std::uint8_t out2 = b[r][j + g];
+        const std::uint8_t in2 = b[r][j + g + n];
+        --c[out1];
+        ++c[in1];
+        --c[out2];
+        ++c[in2];
+        lo[r].on_remove(out1, v);
+        lo[r].on_add(in1, v);
+        lo[r].on_remove(out2, v);
+        lo[r].on_add(in2, v);
+        lo[r].settle(c, v);
+        double z = 0.0;
+        if (single) {
+          z = v[lo[r].level];
+        } else {
+          hi[r].on_remove(out1, v);
+          hi[r].on_add(in1, v);
+          hi[r].on_remove(out2, v);
+          hi[r].on_add(in2, v);
+          hi[r].settle(c, v);
+          z = (hi[r].smallest_sum(rr.last, v) - lo[r].smallest_sum(rr.first, v)) / denom;
+        }
+        // The cursor sums carry the residue of every value that passed below them: bound it.
+        st[r][j - cuts.first] =
+            single ? rule.decide(p[r][j], z)
+                   : decide_checked(rule, p[r], j, z, w, 0x1p-52 * (lo[r].err + hi[r].err) / denom);
+      }
+    }
+  }
+
+  /// The authors' running sums for NB rows at once (rows first_row.. of the block): start at
+  /// CUT first-1, then per side one cell in and one out, `s = s + in - out`.
+  template <std::size_t NB, class Rule>
+  void running_sums(detail::workspace& ws, std::size_t bins, bin_span cuts,
+                    const reference_window& w, const Rule& rule, std::size_t first_row = 0) const {
+    const std::size_t g = w.guard;
+    const std::size_t n = w.cells;
+    const std::size_t j0 = cuts.first - 1;
+    const double* p[NB];
+    cell_state* st[NB];
+    double lag[NB];
+    double lead[NB];
+    for (std::size_t r = 0; r < NB; ++r) {
+      p[r] = ws.power.data() + (first_row + r) * bins;
+      st[r] = ws.states.data() + (first_row + r) * bins;
+      lag[r] = 0.0;
+      lead[r] = 0.0;
+      for (std::size_t i = j0 - g - n; i < j0 - g; ++i) lag[r] += p[r][i];
+      for (std::size_t i = j0 + g + 1; i <= j0 + g + n; ++i) lead[r] += p[r][i];
+    }
+    window_sums s{0.0, 0.0, 0.0, 0.0, n, 0.0, mode};
+    for (std::size_t j = cuts.first; j < cuts.last; ++j) {
+      for (std::size_t r = 0; r < NB; ++r) {
+        lag[r] = lag[r] + p[r][j - g - 1] - p[r][j - g - n - 1];
+        lead[r] = lead[r] + p[r][j + g + n] - p[r][j + g];
+      }
+      for (std::size_t r = 0; r < NB; ++r) {
+        s.lag = lag[r];
+        s.lead = lead[r];
+        s.cut = p[r][j];
+        st[r][j - cuts.first] = rule.decide(p[r][j], estimator.from_sums(s));
+      }
+    }
+  }
+
   template <class Sample>
   void estimate_row(std::span<const Sample> row, std::span<const double> p, bin_span cuts,
                     const reference_window& w, std::span<double> z, detail::workspace& ws) const {
@@ -147,24 +316,7 @@ struct detector {
       }
     } else if constexpr (RankedEstimator<Estimator>) {
       const rank_range r = estimator.ranks(2 * n, mode);
-      if constexpr (std::is_same_v<Sample, std::uint8_t> && Law::is_monotone) {
-        // Exact: the law is monotone, so ranking bytes ranks powers.
-        auto& h = ws.hist;
-        const auto& table = Law::table();
-        h.reset(r.first);
-        const std::size_t j0 = cuts.first - 1;
-        for (std::size_t i = j0 - g - n; i < j0 - g; ++i) h.add(row[i]);
-        for (std::size_t i = j0 + g + 1; i <= j0 + g + n; ++i) h.add(row[i]);
-        const bool single = r.last == r.first + 1;
-        for (std::size_t j = cuts.first; j < cuts.last; ++j) {
-          h.remove(row[j - g - n - 1]);
-          h.add(row[j - g - 1]);
-          h.remove(row[j + g]);
-          h.add(row[j + g + n]);
-          h.settle();
-          z[j - cuts.first] = single ? table[h.level] : h.mean_to(r.last, table);
-        }
-      } else {
+      {
         // Exact for any sample type: a sorted sliding window.
         auto& v = ws.sorted;
         v.clear();

@@ -5,6 +5,7 @@
 #include <span>
 
 #include <radar_extract/cfar/cell_state.hpp>
+#include <radar_extract/cfar/detail/next_marked.hpp>
 #include <radar_extract/cfar/fidelity.hpp>
 
 namespace radar_extract::cfar {
@@ -24,6 +25,10 @@ struct mean_bin_grouping {
     std::size_t count = 0;
     std::size_t best = 0;
     for (std::size_t i = 0; i < states.size(); ++i) {
+      if (count == 0) {
+        i = detail::next_marked(states, i);  // skip clear cells 8 at a time
+        if (i == states.size()) break;
+      }
       const std::size_t j = first + i;
       if (states[i] == cell_state::skipped) continue;
       if (states[i] == cell_state::detected) {

@@ -17,6 +17,8 @@ struct scaled_threshold {
     [[nodiscard]] cell_state decide(double cut, double z) const noexcept {
       return cut > scale * z ? cell_state::detected : cell_state::clear;
     }
+    /// The threshold S for clutter z (lets the detector spot near-ties).
+    [[nodiscard]] double level(double z) const noexcept { return scale * z; }
   };
   template <class Law>
   [[nodiscard]] bound bind(const Law& /*law*/, fidelity /*mode*/) const noexcept {

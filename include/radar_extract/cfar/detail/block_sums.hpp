@@ -12,9 +12,10 @@ namespace radar_extract::cfar::detail {
 /// (as accurate as a direct sum, unlike `s += in - out` after a strong return left).
 class block_sums {
  public:
+  /// Sums of x[i .. i+n-1] for i in [lo, hi-n]; `pre` and `suf` are scratch of x's size.
   block_sums(std::span<const double> x, std::size_t lo, std::size_t hi, std::size_t n,
              std::span<double> pre, std::span<double> suf) noexcept
-      : lo_(lo), n_(n), pre_(pre), suf_(suf) {
+      : suf_(suf) {
     for (std::size_t b = lo; b < hi; b += n) {
       const std::size_t e = b + n < hi ? b + n : hi;
       double run = 0.0;
@@ -22,16 +23,15 @@ class block_sums {
       run = 0.0;
       for (std::size_t i = e; i-- > b;) suf[i] = run += x[i];
     }
+    // In place: a window not starting a block is its block's suffix plus the next prefix.
+    for (std::size_t b = lo; b < hi; b += n) {
+      for (std::size_t i = b + 1; i < b + n && i + n <= hi; ++i) suf[i] += pre[i + n - 1];
+    }
   }
-  /// Sum of x[a .. a+n-1]; a >= lo and a+n <= hi.
-  [[nodiscard]] double window(std::size_t a) const noexcept {
-    return (a - lo_) % n_ == 0 ? suf_[a] : suf_[a] + pre_[a + n_ - 1];
-  }
+  /// Sum of x[a .. a+n-1]; lo <= a and a+n <= hi.
+  [[nodiscard]] double window(std::size_t a) const noexcept { return suf_[a]; }
 
  private:
-  std::size_t lo_;
-  std::size_t n_;
-  std::span<double> pre_;
   std::span<double> suf_;
 };
 

@@ -2,59 +2,73 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
 namespace radar_extract::cfar::detail {
 
-/// Sliding histogram of 8-bit levels with a cursor on the level holding one rank.
-/// Invariant of the cursor: below <= rank < below + count[level].
-struct level_histogram {
-  std::array<std::uint32_t, 256> count{};
+/// Counts of the 8-bit levels in a sliding window.
+using level_counts = std::array<std::uint32_t, 256>;
+
+/// @brief Cursor on the level holding one rank of a level_counts window; exact and O(1)
+/// amortised per window step. Invariant: below <= rank < below + count[level].
+/// With `Sums`, also tracks the sum of the values below `level`, so S(r), the sum of the r
+/// smallest values, is available in O(1) (trimmed means).
+template <bool Sums>
+struct rank_cursor {
   std::size_t rank = 0;
   std::size_t level = 0;
-  std::size_t below = 0;  ///< elements at levels < level
+  std::size_t below = 0;  ///< window elements at levels < level
+  double sum = 0.0;       ///< their sum (Sums only)
+  double err = 0.0;       ///< sum of |partial sums|: rounding error of `sum` <= err * 2^-53
 
   void reset(std::size_t r) noexcept {
-    count.fill(0);
     rank = r;
     level = 0;
     below = 0;
+    sum = 0.0;
+    err = 0.0;
   }
-  void add(std::uint8_t l) noexcept {
-    ++count[l];
-    if (l < level) ++below;
+  void on_add(std::uint8_t l, const std::array<double, 256>& v) noexcept {
+    const bool lower = l < level;
+    below += lower ? 1U : 0U;
+    if constexpr (Sums) {
+      sum += lower ? v[l] : 0.0;
+      err += lower ? std::abs(sum) : 0.0;
+    }
   }
-  void remove(std::uint8_t l) noexcept {
-    --count[l];
-    if (l < level) --below;
+  void on_remove(std::uint8_t l, const std::array<double, 256>& v) noexcept {
+    const bool lower = l < level;
+    below -= lower ? 1U : 0U;
+    if constexpr (Sums) {
+      sum -= lower ? v[l] : 0.0;
+      err += lower ? std::abs(sum) : 0.0;
+    }
   }
-  /// Moves the cursor back onto the level holding `rank` (few steps for a sliding window).
-  void settle() noexcept {
+  /// Moves back onto the level holding `rank` (a few steps for a sliding window).
+  void settle(const level_counts& count, const std::array<double, 256>& v) noexcept {
     while (rank < below) {
       --level;
       below -= count[level];
+      if constexpr (Sums) {
+        sum -= static_cast<double>(count[level]) * v[level];
+        err += 2.0 * std::abs(sum);
+      }
     }
     while (rank >= below + count[level]) {
       below += count[level];
+      if constexpr (Sums) {
+        sum += static_cast<double>(count[level]) * v[level];
+        err += 2.0 * std::abs(sum);
+      }
       ++level;
     }
   }
-  /// Mean of the values with ranks [rank, last); the cursor must be settled.
-  [[nodiscard]] double mean_to(std::size_t last,
-                               const std::array<double, 256>& value) const noexcept {
-    double s = 0.0;
-    std::size_t r = rank;
-    std::size_t b = below;
-    std::size_t l = level;
-    while (r < last) {
-      const std::size_t top = b + count[l] < last ? b + count[l] : last;
-      s += static_cast<double>(top - r) * value[l];
-      r = top;
-      b += count[l];
-      ++l;
-    }
-    return s / static_cast<double>(last - rank);
+  /// Sum of the `r` smallest values, for r in [below, below + count[level]].
+  [[nodiscard]] double smallest_sum(std::size_t r,
+                                    const std::array<double, 256>& v) const noexcept {
+    return sum + static_cast<double>(r - below) * v[level];
   }
 };
 

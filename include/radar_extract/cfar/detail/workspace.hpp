@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -12,20 +13,24 @@ namespace radar_extract::cfar::detail {
 /// Scratch buffers of a detector call. One per thread (thread_local), so a const detector
 /// can be shared by threads; buffers grow to the longest row seen and are then reused.
 struct workspace {
+  static constexpr std::size_t rows = 4;  ///< azimuths processed together
   std::vector<double> power;
   std::vector<double> z;
   std::vector<cell_state> state;
+  std::vector<cell_state> states;  ///< per row of a block
   std::vector<double> sorted;
-  std::vector<double> aux;         ///< per-bin derived values (squares, minima)
-  std::vector<double> pre, suf;    ///< block sums of power
-  std::vector<double> pre2, suf2;  ///< block sums of aux
-  level_histogram hist;
+  std::vector<double> aux;                  ///< per-bin derived values (squares, minima)
+  std::vector<double> pre, suf;             ///< block sums of power
+  std::vector<double> pre2, suf2;           ///< block sums of aux
+  std::array<level_counts, rows> counts{};  ///< 8-bit window histograms, one per row
+  level_counts counts_lead{};               ///< second histogram (IS leading half)
 
   void ensure(std::size_t bins) {
-    if (power.size() < bins) {
-      power.resize(bins);
-      z.resize(bins);
+    if (state.size() < bins) {
+      power.resize(rows * bins);
+      z.resize(rows * bins);
       state.resize(bins);
+      states.resize(rows * bins);
       aux.resize(bins);
       pre.resize(bins);
       suf.resize(bins);
