@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -32,7 +33,8 @@ namespace radar_extract::extractors {
 /// `as_coded`: columns `[minr/res + w2 + guard + 1, maxr/res - w2 - guard]` (the CFAR window
 /// shift the vtr3 code applies) with its double/int boundary arithmetic; `paper`: the bins whose
 /// range lies in [min, max]. Every index the authors leave unchecked is guarded (pixel list
-/// exhausted, r_low-1 < 0, empty regions, one-row scans). `intensity` is the sample at the point.
+/// exhausted, r_low-1 < 0, empty regions, one-row scans) and a constant image gives no points.
+/// `intensity` is the sample at the point.
 struct cen2019 {
   std::size_t l_max = 300;  ///< regions to grow (Table I: F1 400, F2 300)
   std::size_t width = 101;  ///< as-coded window shift: reference width (w2 = width/2)
@@ -86,6 +88,11 @@ void cen2019::extract(const polar_scan_view<Sample>& scan, point_cloud& out) con
   const auto c_last = static_cast<std::size_t>(
       std::clamp(std::floor(maxcol) + 1.0, 0.0, static_cast<double>(cols)));
   if (c_first >= c_last) return;
+  // Guard: a constant image has no structure (s' = 0 everywhere); the authors' loop would
+  // grow one window-wide region per azimuth and emit a point on each.
+  if (std::adjacent_find(scan.samples.begin(), scan.samples.end(), std::not_equal_to<>()) ==
+      scan.samples.end())
+    return;
   const std::size_t wcols = c_last - c_first;
 
   const detail::cen2019_image img(scan, c_first, c_last);

@@ -26,6 +26,10 @@ point_cloud cen2019(const polar_scan_view<Sample>& scan, const extractors::cen20
   const int cols = static_cast<int>(scan.bin_count);
   const auto [mincol, maxcol] = x.limits(scan.range_resolution, scan.range_offset, scan.bin_count);
   auto at = [&](int a, int j) { return a * cols + j; };
+  bool constant = true;  // the library's guard: a constant image gives no points
+  for (std::size_t i = 1; i < scan.samples.size(); ++i)
+    constant = constant && scan.samples[i] == scan.samples[0];
+  if (constant) return out;
   std::vector<float> db(static_cast<std::size_t>(rows * cols));
   for (std::size_t i = 0; i < db.size(); ++i) db[i] = static_cast<float>(scan.samples[i]) * 0.5F;
   // Prewitt with REFLECT_101 on both axes.
@@ -41,8 +45,12 @@ point_cloud cen2019(const polar_scan_view<Sample>& scan, const extractors::cen20
           std::sqrt(extractors::detail::prewitt_mag2(u, m, d, jm, static_cast<std::size_t>(j), jp));
     }
   }
-  const float lo = *std::min_element(mag.begin(), mag.end());
-  const float hi = *std::max_element(mag.begin(), mag.end());
+  float lo = std::numeric_limits<float>::infinity();
+  float hi = -lo;
+  for (std::size_t i = 0; i < mag.size(); ++i) {
+    lo = mag[i] < lo ? mag[i] : lo;
+    hi = mag[i] > hi ? mag[i] : hi;
+  }
   const double gmin = lo;
   const double gmax = hi;
   const double scale =

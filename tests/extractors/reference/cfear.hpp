@@ -49,10 +49,10 @@ point_cloud cfear(const polar_scan_view<Sample>& scan, const extractors::cfear& 
       if (j >= static_cast<int>(intens.size())) break;
       const double az = scan.azimuths_rad[static_cast<std::size_t>(i)];
       const int bin = intens[static_cast<std::size_t>(j)].second;
-      const auto cart_x =
-          static_cast<float>((static_cast<float>(bin) * res + range_offset) * std::cos(az));
-      const auto cart_y =
-          static_cast<float>((static_cast<float>(bin) * res + range_offset) * std::sin(az));
+      const auto cart_x = static_cast<float>(
+          (static_cast<double>(static_cast<float>(bin) * res) + range_offset) * std::cos(az));
+      const auto cart_y = static_cast<float>(
+          (static_cast<double>(static_cast<float>(bin) * res) + range_offset) * std::sin(az));
       P_f.push_back({cart_x, cart_y,
                      static_cast<float>(
                          scan.at(static_cast<std::size_t>(i), static_cast<std::size_t>(bin)))});

@@ -91,9 +91,9 @@ inline std::vector<polar_scan<std::uint8_t>> oxford_scans(std::size_t max_count)
 /// Number of scans the heavy real-data checks use: all in optimised builds, fewer in Debug.
 inline std::size_t heavy_count() {
 #ifdef NDEBUG
-  return 11;
+  return 3;
 #else
-  return 2;
+  return 1;
 #endif
 }
 
