@@ -184,16 +184,18 @@ TEST_CASE("kitti_metrics: per-length and per-speed breakdown") {
 
 TEST_CASE("kitti_metrics: bad input names the problem") {
   const auto gt = straight(10, 1.0), est = straight(9, 1.0);
-  CHECK_THROWS_AS(eval::kitti_errors(std::span<const se2>(gt), std::span<const se2>(est)),
+  CHECK_THROWS_AS((void)eval::kitti_errors(std::span<const se2>(gt), std::span<const se2>(est)),
                   radar_extract::input_error);
   eval::kitti_options o;
   o.step_frames = 0;
-  CHECK_THROWS_WITH_AS(eval::kitti_errors(std::span<const se2>(gt), std::span<const se2>(gt), o),
-                       doctest::Contains("step_frames"), radar_extract::input_error);
+  CHECK_THROWS_WITH_AS(
+      (void)eval::kitti_errors(std::span<const se2>(gt), std::span<const se2>(gt), o),
+      doctest::Contains("step_frames"), radar_extract::input_error);
   auto nan = gt;
   nan[3].x = std::nan("");
-  CHECK_THROWS_WITH_AS(eval::kitti_errors(std::span<const se2>(gt), std::span<const se2>(nan)),
-                       doctest::Contains("pose 3"), radar_extract::input_error);
+  CHECK_THROWS_WITH_AS(
+      (void)eval::kitti_errors(std::span<const se2>(gt), std::span<const se2>(nan)),
+      doctest::Contains("pose 3"), radar_extract::input_error);
   // Too short for any 100 m segment: empty, zeros, no NaN.
   const auto r = eval::kitti_errors(std::span<const se2>(gt), std::span<const se2>(gt));
   CHECK(r.empty());
