@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+/// Lookup tables that keep transcendental functions out of the per-cell loops.
+namespace radar_extract::sim::detail {
+
+/// Inverse CDF of the unit exponential at 4096 cell midpoints: `table[k] = -ln(1-(k+0.5)/4096)`.
+inline const std::array<float, 4096>& exponential_table() {
+  static const std::array<float, 4096> table = [] {
+    std::array<float, 4096> t{};
+    for (std::size_t k = 0; k < t.size(); ++k)
+      t[k] = static_cast<float>(-std::log(1.0 - (static_cast<double>(k) + 0.5) / 4096.0));
+    return t;
+  }();
+  return table;
+}
+
+/// @brief Maps linear power in counts to the output byte: counts are rounded to integers
+/// (the sensor's integer FFT power), then byte = round(20*log10(counts)), clamped to 255.
+/// Small powers use a direct table; larger ones a table indexed by the float's exponent and
+/// top 8 mantissa bits (relative step 0.4 %, i.e. 0.03 byte).
+class quantiser {
+ public:
+  quantiser() {
+    for (std::size_t n = 0; n < small_.size(); ++n) small_[n] = exact(static_cast<double>(n));
+    for (std::size_t k = 0; k < large_.size(); ++k) {
+      // The middle of the float interval with these top bits.
+      const auto bits = static_cast<std::uint32_t>((k << 15U) | 0x4000U);
+      const float v = std::bit_cast<float>(bits);
+      large_[k] = std::isfinite(v) ? exact(static_cast<double>(v)) : std::uint8_t{255};
+    }
+  }
+  /// The exact rule (the reference the tables reproduce).
+  [[nodiscard]] static std::uint8_t exact(double power) noexcept {
+    const double n = std::floor(power + 0.5);
+    if (!(n >= 1.0)) return 0;
+    const double b = std::round(20.0 * std::log10(n));
+    return static_cast<std::uint8_t>(std::clamp(b, 0.0, 255.0));
+  }
+  /// Byte of a non-negative finite power.
+  [[nodiscard]] std::uint8_t byte_of(float power) const noexcept {
+    if (power < 1023.5F) return small_[static_cast<std::size_t>(power + 0.5F)];
+    return large_[std::bit_cast<std::uint32_t>(power) >> 15U];
+  }
+  static const quantiser& instance() {
+    static const quantiser q;
+    return q;
+  }
+
+ private:
+  std::array<std::uint8_t, 1024> small_{};
+  std::array<std::uint8_t, 65536> large_{};
+};
+
+/// @brief The range response sampled at `phases` sub-bin offsets: a Gaussian main lobe of
+/// -3 dB width `lobe_bins` plus an exponential skirt; `taps` on each side of the centre bin.
+struct range_kernel {
+  int half = 0;                ///< taps on each side
+  int phases = 16;             ///< sub-bin offsets
+  std::vector<float> weights;  ///< [phase][2*half+1]
+
+  range_kernel() = default;
+  range_kernel(double lobe_bins, double skirt_db, double skirt_bins) {
+    const double sigma = lobe_bins / 2.3548;
+    const double skirt = std::pow(10.0, skirt_db / 10.0);
+    half = static_cast<int>(std::ceil(std::max(3.0 * sigma, skirt_bins * std::log(skirt * 1e4))));
+    half = std::clamp(half, 1, 64);
+    const auto w = static_cast<std::size_t>(2 * half + 1);
+    weights.assign(static_cast<std::size_t>(phases) * w, 0.0F);
+    for (int ph = 0; ph < phases; ++ph) {
+      const double frac = (static_cast<double>(ph) + 0.5) / phases - 0.5;  // [-0.5, 0.5)
+      for (int t = -half; t <= half; ++t) {
+        const double d = static_cast<double>(t) - frac;
+        const double v = std::exp(-0.5 * d * d / (sigma * sigma)) +
+                         skirt * std::exp(-std::abs(d) / skirt_bins) * (1.0 - std::exp(-d * d));
+        weights[static_cast<std::size_t>(ph) * w + static_cast<std::size_t>(t + half)] =
+            static_cast<float>(v);
+      }
+    }
+  }
+  /// The weights for a return at fractional bin `bin` (centre tap = nearest bin).
+  [[nodiscard]] const float* at_phase(int phase) const noexcept {
+    return weights.data() +
+           static_cast<std::size_t>(phase) * static_cast<std::size_t>(2 * half + 1);
+  }
+};
+
+}  // namespace radar_extract::sim::detail

@@ -1,0 +1,504 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <radar_extract/error.hpp>
+#include <radar_extract/polar_scan.hpp>
+#include <radar_extract/se2.hpp>
+#include <radar_extract/sim/detail/occluder_grid.hpp>
+#include <radar_extract/sim/detail/tables.hpp>
+#include <radar_extract/sim/random.hpp>
+#include <radar_extract/sim/scene.hpp>
+#include <radar_extract/sim/sensor_profile.hpp>
+#include <radar_extract/sim/trajectory.hpp>
+
+namespace radar_extract::sim {
+
+/// @brief The spinning FMCW radar model. Built once per scene and sensor profile (it compiles
+/// the scene into point scatterers and an occlusion grid); `simulate()` then renders any scan
+/// of any trajectory. Each azimuth is rendered from the sensor pose at that azimuth's own
+/// timestamp, so motion distortion is real. Output depends only on (scene, profile, seed,
+/// trajectory, scan index, start time): same inputs, same bytes.
+class radar_simulator {
+ public:
+  /// Sub-rays per azimuth used for occlusion.
+  static constexpr int occlusion_subrays = 4;
+
+  radar_simulator(const sim::scene& world, sensor_profile profile, std::uint64_t seed)
+      : profile_(std::move(profile)), seed_(seed), boxes_(world.boxes) {
+    validate(profile_);
+    validate(world);
+    compile_static(world);
+    build_tables();
+  }
+
+  [[nodiscard]] const sensor_profile& profile() const noexcept { return profile_; }
+  [[nodiscard]] std::uint64_t seed() const noexcept { return seed_; }
+  [[nodiscard]] std::size_t static_scatterer_count() const noexcept { return scatterers_.size(); }
+
+  /// Timestamp (µs) of azimuth `a` of the scan that starts at `start_us`.
+  [[nodiscard]] std::int64_t azimuth_time_us(std::int64_t start_us, std::size_t a) const noexcept {
+    return start_us + static_cast<std::int64_t>(
+                          std::llround(static_cast<double>(a) * profile_.period_s() * 1e6 /
+                                       static_cast<double>(profile_.azimuth_count)));
+  }
+  /// Encoder count of azimuth `a` (even spacing plus the optional wobble).
+  [[nodiscard]] std::uint16_t encoder_of(std::size_t a) const noexcept {
+    const double n = static_cast<double>(profile_.azimuth_count);
+    const double e = static_cast<double>(profile_.encoder_size);
+    const double ai = static_cast<double>(a);
+    double c = ai * e / n + profile_.encoder_wobble_counts *
+                                std::sin(2.0 * std::numbers::pi * ai / n * 3.0 + 0.4);
+    c = std::fmod(std::fmod(std::round(c), e) + e, e);
+    return static_cast<std::uint16_t>(c);
+  }
+
+  /// Renders scan number `scan_index` of `path`, starting at `start_us`, into `out` (resized
+  /// as needed). The scan's timestamp is that of azimuth floor(M/2)-1 (Boreas convention).
+  void simulate(const trajectory& path, std::int64_t start_us, std::uint64_t scan_index,
+                polar_scan<std::uint8_t>& out) {
+    const auto& p = profile_;
+    const std::size_t n_az = p.azimuth_count;
+    const std::size_t n_bins = p.bin_count;
+    if (out.azimuth_count() != n_az || out.bin_count() != n_bins ||
+        out.range_resolution() != p.range_resolution_m || out.encoder_size() != p.encoder_size) {
+      out = polar_scan<std::uint8_t>(n_az, n_bins, p.range_resolution_m, p.range_offset_m,
+                                     p.encoder_size);
+    }
+    out.set_range_offset(p.range_offset_m);
+    // Per-azimuth time, encoder angle and sensor pose.
+    poses_.resize(n_az);
+    cos_.resize(n_az);
+    sin_.resize(n_az);
+    az_.resize(n_az);
+    vel_.resize(n_az);
+    for (std::size_t a = 0; a < n_az; ++a) {
+      const std::int64_t t = azimuth_time_us(start_us, a);
+      out.timestamps_us()[a] = t;
+      out.set_encoder(a, encoder_of(a));
+      out.flags()[a] = p.flag_value;
+      az_[a] = out.azimuths_rad()[a];
+      poses_[a] = path.pose_at_us(t);
+      cos_[a] = std::cos(poses_[a].theta);
+      sin_[a] = std::sin(poses_[a].theta);
+      const auto v = path.velocity_at_us(t);
+      vel_[a] = Eigen::Vector2d(cos_[a], sin_[a]) * v.forward_mps;
+    }
+    out.set_timestamp_us(out.timestamps_us()[n_az / 2 - 1]);
+    const std::size_t mid = n_az / 2 - 1;
+    const double mid_t = path.seconds_of(out.timestamps_us()[mid]);
+    compile_dynamic(mid_t);
+    cast_occlusion();
+    signal_.assign(n_az * n_bins, 0.0F);
+    add_scatterers(scan_index);
+    if (p.azimuth_smear_db > -100.0) smear_azimuth();
+    render_rows(scan_index, out);
+  }
+
+ private:
+  struct scatterer {
+    Eigen::Vector2d position;
+    Eigen::Vector2d normal;  ///< zero for isotropic scatterers
+    double strength;         ///< linear power factor (reflectivity, fixed spread)
+    std::uint32_t id;
+  };
+
+  void add_wall_scatterers(const wall& w, std::vector<scatterer>& dst, random_stream& rng,
+                           std::uint32_t& next_id) const {
+    const Eigen::Vector2d e = w.b - w.a;
+    const double len = e.norm();
+    if (len <= 0.0) return;
+    const Eigen::Vector2d u = e / len;
+    const Eigen::Vector2d n(-u.y(), u.x());
+    const double sp = profile_.wall_scatterer_spacing_m;
+    const auto count = static_cast<std::size_t>(std::ceil(len / sp));
+    const double base = std::pow(10.0, w.reflectivity_db / 10.0);
+    for (std::size_t k = 0; k < count; ++k) {
+      const double s = (static_cast<double>(k) + rng.uniform()) * len / static_cast<double>(count);
+      const Eigen::Vector2d pos = w.a + s * u + rng.normal(0.0, w.roughness_m) * n;
+      // Rough surfaces tilt their facets too.
+      const double tilt = rng.normal(0.0, std::min(0.6, 3.0 * w.roughness_m));
+      const Eigen::Vector2d nn = std::cos(tilt) * n + std::sin(tilt) * u;
+      const double spread = std::pow(10.0, rng.normal(0.0, profile_.scatterer_spread_db) / 10.0);
+      dst.push_back({pos, nn, base * spread, next_id++});
+    }
+  }
+
+  static std::vector<wall> box_walls(const box& b, const Eigen::Vector2d& centre) {
+    const Eigen::Vector2d u(std::cos(b.heading_rad), std::sin(b.heading_rad));
+    const Eigen::Vector2d n(-u.y(), u.x());
+    const double l = b.length_m / 2, w = b.width_m / 2;
+    const Eigen::Vector2d c[4] = {centre + l * u + w * n, centre - l * u + w * n,
+                                  centre - l * u - w * n, centre + l * u - w * n};
+    std::vector<wall> out;
+    for (int k = 0; k < 4; ++k) out.push_back({c[k], c[(k + 1) % 4], b.reflectivity_db, 0.02});
+    return out;
+  }
+
+  void compile_static(const sim::scene& world) {
+    random_stream rng(hash_counters(seed_, 0xC0391E));
+    std::uint32_t id = 0;
+    std::vector<detail::occluder> occ;
+    for (const auto& w : world.walls) {
+      add_wall_scatterers(w, scatterers_, rng, id);
+      if (w.occludes) occ.push_back({w.a, w.b, 0.0});
+    }
+    for (const auto& b : world.boxes) {
+      if (b.moving()) continue;
+      for (const auto& w : box_walls(b, b.centre)) {
+        add_wall_scatterers(w, scatterers_, rng, id);
+        occ.push_back({w.a, w.b, 0.0});
+      }
+    }
+    for (const auto& pl : world.poles) {
+      scatterers_.push_back(
+          {pl.centre, Eigen::Vector2d::Zero(), std::pow(10.0, pl.reflectivity_db / 10.0), id++});
+      occ.push_back({pl.centre, pl.centre, pl.radius_m});
+    }
+    for (const auto& c : world.clusters) {
+      random_stream crng(hash_counters(c.seed, 0xC1A5));
+      const double base = std::pow(10.0, c.reflectivity_db / 10.0);
+      for (std::uint32_t k = 0; k < c.count; ++k) {
+        const double r = c.radius_m * std::sqrt(crng.uniform());
+        const double phi = crng.uniform(0.0, 2.0 * std::numbers::pi);
+        const double spread = std::pow(10.0, crng.normal(0.0, profile_.scatterer_spread_db) / 10.0);
+        scatterers_.push_back({c.centre + r * Eigen::Vector2d(std::cos(phi), std::sin(phi)),
+                               Eigen::Vector2d::Zero(), base * spread, id++});
+      }
+    }
+    dynamic_id_base_ = id;
+    occluders_ = detail::occluder_grid(std::move(occ), 4.0);
+    // Scatterer grid (CSR), cells of `cell_` metres.
+    if (scatterers_.empty()) return;
+    Eigen::Vector2d lo = scatterers_[0].position, hi = lo;
+    for (const auto& s : scatterers_) {
+      lo = lo.cwiseMin(s.position);
+      hi = hi.cwiseMax(s.position);
+    }
+    grid_origin_ = lo;
+    gnx_ = static_cast<int>((hi.x() - lo.x()) / cell_) + 1;
+    gny_ = static_cast<int>((hi.y() - lo.y()) / cell_) + 1;
+    const auto ncell = static_cast<std::size_t>(gnx_) * static_cast<std::size_t>(gny_);
+    std::vector<std::uint32_t> counts(ncell + 1, 0);
+    std::vector<std::size_t> cell_of(scatterers_.size());
+    for (std::size_t k = 0; k < scatterers_.size(); ++k) {
+      cell_of[k] = grid_cell(scatterers_[k].position);
+      ++counts[cell_of[k] + 1];
+    }
+    for (std::size_t c = 0; c < ncell; ++c) counts[c + 1] += counts[c];
+    grid_start_ = counts;
+    std::vector<scatterer> sorted(scatterers_.size());
+    for (std::size_t k = 0; k < scatterers_.size(); ++k)
+      sorted[counts[cell_of[k]]++] = scatterers_[k];
+    scatterers_ = std::move(sorted);
+  }
+
+  [[nodiscard]] std::size_t grid_cell(const Eigen::Vector2d& p) const noexcept {
+    const int cx = std::clamp(static_cast<int>((p.x() - grid_origin_.x()) / cell_), 0, gnx_ - 1);
+    const int cy = std::clamp(static_cast<int>((p.y() - grid_origin_.y()) / cell_), 0, gny_ - 1);
+    return static_cast<std::size_t>(cy) * static_cast<std::size_t>(gnx_) +
+           static_cast<std::size_t>(cx);
+  }
+
+  void compile_dynamic(double t_s) {
+    dynamic_.clear();
+    dynamic_occ_.clear();
+    random_stream rng(
+        hash_counters(seed_, 0xD7A, static_cast<std::uint64_t>(std::llround(t_s * 1e3))));
+    std::uint32_t id = dynamic_id_base_;
+    for (const auto& b : boxes_) {
+      if (!b.moving()) continue;
+      const Eigen::Vector2d c = b.centre_at(t_s);
+      for (const auto& w : box_walls(b, c)) {
+        add_wall_scatterers(w, dynamic_, rng, id);
+        dynamic_occ_.push_back({w.a, w.b, 0.0});
+      }
+    }
+  }
+
+  void build_tables() {
+    const auto& p = profile_;
+    kernel_ = detail::range_kernel(p.range_lobe_m / p.range_resolution_m, p.range_skirt_db,
+                                   p.range_skirt_m / p.range_resolution_m);
+    // Azimuth pattern as a function of |offset| in rad, 1024 steps over the window.
+    window_ = p.beam_window_deg * std::numbers::pi / 180.0;
+    const double fwhm = p.beam_width_deg * std::numbers::pi / 180.0;
+    const double side = std::pow(10.0, p.beam_sidelobe_db / 10.0);
+    beam_.resize(1025);
+    for (std::size_t k = 0; k < beam_.size(); ++k) {
+      const double off = window_ * static_cast<double>(k) / 1024.0;
+      const double g = std::exp(-4.0 * std::numbers::ln2 * (off / fwhm) * (off / fwhm));
+      beam_[k] = std::max(g, side * (1.0 - off / window_));
+    }
+    const std::size_t n = p.bin_count;
+    loss_.resize(n);
+    noise_.resize(n);
+    const double ref = std::pow(10.0, p.reference_byte / 20.0);
+    for (std::size_t j = 0; j < n; ++j) {
+      const double r =
+          std::max(0.5, static_cast<double>(j) * p.range_resolution_m + p.range_offset_m);
+      loss_[j] = ref * std::pow(10.0 / r, p.range_exponent);
+      noise_[j] = static_cast<float>(std::pow(10.0, p.noise_level_byte(r) / 20.0));
+    }
+    tail_decay_ = static_cast<float>(std::exp(-p.range_resolution_m / p.range_tail_m));
+    tail_gain_ = static_cast<float>(std::pow(10.0, p.range_tail_db / 10.0) *
+                                    (1.0 - static_cast<double>(tail_decay_)));
+    ghost_threshold_ = std::pow(10.0, p.ghost_threshold_byte / 20.0);
+    ghost_factor_ = std::pow(10.0, -p.ghost_attenuation_db / 10.0);
+  }
+
+  void cast_occlusion() {
+    const std::size_t n_az = profile_.azimuth_count;
+    const double step = 2.0 * std::numbers::pi / static_cast<double>(n_az);
+    const double max_r = profile_.effective_max_range_m();
+    occ_.resize(n_az * occlusion_subrays);
+    for (std::size_t a = 0; a < n_az; ++a) {
+      const Eigen::Vector2d o(poses_[a].x, poses_[a].y);
+      for (int s = 0; s < occlusion_subrays; ++s) {
+        const double ang = poses_[a].theta + az_[a] +
+                           ((static_cast<double>(s) + 0.5) / occlusion_subrays - 0.5) * step;
+        const Eigen::Vector2d d(std::cos(ang), std::sin(ang));
+        double t = occluders_.cast(o, d, max_r + 1.0);
+        for (const auto& occ : dynamic_occ_) t = std::min(t, detail::ray_hit(occ, o, d));
+        occ_[a * occlusion_subrays + static_cast<std::size_t>(s)] = t;
+      }
+    }
+    // Sliding maximum over the beam window plus the bearing change of far scatterers.
+    const std::size_t nk = occ_.size();
+    const auto w =
+        static_cast<long>(std::ceil((window_ + 3.0 * step) / (step / occlusion_subrays)));
+    occ_window_max_.assign(nk, 0.0);
+    for (std::size_t k = 0; k < nk; ++k) {
+      double m = 0.0;
+      for (long d = -w; d <= w; ++d) {
+        const long kk =
+            ((static_cast<long>(k) + d) % static_cast<long>(nk) + static_cast<long>(nk)) %
+            static_cast<long>(nk);
+        m = std::max(m, occ_[static_cast<std::size_t>(kk)]);
+      }
+      occ_window_max_[k] = m;
+    }
+  }
+
+  /// Far azimuth sidelobes: exponential spread of every row into its neighbours (both ways).
+  void smear_azimuth() {
+    const auto& p = profile_;
+    const std::size_t n_az = p.azimuth_count, n_bins = p.bin_count;
+    const double step_deg = 360.0 / static_cast<double>(n_az);
+    const auto decay = static_cast<float>(std::exp(-step_deg / p.azimuth_smear_deg));
+    const auto gain = static_cast<float>(std::pow(10.0, p.azimuth_smear_db / 10.0));
+    const std::size_t warm = std::min<std::size_t>(
+        n_az, static_cast<std::size_t>(std::ceil(8.0 * p.azimuth_smear_deg / step_deg)));
+    smear_.resize(n_az * n_bins);
+    acc_.assign(n_bins, 0.0F);
+    for (int dir = 0; dir < 2; ++dir) {
+      std::fill(acc_.begin(), acc_.end(), 0.0F);
+      for (std::size_t k = 0; k < n_az + warm; ++k) {
+        // Forward: rows n-warm..n-1, then 0..n-1; backward mirrored.
+        const std::size_t idx = (k + n_az - warm) % n_az;
+        const std::size_t a = dir == 0 ? idx : n_az - 1 - idx;
+        const float* sig = signal_.data() + a * n_bins;
+        float* sm = smear_.data() + a * n_bins;
+        const bool write = k >= warm;
+        for (std::size_t j = 0; j < n_bins; ++j) {
+          if (write) sm[j] = (dir == 0 ? 0.0F : sm[j]) + gain * acc_[j];
+          acc_[j] = acc_[j] * decay + sig[j] * (1.0F - decay);
+        }
+      }
+    }
+    for (std::size_t i = 0; i < signal_.size(); ++i) signal_[i] += smear_[i];
+  }
+
+  void add_one(const scatterer& s, std::uint64_t scan_index) {
+    const auto& p = profile_;
+    const std::size_t n_az = p.azimuth_count;
+    const double n_azd = static_cast<double>(n_az);
+    const double step = 2.0 * std::numbers::pi / n_azd;
+    const std::size_t mid = n_az / 2 - 1;
+    const double max_r = p.effective_max_range_m();
+    // Which azimuths can see it: bearing at mid-scan, widened by the motion during the scan.
+    const Eigen::Vector2d dm = s.position - Eigen::Vector2d(poses_[mid].x, poses_[mid].y);
+    const double rm = dm.norm();
+    if (rm > max_r + motion_extent_ || rm < 0.3) return;
+    const double bm = std::atan2(-sin_[mid] * dm.x() + cos_[mid] * dm.y(),
+                                 cos_[mid] * dm.x() + sin_[mid] * dm.y());
+    if (rm > 4.0 * motion_extent_ + 2.0) {
+      // Hidden from the whole scan: behind the farthest occluder seen near its bearing.
+      const double nk = static_cast<double>(occ_.size());
+      const double kb = (bm < 0 ? bm + 2.0 * std::numbers::pi : bm) / (2.0 * std::numbers::pi) * nk;
+      const auto k = static_cast<std::size_t>(std::clamp(kb, 0.0, nk - 1.0));
+      if (rm - 2.0 * motion_extent_ > occ_window_max_[k] + occlusion_tolerance_) return;
+    }
+    const double widen =
+        (rm > motion_extent_ ? std::asin(std::min(1.0, motion_extent_ / rm)) : std::numbers::pi) +
+        rotation_extent_ + window_ + 2.0 * step;
+    long lo = 0, hi = static_cast<long>(n_az) - 1;
+    if (widen < std::numbers::pi) {
+      const double centre = (bm < 0 ? bm + 2.0 * std::numbers::pi : bm) / step;
+      lo = static_cast<long>(std::floor(centre - widen / step));
+      hi = static_cast<long>(std::ceil(centre + widen / step));
+    }
+    const auto& expo = detail::exponential_table();
+    const float* kern = nullptr;
+    const int half = kernel_.half;
+    for (long ai = lo; ai <= hi; ++ai) {
+      const auto a = static_cast<std::size_t>(
+          ((ai % static_cast<long>(n_az)) + static_cast<long>(n_az)) % static_cast<long>(n_az));
+      const Eigen::Vector2d d = s.position - Eigen::Vector2d(poses_[a].x, poses_[a].y);
+      const double r = d.norm();
+      if (r > max_r || r < 0.3) continue;
+      const double bearing =
+          std::atan2(-sin_[a] * d.x() + cos_[a] * d.y(), cos_[a] * d.x() + sin_[a] * d.y());
+      const double off = wrap_angle(bearing - az_[a]);
+      const double aoff = std::abs(off);
+      if (aoff >= window_) continue;
+      // Occlusion: the sub-ray nearest to the scatterer's bearing.
+      const long k = static_cast<long>(a) * occlusion_subrays +
+                     static_cast<long>(std::floor((off / step + 0.5) * occlusion_subrays));
+      const long nk = static_cast<long>(occ_.size());
+      if (r > occ_[static_cast<std::size_t>(((k % nk) + nk) % nk)] + occlusion_tolerance_) continue;
+      double power = s.strength * beam_[static_cast<std::size_t>(aoff / window_ * 1024.0)];
+      if (s.normal.x() != 0.0 || s.normal.y() != 0.0) {
+        const double ci = std::abs(s.normal.dot(d)) / r;
+        double c16 = ci * ci;
+        c16 *= c16;
+        c16 *= c16;
+        c16 *= c16;
+        power *= p.incidence_diffuse * ci + p.incidence_specular * c16;
+      }
+      double range = r;
+      if (p.doppler_beta_s != 0.0) range += p.doppler_beta_s * vel_[a].dot(d) / r;
+      const double fb = (range - p.range_offset_m) / p.range_resolution_m;
+      const double centre_bin = std::floor(fb + 0.5);
+      if (centre_bin < 0.0 || centre_bin >= static_cast<double>(p.bin_count)) continue;
+      power *= loss_[static_cast<std::size_t>(centre_bin)];
+      if (p.speckle) {
+        const std::uint64_t h = hash_counters(seed_ ^ 0x5BEC1EULL, scan_index, s.id, a);
+        power *= static_cast<double>(expo[h >> 52U]);
+      }
+      if (power < 0.05) continue;
+      const int phase = std::clamp(static_cast<int>((fb - centre_bin + 0.5) * kernel_.phases), 0,
+                                   kernel_.phases - 1);
+      kern = kernel_.at_phase(phase);
+      deposit(a, static_cast<long>(centre_bin), static_cast<float>(power), kern, half);
+      if (power > ghost_threshold_) {
+        // Double-bounce multipath (target -> vehicle -> target): a ghost at twice the range.
+        const double gb = std::floor((2.0 * range - p.range_offset_m) / p.range_resolution_m + 0.5);
+        if (gb < static_cast<double>(p.bin_count))
+          deposit(a, static_cast<long>(gb), static_cast<float>(power * ghost_factor_), kern, half);
+      }
+    }
+  }
+
+  void deposit(std::size_t a, long centre, float power, const float* kern, int half) {
+    const long n = static_cast<long>(profile_.bin_count);
+    float* row = signal_.data() + a * profile_.bin_count;
+    const long first = std::max(0L, centre - half);
+    const long last = std::min(n - 1, centre + half);
+    for (long j = first; j <= last; ++j) row[j] += power * kern[j - centre + half];
+  }
+
+  void add_scatterers(std::uint64_t scan_index) {
+    const std::size_t n_az = profile_.azimuth_count;
+    const Eigen::Vector2d first(poses_.front().x, poses_.front().y);
+    const Eigen::Vector2d last(poses_.back().x, poses_.back().y);
+    motion_extent_ = (last - first).norm() + 0.05;
+    rotation_extent_ = std::abs(wrap_angle(poses_.back().theta - poses_.front().theta));
+    const std::size_t mid = n_az / 2 - 1;
+    const Eigen::Vector2d c(poses_[mid].x, poses_[mid].y);
+    const double reach = profile_.effective_max_range_m() + motion_extent_;
+    if (!scatterers_.empty()) {
+      const int x0 =
+          std::max(0, static_cast<int>(std::floor((c.x() - reach - grid_origin_.x()) / cell_)));
+      const int x1 = std::min(
+          gnx_ - 1, static_cast<int>(std::floor((c.x() + reach - grid_origin_.x()) / cell_)));
+      const int y0 =
+          std::max(0, static_cast<int>(std::floor((c.y() - reach - grid_origin_.y()) / cell_)));
+      const int y1 = std::min(
+          gny_ - 1, static_cast<int>(std::floor((c.y() + reach - grid_origin_.y()) / cell_)));
+      for (int cy = y0; cy <= y1; ++cy) {
+        for (int cx = x0; cx <= x1; ++cx) {
+          const std::size_t cell = static_cast<std::size_t>(cy) * static_cast<std::size_t>(gnx_) +
+                                   static_cast<std::size_t>(cx);
+          for (std::uint32_t k = grid_start_[cell]; k < grid_start_[cell + 1]; ++k)
+            add_one(scatterers_[k], scan_index);
+        }
+      }
+    }
+    for (const auto& s : dynamic_) add_one(s, scan_index);
+  }
+
+  void render_rows(std::uint64_t scan_index, polar_scan<std::uint8_t>& out) const {
+    const auto& p = profile_;
+    const std::size_t n_bins = p.bin_count;
+    const auto& expo = detail::exponential_table();
+    const auto& q = detail::quantiser::instance();
+    for (std::size_t a = 0; a < p.azimuth_count; ++a) {
+      random_stream rng(hash_counters(seed_, scan_index, a, 0x0015E));
+      const float* sig = signal_.data() + a * n_bins;
+      auto row = out.row(a);
+      float extra = 0.0F;
+      if (p.interference_probability > 0.0 && rng.uniform() < p.interference_probability) {
+        const double level = rng.uniform(p.interference_min_byte, p.interference_max_byte);
+        extra = static_cast<float>(std::pow(10.0, level / 20.0));
+      }
+      float tail = 0.0F;
+      std::size_t j = 0;
+      while (j < n_bins) {
+        std::uint64_t bits = rng.next_u64();
+        for (int k = 0; k < 5 && j < n_bins; ++k, ++j) {
+          const float e = expo[static_cast<std::size_t>(bits & 0xFFFU)];
+          bits >>= 12U;
+          // Blooming: an exponential tail of earlier returns, fluctuating like noise.
+          const float power = (noise_[j] + extra + tail_gain_ * tail) * e + sig[j];
+          tail = tail * tail_decay_ + sig[j];
+          row[j] = q.byte_of(power);
+        }
+      }
+    }
+  }
+
+  sensor_profile profile_;
+  std::uint64_t seed_;
+  std::vector<box> boxes_;
+  std::vector<scatterer> scatterers_;
+  std::vector<scatterer> dynamic_;
+  std::vector<detail::occluder> dynamic_occ_;
+  std::uint32_t dynamic_id_base_ = 0;
+  detail::occluder_grid occluders_;
+  std::vector<std::uint32_t> grid_start_;
+  Eigen::Vector2d grid_origin_{0.0, 0.0};
+  double cell_ = 16.0;
+  int gnx_ = 0, gny_ = 0;
+  detail::range_kernel kernel_;
+  std::vector<double> beam_;
+  std::vector<double> loss_;
+  std::vector<float> noise_;
+  double window_ = 0.0;
+  float tail_decay_ = 0.0F;
+  float tail_gain_ = 0.0F;
+  double ghost_threshold_ = 0.0;
+  double ghost_factor_ = 0.0;
+  double occlusion_tolerance_ = 0.3;
+  double motion_extent_ = 0.0;
+  double rotation_extent_ = 0.0;
+  // Per-scan scratch.
+  std::vector<se2> poses_;
+  std::vector<double> cos_, sin_, az_;
+  std::vector<Eigen::Vector2d> vel_;
+  std::vector<double> occ_;
+  std::vector<double> occ_window_max_;
+  std::vector<float> signal_;
+  std::vector<float> smear_;
+  std::vector<float> acc_;
+};
+
+}  // namespace radar_extract::sim
