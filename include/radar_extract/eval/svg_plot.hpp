@@ -116,8 +116,9 @@ class line_plot {
     const double left = 72, right = 16, top = title_.empty() ? 16 : 36, bottom = 52;
     const double w = std::max(10.0, width_ - left - right);
     const double h = std::max(10.0, height_ - top - bottom);
-    auto [xlo, xhi] = range_of(true);
-    auto [ylo, yhi] = range_of(false);
+    // plain variables, not structured bindings: clang 14 cannot capture those in lambdas
+    const auto xr = range_of(true), yr = range_of(false);
+    double xlo = xr.first, xhi = xr.second, ylo = yr.first, yhi = yr.second;
     if (equal_aspect_ && x_scale_ == axis_scale::linear && y_scale_ == axis_scale::linear) {
       const double upp = std::max((xhi - xlo) / w, (yhi - ylo) / h);
       const double cx = 0.5 * (xlo + xhi), cy = 0.5 * (ylo + yhi);
