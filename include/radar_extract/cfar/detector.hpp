@@ -107,12 +107,9 @@ struct detector {
                                     std::is_same_v<Sample, std::uint8_t> && Law::is_monotone;
       constexpr bool fused = plain_sums || ranked_bytes;
       if constexpr (ranked_bytes) {
-        if (nb == block) {
-          ranked_rows<block>(scan, a0, ws, bins, cuts, w, rule);
-        } else {
-          for (std::size_t r = 0; r < nb; ++r)
-            ranked_rows<1>(scan, a0 + r, ws, bins, cuts, w, rule, r);
-        }
+        // One row at a time: interleaving rows does not pay for histograms (measured).
+        for (std::size_t r = 0; r < nb; ++r)
+          ranked_rows<1>(scan, a0 + r, ws, bins, cuts, w, rule, r);
       }
       if constexpr (plain_sums) {
         if (nb == block) {
@@ -172,8 +169,8 @@ struct detector {
   }
 
   /// Exact order statistics / trimmed means of NB 8-bit rows at once from sliding 256-level
-  /// histograms (the law is monotone, so ranking bytes ranks powers). The ranked mean over
-  /// [first, last) is S(last) - S(first) from two cursors (one when it is a single rank).
+  /// histograms (the law is monotone, so ranking bytes ranks powers); a cursor follows the
+  /// first rank, and a trimmed mean walks the levels from there.
   template <std::size_t NB, class Sample, class Rule>
   void ranked_rows(const polar_scan_view<Sample>& scan, std::size_t a0, detail::workspace& ws,
                    std::size_t bins, bin_span cuts, const reference_window& w, const Rule& rule,
@@ -187,8 +184,7 @@ struct detector {
     const std::uint8_t* b[NB];
     const double* p[NB];
     cell_state* st[NB];
-    detail::rank_cursor<true> lo[NB];
-    detail::rank_cursor<true> hi[NB];
+    detail::rank_cursor<false> lo[NB];
     for (std::size_t r = 0; r < NB; ++r) {
       b[r] = scan.row(a0 + r).data();
       p[r] = ws.power.data() + (first_row + r) * bins;
@@ -198,9 +194,7 @@ struct detector {
       for (std::size_t i = j0 - g - n; i < j0 - g; ++i) ++c[b[r][i]];
       for (std::size_t i = j0 + g + 1; i <= j0 + g + n; ++i) ++c[b[r][i]];
       lo[r].reset(rr.first);
-      hi[r].reset(rr.last - 1);
       lo[r].settle(c, v);
-      hi[r].settle(c, v);
     }
     const double denom = static_cast<double>(rr.last - rr.first);
     for (std::size_t j = cuts.first; j < cuts.last; ++j) {
@@ -219,21 +213,13 @@ struct detector {
         lo[r].on_remove(out2, v);
         lo[r].on_add(in2, v);
         lo[r].settle(c, v);
-        double z = 0.0;
-        if (single) {
-          z = v[lo[r].level];
-        } else {
-          hi[r].on_remove(out1, v);
-          hi[r].on_add(in1, v);
-          hi[r].on_remove(out2, v);
-          hi[r].on_add(in2, v);
-          hi[r].settle(c, v);
-          z = (hi[r].smallest_sum(rr.last, v) - lo[r].smallest_sum(rr.first, v)) / denom;
-        }
-        // The cursor sums carry the residue of every value that passed below them: bound it.
+        // Ranks [first, last) walked level by level from the cursor: positive terms only,
+        // so no residue from values that left the window.
+        const double z =
+            single ? v[lo[r].level]
+                   : detail::ranked_sum(c, v, lo[r].level, lo[r].below, rr.first, rr.last) / denom;
         st[r][j - cuts.first] =
-            single ? rule.decide(p[r][j], z)
-                   : decide_checked(rule, p[r], j, z, w, 0x1p-52 * (lo[r].err + hi[r].err) / denom);
+            single ? rule.decide(p[r][j], z) : decide_checked(rule, p[r], j, z, w);
       }
     }
   }

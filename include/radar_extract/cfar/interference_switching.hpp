@@ -7,6 +7,7 @@
 #include <radar_extract/cfar/detail/sum.hpp>
 #include <radar_extract/cfar/reference_cells.hpp>
 #include <radar_extract/cfar/reference_window.hpp>
+#include <radar_extract/cfar/row_context.hpp>
 #include <radar_extract/error.hpp>
 
 namespace radar_extract::cfar {
@@ -84,6 +85,14 @@ struct interference_switching {
       return (detail::sum(c.lag) + detail::sum(c.lead)) / (2.0 * w);
     return (ia > interferers ? detail::sum(c.lag) : detail::sum(c.lead)) / w;
   }
+
+  /// Fast path for 8-bit rows in as-coded fidelity: "more than n_ti cells below alpha*CUT"
+  /// is "the n_ti-th smallest level is below the CUT's cut level", an order statistic kept
+  /// by a sliding histogram per half; sums come from block sums; the rare both-sides case
+  /// (strong CUTs) is summed directly. Other cases use `estimate` per cell.
+  void estimate_row(const row_context& r, std::span<double> z) const;
 };
 
 }  // namespace radar_extract::cfar
+
+#include <radar_extract/cfar/detail/interference_switching_row.hpp>

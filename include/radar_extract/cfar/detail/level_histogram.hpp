@@ -65,11 +65,37 @@ struct rank_cursor {
       ++level;
     }
   }
+  /// Recomputes `sum` from the counts, dropping the residue of values that passed by.
+  void resync(const level_counts& count, const std::array<double, 256>& v) noexcept {
+    sum = 0.0;
+    err = 0.0;
+    for (std::size_t l = 0; l < level; ++l) {
+      sum += static_cast<double>(count[l]) * v[l];
+      err += 2.0 * sum;
+    }
+  }
   /// Sum of the `r` smallest values, for r in [below, below + count[level]].
   [[nodiscard]] double smallest_sum(std::size_t r,
                                     const std::array<double, 256>& v) const noexcept {
     return sum + static_cast<double>(r - below) * v[level];
   }
 };
+
+/// Sum of the values with ranks [first, last), starting from the level holding `first`
+/// with `below` elements under it; one multiply-add per level spanned.
+[[nodiscard]] inline double ranked_sum(const level_counts& count, const std::array<double, 256>& v,
+                                       std::size_t level, std::size_t below, std::size_t first,
+                                       std::size_t last) noexcept {
+  double s = 0.0;
+  std::size_t r = first;
+  while (r < last) {
+    const std::size_t top = below + count[level] < last ? below + count[level] : last;
+    s += static_cast<double>(top - r) * v[level];
+    r = top;
+    below += count[level];
+    ++level;
+  }
+  return s;
+}
 
 }  // namespace radar_extract::cfar::detail
