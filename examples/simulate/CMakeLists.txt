@@ -1,0 +1,7 @@
+add_executable(simulate main.cpp)
+target_link_libraries(simulate PRIVATE radar_extract::io fmt::fmt CLI11::CLI11
+                                       nlohmann_json::nlohmann_json radar_extract_warnings)
+# Smoke test: two frames of the short F2 dataset, written in the Boreas layout and read back.
+add_test(NAME example_simulate
+         COMMAND simulate --dataset sim-F2-short --sequence 0 --frames 2 --check
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/out)
