@@ -86,6 +86,15 @@ TEST_CASE("boreas_poses: GPSTime unit is detected by digit count and round trips
   CHECK(io::read_boreas_poses(s, "rt.csv") == both);
 }
 
+TEST_CASE("boreas_poses: leading zeros do not change the detected unit") {
+  std::istringstream in("0001630597331060160,1,2,3,4,5,6,7,8,9,10,11,12\n");
+  const auto r = io::read_boreas_poses(in, "z.csv");
+  CHECK(r.at(0).unit == io::gps_time_unit::microseconds);
+  std::stringstream s;
+  io::write_boreas_poses(s, r);
+  CHECK(io::read_boreas_poses(s, "z2.csv") == r);
+}
+
 TEST_CASE("boreas_poses: headerless files and extra columns") {
   std::istringstream plain("1630597331060160,1,2,3,4,5,6,7,8,9,10,11,12\n");
   CHECK(io::read_boreas_poses(plain, "p.csv").at(0).angvel_x == 12.0);

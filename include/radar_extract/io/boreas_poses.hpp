@@ -98,9 +98,16 @@ inline constexpr std::array<std::string_view, 13> boreas_pose_columns = {
 
 namespace detail {
 
+// Significant digits only, so the unit of a value does not depend on leading zeros and
+// the writer's plain integer reads back in the same unit.
 inline gps_time_unit gps_unit_of(std::string_view field) noexcept {
   std::size_t digits = 0;
-  for (const char c : field) digits += (c >= '0' && c <= '9') ? 1U : 0U;
+  for (const char c : field) {
+    if (c >= '1' && c <= '9')
+      ++digits;
+    else if (c == '0' && digits > 0)
+      ++digits;
+  }
   return digits >= 18 ? gps_time_unit::nanoseconds : gps_time_unit::microseconds;
 }
 
