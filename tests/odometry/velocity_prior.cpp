@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include <doctest/doctest.h>
-
 #include <radar_extract/odometry/velocity_prior.hpp>
+
+#include "doctest_glog.hpp"
 
 using radar_extract::odometry::velocity_prior;
 

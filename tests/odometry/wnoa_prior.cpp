@@ -2,10 +2,10 @@
 #include <array>
 #include <memory>
 
-#include <doctest/doctest.h>
-
 #include <radar_extract/odometry/gp_interpolation.hpp>
 #include <radar_extract/odometry/wnoa_prior.hpp>
+
+#include "doctest_glog.hpp"
 
 using namespace radar_extract::odometry;
 

@@ -65,6 +65,10 @@ class ct_icp {
     double max_yaw_rate_change_rps = 1.5;  ///< per scan
     double degeneracy_ratio = 0.03;  ///< min/max eigenvalue of sum(n n^T) below this: degenerate
     bool bootstrap = true;           ///< re-solve the second scan after undistorting the first
+    /// The second scan has no velocity to extrapolate: search translations within this radius
+    /// (and headings within `initial_search_rad`) for the best overlap first; 0 turns it off.
+    double initial_search_m = 8.0;
+    double initial_search_rad = 0.1;  ///< heading half-range of that search
 
     /// Throws input_error naming the first bad field.
     void validate() const {
@@ -146,18 +150,41 @@ class ct_icp {
       throw input_error("ct_icp::register_cloud: scan_timestamp_us",
                         "time went backwards (" + std::to_string(cloud.scan_timestamp_us) +
                             " after a scan ending at " + std::to_string(prev_->t_us) + ")");
-    window w = solve_window(prep, *prev_, t_end, out.times);
-
-    if (s_.bootstrap && scans_ == 1 && !w.fallback) {
-      // The first scan went into the map undistorted; now its end velocity is known, so
-      // re-anchor knot 0 (pose at the first timestamp = identity), rebuild and re-solve.
-      knot k0 = *prev_;
-      k0.vel = w.vel0;
-      k0.pose = cv_extrapolate_pose<double>(vec3<double>::Zero(), w.vel0,
-                                            1e-6 * static_cast<double>(k0.t_us - first_t_scan_));
-      map_.clear();
-      update_map(first_, k0, window{k0.t_us, k0.t_us, k0.pose, w.vel0, k0.pose, w.vel0}, false);
-      *prev_ = k0;
+    window w;
+    if (scans_ == 1 && s_.bootstrap) {
+      // The first scan entered the map distorted by its unknown motion. Scan 2 is distorted
+      // the same way, so first register it rigidly (every point at the window's end), read the
+      // twist off that, re-anchor knot 0 (pose at the first timestamp = identity), rebuild
+      // the map undistorted and solve again with motion compensation.
+      const prepared rigid = collapse(prep, t_end);
+      // Scans repeat their distortion one period apart, so the rigid motion spans a period.
+      const std::int64_t period_us = cloud.scan_timestamp_us - first_t_scan_;
+      const double period =
+          1e-6 * static_cast<double>(period_us > 0 ? period_us : t_end - prev_->t_us);
+      if (s_.initial_search_m > 0.0) {
+        const auto ta = clock::now();
+        prev_->vel = se2_log<double>(coarse_search(rigid, *prev_)) / period;
+        out.times.association_ms += ms_since(ta);
+      }
+      w = solve_window(rigid, *prev_, t_end, out.times);
+      // Each pass re-places the first scan with the better twist; two or three suffice.
+      vec3<double> twist = se2_log<double>(se2_between<double>(prev_->pose, w.pose1)) / period;
+      for (int pass = 0; pass < 3 && !w.fallback; ++pass) {
+        knot k0 = *prev_;
+        k0.vel = twist;
+        k0.pose = cv_extrapolate_pose<double>(vec3<double>::Zero(), k0.vel,
+                                              1e-6 * static_cast<double>(k0.t_us - first_t_scan_));
+        map_.clear();
+        update_map(first_, k0, window{k0.t_us, k0.t_us, k0.pose, k0.vel, k0.pose, k0.vel}, false);
+        *prev_ = k0;
+        w = solve_window(prep, *prev_, t_end, out.times);
+        const bool settled =
+            (w.vel0 - twist).head<2>().norm() * period < s_.converge_translation_m &&
+            std::abs(w.vel0[2] - twist[2]) * period < s_.converge_rotation_rad;
+        twist = w.vel0;
+        if (settled) break;
+      }
+    } else {
       w = solve_window(prep, *prev_, t_end, out.times);
     }
     first_ = prepared{};
@@ -282,6 +309,51 @@ class ct_icp {
         break;
     }
     return gp_interpolate_velocity<double>(pose0, vel0, pose1, vel1, w.weights);
+  }
+
+  /// The same points, all at one time (a rigid scan).
+  [[nodiscard]] static prepared collapse(const prepared& p, std::int64_t t) {
+    prepared out = p;
+    out.group_t.assign(1, t);
+    out.group_begin = {0, p.q.size()};
+    return out;
+  }
+
+  /// A coarse rigid overlap search (subsampled points, translations within
+  /// `initial_search_m`, headings within `initial_search_rad`) around knot k's pose; returns
+  /// the best motion relative to it. Used once, when no velocity is known yet.
+  [[nodiscard]] vec3<double> coarse_search(const prepared& prep, const knot& k0) const {
+    if (prep.q.size() < s_.min_points || map_.empty()) return vec3<double>::Zero();
+    const std::size_t stride = std::max<std::size_t>(1, prep.q.size() / 150);
+    const double step = 0.5 * s_.voxel_size_m;
+    const double near = 0.75 * s_.voxel_size_m;
+    const int nt = static_cast<int>(std::ceil(s_.initial_search_m / step));
+    const int nr = static_cast<int>(std::ceil(s_.initial_search_rad / 0.01));
+    vec3<double> best = vec3<double>::Zero();
+    long best_score = -1;
+    for (int ir = -nr; ir <= nr; ++ir) {
+      const double th = k0.pose[2] + 0.01 * ir;
+      const double c = std::cos(th), s = std::sin(th);
+      for (int ix = -nt; ix <= nt; ++ix)
+        for (int iy = -nt; iy <= nt; ++iy) {
+          const double dx = step * ix, dy = step * iy;
+          if (dx * dx + dy * dy > s_.initial_search_m * s_.initial_search_m) continue;
+          long score = 0;
+          for (std::size_t i = 0; i < prep.q.size(); i += stride) {
+            const Eigen::Vector2d w(k0.pose[0] + dx + c * prep.q[i].x() - s * prep.q[i].y(),
+                                    k0.pose[1] + dy + s * prep.q[i].x() + c * prep.q[i].y());
+            if (map_.nearest(w, near)) ++score;
+          }
+          // Ties go to the smaller motion.
+          if (score > best_score ||
+              (score == best_score && dx * dx + dy * dy < best.head<2>().squaredNorm())) {
+            best_score = score;
+            best = vec3<double>(dx, dy, 0.01 * ir);
+          }
+        }
+    }
+    const vec3<double> target(k0.pose[0] + best[0], k0.pose[1] + best[1], k0.pose[2] + best[2]);
+    return se2_between<double>(k0.pose, target);
   }
 
   /// The sensor-frame point after the Doppler range correction.

@@ -1,0 +1,235 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <radar_extract/odometry/ct_icp.hpp>
+
+#include "doctest_glog.hpp"
+
+using namespace radar_extract;
+using namespace radar_extract::odometry;
+
+namespace {
+
+constexpr std::int64_t scan_us = 250'000;
+constexpr int azimuths = 400;
+
+std::vector<Eigen::Vector2d> jittered_grid(double spacing, double half, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> j(-0.2 * spacing, 0.2 * spacing);
+  std::vector<Eigen::Vector2d> out;
+  for (double x = -half; x <= half; x += spacing)
+    for (double y = -half; y <= half; y += spacing) out.emplace_back(x + j(rng), y + j(rng));
+  return out;
+}
+
+std::vector<Eigen::Vector2d> scatter(int n, double half, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-half, half);
+  std::vector<Eigen::Vector2d> out;
+  for (int i = 0; i < n; ++i) out.emplace_back(u(rng), u(rng));
+  return out;
+}
+
+/// Noise-free scan of `world` by a sensor whose pose is `pose_at(t_us)`: each point goes to
+/// the azimuth its bearing falls in and is expressed in the sensor frame at that azimuth's time.
+template <class PoseAt>
+point_cloud observe(const std::vector<Eigen::Vector2d>& world, std::int64_t t_start,
+                    std::int64_t stamp, PoseAt pose_at, double max_range = 80.0) {
+  point_cloud cloud;
+  cloud.scan_timestamp_us = stamp;
+  const vec3<double> p_start = pose_at(t_start);
+  for (const auto& w : world) {
+    const vec2<double> s0 = se2_apply<double>(se2_inverse<double>(p_start), w.x(), w.y());
+    double bearing = std::atan2(s0.y(), s0.x());
+    if (bearing < 0) bearing += 2 * std::numbers::pi;
+    const auto a =
+        std::min(azimuths - 1, static_cast<int>(bearing / (2 * std::numbers::pi) * azimuths));
+    const std::int64_t t = t_start + (scan_us * (a + 1)) / azimuths;
+    const vec2<double> s = se2_apply<double>(se2_inverse<double>(pose_at(t)), w.x(), w.y());
+    if (s.norm() > max_range || s.norm() < 1.0) continue;
+    radar_point p;
+    p.x_m = s.x();
+    p.y_m = s.y();
+    p.range_m = s.norm();
+    p.azimuth_rad = std::atan2(s.y(), s.x());
+    p.timestamp_us = t;
+    p.azimuth_index = static_cast<std::uint32_t>(a);
+    cloud.push_back(p);
+  }
+  return cloud;
+}
+
+ct_icp::settings exact_settings() {
+  ct_icp::settings s;
+  s.converge_translation_m = 1e-10;
+  s.converge_rotation_rad = 1e-10;
+  s.max_iterations = 60;
+  s.solver_iterations = 20;
+  s.velocity_prior_sigma = {1e6, 1e6, 1e6};
+  s.min_range_m = 0.0;
+  s.degeneracy_ratio = 0.0;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("ct_icp: noise-free synthetic scan with known motion is recovered to 1e-6") {
+  const auto world = jittered_grid(3.0, 70.0, 11);
+  const vec3<double> pose0(1.0, -2.0, 0.3), v(12.0, 0.2, 0.4);
+  const std::int64_t t0 = 1'000'000;
+  auto truth = [&](std::int64_t t) {
+    return cv_extrapolate_pose<double>(pose0, v, 1e-6 * static_cast<double>(t - t0));
+  };
+  const std::int64_t stamp = t0 + scan_us / 2;  // Boreas-style mid-scan stamp
+  const point_cloud cloud = observe(world, t0, stamp, truth);
+  REQUIRE(cloud.size() > 500);
+  for (auto mode : {interpolation::gp, interpolation::constant_velocity}) {
+    auto s = exact_settings();
+    s.mode = mode;
+    ct_icp icp(s);
+    // Start from a wrong velocity: the scan itself must correct it.
+    icp.start(t0, to_se2(pose0), Eigen::Vector3d(11.5, 0.0, 0.35), world);
+    const scan_result r = icp.register_cloud(cloud);
+    const vec3<double> expected = truth(stamp);
+    CHECK(r.status == scan_status::ok);
+    CHECK(r.converged);
+    CHECK(std::abs(r.pose.x - expected[0]) < 1e-6);
+    CHECK(std::abs(r.pose.y - expected[1]) < 1e-6);
+    CHECK(std::abs(wrap_angle(r.pose.theta - expected[2])) < 1e-6);
+    CHECK((r.velocity - v).norm() < 1e-5);
+    CHECK(r.matches == cloud.size());
+  }
+}
+
+TEST_CASE("ct_icp: a sequence from the first scan tracks constant motion; compensation matters") {
+  const auto world = scatter(2500, 120.0, 5);
+  const vec3<double> v(15.0, 0.0, 0.15);
+  auto truth = [&](std::int64_t t) {
+    return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t));
+  };
+  double err_on = 0.0, err_off = 0.0;
+  for (bool compensate : {true, false}) {
+    ct_icp::settings s;
+    s.motion_compensation = compensate;
+    ct_icp icp(s);
+    double worst = 0.0;
+    for (int k = 0; k < 8; ++k) {
+      const std::int64_t t_start = k * scan_us;
+      // Oxford-style stamp: the first azimuth. Poses are reported relative to scan 0's stamp.
+      const std::int64_t stamp = t_start + scan_us / azimuths;
+      const point_cloud cloud = observe(world, t_start, stamp, truth);
+      const scan_result r = icp.register_cloud(cloud);
+      const vec3<double> rel = se2_between<double>(truth(scan_us / azimuths), truth(stamp));
+      worst = std::max(worst, std::hypot(r.pose.x - rel[0], r.pose.y - rel[1]));
+      CHECK(std::isfinite(r.pose.x));
+      if (k > 0) CHECK(r.matches > 100);
+    }
+    (compensate ? err_on : err_off) = worst;
+  }
+  MESSAGE("worst position error with compensation " << err_on << " m, without " << err_off);
+  CHECK(err_on < 0.05);
+  CHECK(err_off > 2.0 * err_on);
+}
+
+TEST_CASE("ct_icp: failures are flagged, the prior carries on, nothing is NaN") {
+  const auto world = jittered_grid(3.0, 70.0, 2);
+  const vec3<double> pose0(0.0, 0.0, 0.0), v(10.0, 0.0, 0.05);
+  const std::int64_t t0 = 0;
+  auto truth = [&](std::int64_t t) {
+    return cv_extrapolate_pose<double>(pose0, v, 1e-6 * static_cast<double>(t - t0));
+  };
+  const vec3<double> predicted = truth(scan_us);
+  auto check_prior = [&](const scan_result& r, scan_status flag) {
+    CHECK(has(r.status, flag));
+    CHECK_FALSE(r.converged);
+    CHECK(r.pose.x == doctest::Approx(predicted[0]));
+    CHECK(r.pose.y == doctest::Approx(predicted[1]));
+    CHECK(r.velocity.allFinite());
+  };
+
+  SUBCASE("empty scene") {
+    ct_icp icp;
+    icp.start(t0, to_se2(pose0), v, world);
+    point_cloud empty;
+    empty.scan_timestamp_us = scan_us;
+    check_prior(icp.register_cloud(empty), scan_status::too_few_points);
+    // And again: the prior keeps extrapolating.
+    empty.scan_timestamp_us = 2 * scan_us;
+    const auto r2 = icp.register_cloud(empty);
+    CHECK(r2.pose.x == doctest::Approx(truth(2 * scan_us)[0]));
+  }
+  SUBCASE("too few points after the range filter, NaN points ignored") {
+    ct_icp icp;
+    icp.start(t0, to_se2(pose0), v, world);
+    point_cloud c;
+    c.scan_timestamp_us = scan_us;
+    radar_point p;
+    p.x_m = std::nan("");
+    p.y_m = 1.0;
+    p.timestamp_us = scan_us;
+    c.push_back(p);
+    p.x_m = 0.5;  // closer than min_range
+    c.push_back(p);
+    check_prior(icp.register_cloud(c), scan_status::too_few_points);
+  }
+  SUBCASE("too few matches") {
+    ct_icp icp;
+    auto far = world;
+    for (auto& w : far) w += Eigen::Vector2d(500.0, 0.0);
+    icp.start(t0, to_se2(pose0), v, far);
+    check_prior(icp.register_cloud(observe(world, t0, scan_us, truth)),
+                scan_status::too_few_matches);
+  }
+  SUBCASE("diverging solve: a velocity jump beyond the gate") {
+    // The scene says the sensor is 1 m behind the prediction: 4 m/s of change in one scan.
+    const auto sparse = jittered_grid(9.0, 70.0, 4);
+    auto shifted = sparse;
+    for (auto& p : shifted) p.x() += 1.0;
+    ct_icp::settings s;
+    s.max_velocity_change_mps = 2.0;
+    ct_icp icp(s);
+    icp.start(t0, to_se2(pose0), v, shifted);
+    check_prior(icp.register_cloud(observe(sparse, t0, scan_us, truth)), scan_status::diverged);
+    // Without the gate the same scan is accepted and moves the estimate.
+    ct_icp::settings ls;
+    ls.max_velocity_change_mps = 100.0;
+    ls.max_yaw_rate_change_rps = 100.0;
+    ct_icp loose(ls);
+    loose.start(t0, to_se2(pose0), v, shifted);
+    const auto r = loose.register_cloud(observe(sparse, t0, scan_us, truth));
+    CHECK_FALSE(has(r.status, scan_status::diverged));
+    CHECK(std::abs(r.pose.x - predicted[0]) > 0.5);
+  }
+  SUBCASE("corridor: along-track motion comes from the prior") {
+    std::vector<Eigen::Vector2d> walls;
+    for (double x = -120.0; x <= 120.0; x += 0.4) {
+      walls.emplace_back(x, 4.0);
+      walls.emplace_back(x, -4.0);
+    }
+    ct_icp icp;
+    icp.start(t0, to_se2(pose0), v, walls);
+    const auto r = icp.register_cloud(observe(walls, t0, scan_us, truth));
+    CHECK(has(r.status, scan_status::degenerate));
+    CHECK(r.pose.x == doctest::Approx(predicted[0]).epsilon(1e-6));
+    CHECK(std::abs(r.pose.y - predicted[1]) < 0.05);
+    CHECK(r.velocity.allFinite());
+  }
+  SUBCASE("time going backwards is bad input") {
+    ct_icp icp;
+    icp.start(10'000'000, to_se2(pose0), v, world);
+    point_cloud c;
+    c.scan_timestamp_us = 1;
+    CHECK_THROWS_AS((void)icp.register_cloud(c), input_error);
+  }
+}
+
+TEST_CASE("ct_icp: bad settings are input errors") {
+  ct_icp::settings s;
+  s.max_pair_distance_m = -1.0;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s = {};
+  s.qc[1] = 0.0;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+}
