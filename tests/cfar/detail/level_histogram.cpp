@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include <radar_extract/cfar/detail/level_histogram.hpp>
+#include <radar_extract/units.hpp>
+
+namespace d = radar_extract::cfar::detail;
+
+TEST_CASE("rank cursor and ranked_sum follow a sliding window exactly") {
+  const auto& v = radar_extract::units::byte_lookup<radar_extract::units::domain::decibel>();
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::vector<std::uint8_t> x(3000);
+  for (auto& b : x) b = static_cast<std::uint8_t>(byte(rng) / 4 + (byte(rng) > 250 ? 150 : 0));
+  const std::size_t n = 100;
+  d::level_counts c{};
+  d::rank_cursor<false> k;
+  for (std::size_t i = 0; i < n; ++i) ++c[x[i]];
+  k.reset(37);
+  k.settle(c, v);
+  for (std::size_t s = 1; s + n <= x.size(); ++s) {
+    --c[x[s - 1]];
+    k.on_remove(x[s - 1], v);
+    ++c[x[s + n - 1]];
+    k.on_add(x[s + n - 1], v);
+    k.settle(c, v);
+    std::vector<std::uint8_t> w(x.begin() + static_cast<std::ptrdiff_t>(s),
+                                x.begin() + static_cast<std::ptrdiff_t>(s + n));
+    std::sort(w.begin(), w.end());
+    REQUIRE(k.level == w[37]);
+    double expect = 0.0;
+    for (std::size_t i = 37; i < 80; ++i) expect += v[w[i]];
+    CHECK(d::ranked_sum(c, v, k.level, k.below, 37, 80) == doctest::Approx(expect));
+  }
+}
