@@ -160,20 +160,23 @@ TEST_CASE("points carry their azimuth's timestamp, angle, index and run-peak int
 
 TEST_CASE("bad parameters and scans throw input_error naming the parameter") {
   const auto scan = radar_extract::test::radar_like_scan(2, 600, 0.1, 0.0, 1U);
-  CHECK_THROWS_WITH_AS(radar_extract::extract(cfar::os_cfar{.estimator = {.k = 100}}, scan.view()),
-                       doctest::Contains("order_statistic::k"), radar_extract::input_error);
   CHECK_THROWS_WITH_AS(
-      radar_extract::extract(cfar::tm_cfar{.estimator = {.n1 = 50, .n2 = 50}}, scan.view()),
+      (void)radar_extract::extract(cfar::os_cfar{.estimator = {.k = 100}}, scan.view()),
+      doctest::Contains("order_statistic::k"), radar_extract::input_error);
+  CHECK_THROWS_WITH_AS(
+      (void)radar_extract::extract(cfar::tm_cfar{.estimator = {.n1 = 50, .n2 = 50}}, scan.view()),
       doctest::Contains("trimmed_mean"), radar_extract::input_error);
-  CHECK_THROWS_WITH_AS(radar_extract::extract(cfar::msca_cfar{.estimator = {.m = 50}}, scan.view()),
-                       doctest::Contains("minimum_selected::m"), radar_extract::input_error);
-  CHECK_THROWS_AS(radar_extract::extract(cfar::ca_cfar{.window = {5, 0}}, scan.view()),
+  CHECK_THROWS_WITH_AS(
+      (void)radar_extract::extract(cfar::msca_cfar{.estimator = {.m = 50}}, scan.view()),
+      doctest::Contains("minimum_selected::m"), radar_extract::input_error);
+  CHECK_THROWS_AS((void)radar_extract::extract(cfar::ca_cfar{.window = {5, 0}}, scan.view()),
                   radar_extract::input_error);
-  CHECK_THROWS_AS(radar_extract::extract(cfar::ca_cfar{.gate = {10.0, 5.0}}, scan.view()),
+  CHECK_THROWS_AS((void)radar_extract::extract(cfar::ca_cfar{.gate = {10.0, 5.0}}, scan.view()),
                   radar_extract::input_error);
   radar_extract::polar_scan<float> bad(2, 600, 0.1);
   bad.at(1, 300) = std::numeric_limits<float>::quiet_NaN();
-  CHECK_THROWS_AS(radar_extract::extract(cfar::ca_cfar{}, bad.view()), radar_extract::input_error);
+  CHECK_THROWS_AS((void)radar_extract::extract(cfar::ca_cfar{}, bad.view()),
+                  radar_extract::input_error);
   // rows too short for the window give no points rather than reading outside the row
   radar_extract::polar_scan<std::uint8_t> tiny(2, 50, 0.1);
   CHECK(radar_extract::extract(cfar::ca_cfar{}, tiny.view()).empty());

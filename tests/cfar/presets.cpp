@@ -145,13 +145,15 @@ TEST_CASE("as-coded presets equal the plain port on uniform bytes (exact-order v
   // the authors' running sums in the same order and OS compares the same table values, so
   // they stay bit-identical even there.
   const auto scan = radar_extract::test::uniform_scan(6, 1900, 0.04381, 11U);
-  for (const auto& [k, name] : all_kinds) {
+  for (const auto& entry : all_kinds) {
+    const ref::kind k = entry.first;
+    const std::string name = entry.second;
     if (k != ref::kind::ca && k != ref::kind::cago && k != ref::kind::caso &&
         k != ref::kind::bfar && k != ref::kind::os)
       continue;
     const point_cloud fast = run_preset(k, cfar::dataset::f2, scan.view());
     const point_cloud plain = ref::run(k, table_one(k, cfar::dataset::f2), scan.view());
-    INFO(std::string(name));
+    INFO(name);
     CHECK(cloud_mismatches(fast, plain) == 0);
   }
 }
