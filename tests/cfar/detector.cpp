@@ -97,7 +97,12 @@ void check_paper(paper::kind k, const char* name, const radar_extract::polar_sca
 }  // namespace
 
 TEST_CASE("paper fidelity equals the plain textbook reference") {
-  const auto scan = radar_extract::test::radar_like_scan(10, 1900, 0.0438, -0.31, 3U);
+#ifdef NDEBUG
+  const std::size_t rows = 10;
+#else
+  const std::size_t rows = 3;  // the textbook reference copies every window: keep it short
+#endif
+  const auto scan = radar_extract::test::radar_like_scan(rows, 1900, 0.0438, -0.31, 3U);
   const auto fscan = radar_extract::test::to_float(scan);
   const std::pair<paper::kind, const char*> kinds[] = {
       {paper::kind::ca, "ca"}, {paper::kind::cago, "cago"}, {paper::kind::caso, "caso"},

@@ -131,7 +131,12 @@ void check_equal(ref::kind k, const char* name, cfar::dataset d,
 TEST_CASE("as-coded presets equal the plain port of the authors' code on random scans") {
   for (const auto d : {cfar::dataset::f1, cfar::dataset::f2}) {
     const double res = cfar::presets::resolution(d);
-    const auto scan = radar_extract::test::radar_like_scan(12, 1900, res, -0.31, 7U);
+#ifdef NDEBUG
+    const std::size_t rows = 12;
+#else
+    const std::size_t rows = 4;
+#endif
+    const auto scan = radar_extract::test::radar_like_scan(rows, 1900, res, -0.31, 7U);
     const auto fscan = radar_extract::test::to_float(scan);
     for (const auto& [k, name] : all_kinds) {
       check_equal(k, name, d, scan.view());
@@ -168,11 +173,14 @@ TEST_CASE("as-coded presets equal the plain port on real Oxford scans") {
   REQUIRE(!files.empty());
 #ifdef NDEBUG
   const std::size_t use = std::min<std::size_t>(files.size(), 3);
+  const std::size_t rows = 400;
 #else
-  const std::size_t use = 1;
+  const std::size_t use = 1;  // sanitizer builds: one scan, 40 azimuths
+  const std::size_t rows = 40;
 #endif
   for (std::size_t f = 0; f < use; ++f) {
-    const auto scan = radar_extract::io::read_navtech_png(files[f]);
+    const auto scan =
+        radar_extract::test::first_rows(radar_extract::io::read_navtech_png(files[f]), rows);
     for (const auto d : {cfar::dataset::f1, cfar::dataset::f2})
       for (const auto& [k, name] : all_kinds) check_equal(k, name, d, scan.view());
   }

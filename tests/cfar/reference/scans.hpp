@@ -53,6 +53,18 @@ inline polar_scan<std::uint8_t> uniform_scan(std::size_t rows, std::size_t bins,
   return scan;
 }
 
+/// The first `rows` azimuths of a scan (keeps sanitizer runs short).
+inline polar_scan<std::uint8_t> first_rows(const polar_scan<std::uint8_t>& s, std::size_t rows) {
+  rows = std::min(rows, s.azimuth_count());
+  polar_scan<std::uint8_t> c(rows, s.bin_count(), s.range_resolution(), s.range_offset());
+  for (std::size_t a = 0; a < rows; ++a) {
+    c.timestamps_us()[a] = s.timestamps_us()[a];
+    c.set_encoder(a, s.encoders()[a]);
+    for (std::size_t j = 0; j < s.bin_count(); ++j) c.at(a, j) = s.at(a, j);
+  }
+  return c;
+}
+
 /// The same scan with float samples.
 inline polar_scan<float> to_float(const polar_scan<std::uint8_t>& s) {
   polar_scan<float> f(s.azimuth_count(), s.bin_count(), s.range_resolution(), s.range_offset());
