@@ -245,7 +245,8 @@ class radar_simulator {
     for (std::size_t j = 0; j < n; ++j) {
       const double r =
           std::max(0.5, static_cast<double>(j) * p.range_resolution_m + p.range_offset_m);
-      loss_[j] = ref * std::pow(10.0 / r, p.range_exponent);
+      const double rolloff_db = std::max(0.0, r - p.rolloff_start_m) * p.rolloff_db_per_10m / 10.0;
+      loss_[j] = ref * std::pow(10.0 / r, p.range_exponent) * std::pow(10.0, -rolloff_db / 10.0);
       noise_[j] = static_cast<float>(std::pow(10.0, p.noise_level_byte(r) / 20.0));
     }
     tail_decay_ = static_cast<float>(std::exp(-p.range_resolution_m / p.range_tail_m));

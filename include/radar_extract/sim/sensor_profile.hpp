@@ -40,25 +40,27 @@ struct sensor_profile {
   double beam_width_deg = 1.8;      ///< two-way -3 dB width of the azimuth beam
   double beam_sidelobe_db = -28.0;  ///< floor of the azimuth pattern inside the window
   double beam_window_deg = 2.5;     ///< half window of the explicit main-lobe model
-  double azimuth_smear_db = -26.0;  ///< far sidelobes: share spread to neighbouring azimuths
+  double azimuth_smear_db = -28.0;  ///< far sidelobes: share spread to neighbouring azimuths
   double azimuth_smear_deg = 2.5;   ///< decay angle of that spread (exponential)
-  double range_lobe_m = 0.25;       ///< -3 dB width of the range response (bins oversample it)
+  double range_lobe_m = 0.3;        ///< -3 dB width of the range response (bins oversample it)
   double range_skirt_db = -15.0;    ///< level of the range response skirt (sidelobes)
   double range_skirt_m = 0.15;      ///< decay length of the skirt
-  double range_tail_db = -20.0;     ///< blooming behind returns (share, dB)
+  double range_tail_db = -23.0;     ///< blooming behind returns (share, dB)
   double range_tail_m = 2.5;        ///< decay length of the blooming tail
   // Received power.
-  double reference_byte = 104.0;     ///< byte of a 0 dB reflector at normal incidence, 10 m
-  double range_exponent = 1.0;       ///< received power ~ range^-exponent (after sensor gain)
+  double reference_byte = 101.0;     ///< byte of a 0 dB reflector at normal incidence, 10 m
+  double range_exponent = 1.4;       ///< received power ~ range^-exponent (after sensor gain)
+  double rolloff_start_m = 50.0;     ///< beyond this, an extra loss of...
+  double rolloff_db_per_10m = 1.0;   ///< ... this many dB (power) per 10 m
   double incidence_diffuse = 0.35;   ///< diffuse share: cos(incidence)
   double incidence_specular = 0.65;  ///< specular share: cos(incidence)^16
-  double scatterer_spread_db = 4.0;  ///< std of each scatterer's fixed strength
+  double scatterer_spread_db = 6.0;  ///< std of each scatterer's fixed strength
   double wall_scatterer_spacing_m = 0.15;
   bool speckle = true;  ///< fluctuate every return (exponential power)
   // Noise and artefacts.
-  std::vector<noise_knot> noise_floor = {{0.0, 44.0},  {1.5, 30.0},  {2.5, 10.0},
-                                         {6.0, 12.0},  {15.0, 16.0}, {30.0, 14.0},
-                                         {60.0, 11.0}, {120.0, 9.0}, {200.0, 8.5}};
+  std::vector<noise_knot> noise_floor = {{0.0, 44.0}, {1.5, 30.0},  {2.5, 8.0},
+                                         {6.0, 8.0},  {15.0, 9.0},  {30.0, 9.0},
+                                         {60.0, 8.0}, {120.0, 7.2}, {200.0, 7.2}};
   double ghost_threshold_byte = 80.0;       ///< returns stronger than this cast a multipath ghost
   double ghost_attenuation_db = 20.0;       ///< ghost power below its source (dB)
   double interference_probability = 0.001;  ///< per azimuth: a saturated interference line
@@ -123,6 +125,8 @@ inline void validate(const sensor_profile& p) {
       !std::isfinite(p.scatterer_spread_db) || !std::isfinite(p.ghost_threshold_byte) ||
       !std::isfinite(p.ghost_attenuation_db) || !std::isfinite(p.doppler_beta_s))
     bad("reference_byte/range_exponent/...", "must be finite");
+  if (!std::isfinite(p.rolloff_start_m) || !(p.rolloff_db_per_10m >= 0.0))
+    bad("rolloff_start_m/rolloff_db_per_10m", "must be finite and >= 0");
   if (!(p.wall_scatterer_spacing_m >= 0.01)) bad("wall_scatterer_spacing_m", "must be >= 0.01");
   if (!(p.interference_probability >= 0.0 && p.interference_probability <= 1.0))
     bad("interference_probability", "must be in [0, 1]");

@@ -27,7 +27,8 @@ struct urban_parameters {
   double parked_car_probability = 0.35;  ///< per 6.5 m kerb slot
   double moving_cars_per_street = 1.0;
   double pole_spacing_m = 25.0;
-  double tree_probability = 0.25;  ///< per pole slot, a tree (cluster) beside it
+  double street_clutter_spacing_m = 4.0;  ///< signs, bins, bikes, bollards on sidewalks
+  double tree_probability = 0.5;          ///< per pole slot, a tree (cluster) beside it
   double facade_reflectivity_db = 0.0;
   double car_reflectivity_db = 4.0;
   double kerb_reflectivity_db = -10.0;
@@ -157,6 +158,17 @@ struct urban_scene {
           sc.clusters.push_back({a + (s + 4.0) * u + side * (kerb + 1.5) * n, rng.uniform(1.2, 2.5),
                                  static_cast<std::uint32_t>(15 + rng.below(25)),
                                  rng.uniform(-14.0, -6.0), rng.next_u64()});
+      }
+    }
+    // Small street clutter: a few scatterers each, scattered over the sidewalks.
+    for (double side : {-1.0, 1.0}) {
+      for (double s = rng.uniform(0.0, p.street_clutter_spacing_m); s < len;
+           s += p.street_clutter_spacing_m * rng.uniform(0.5, 1.5)) {
+        const v2 c = a + s * u + side * (half - rng.uniform(0.3, 2.7)) * n;
+        if (in_crossing(c)) continue;
+        sc.clusters.push_back({c, rng.uniform(0.2, 0.6),
+                               static_cast<std::uint32_t>(2 + rng.below(5)), rng.uniform(-8.0, 0.0),
+                               rng.next_u64()});
       }
     }
     // Moving cars in the left lane (oncoming traffic), back and forth along the street.
