@@ -26,7 +26,7 @@ struct mean_bin_grouping {
     std::size_t best = 0;
     for (std::size_t i = 0; i < states.size(); ++i) {
       if (count == 0) {
-        i = detail::next_marked(states, i);  // skip clear cells 8 at a time
+        i = detail::next_marked(states, i);  // no run open: skip to the next detection
         if (i == states.size()) break;
       }
       const std::size_t j = first + i;

@@ -28,12 +28,10 @@ struct variability_index {
   [[nodiscard]] double from_sums(const window_sums& s) const noexcept {
     const auto w = static_cast<double>(s.cells);
     const double n = s.mode == fidelity::as_coded ? 2.0 * w : w;
-    const double vi_lead = n * s.lead_sq / (s.lead * s.lead);
-    const double vi_lag = n * s.lag_sq / (s.lag * s.lag);
-    const double mr = s.lag / s.lead;
-    const bool var_lead = vi_lead > k_vi;
-    const bool var_lag = vi_lag > k_vi;
-    const bool different = mr < 1.0 / k_mr || mr > k_mr;
+    // VI > k_vi and the mean-ratio tests without divisions (all sums are positive)
+    const bool var_lead = n * s.lead_sq > k_vi * (s.lead * s.lead);
+    const bool var_lag = n * s.lag_sq > k_vi * (s.lag * s.lag);
+    const bool different = s.lag * k_mr < s.lead || s.lag > k_mr * s.lead;
     if (!var_lead && !var_lag) {
       return different ? std::max(s.lag, s.lead) / w : (s.lag + s.lead) / (2.0 * w);
     }
