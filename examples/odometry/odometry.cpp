@@ -1,0 +1,256 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Radar odometry over a sequence: one extractor (by registry name) feeds the continuous-time
+// ICP; writes the trajectory (TUM, KITTI or Boreas-benchmark) and an SVG plot over the ground
+// truth, and prints the KITTI translational / rotational errors when ground truth exists.
+//
+//   odometry --dataset oxford:DIR|boreas:DIR|SIM_NAME --extractor NAME [--preset P]
+//            [--param KEY=VALUE ...] --out FILE [--format tum|kitti|boreas] [--plot FILE.svg]
+//
+// --param keys go to the extractor, except `icp.KEY` (odometry settings, see
+// odometry/settings_parameters.hpp) and `sim.KEY` (speed_mps, length_m, max_frames, sequence).
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <radar_extract/error.hpp>
+#include <radar_extract/eval/kitti_metrics.hpp>
+#include <radar_extract/eval/trajectory_plot.hpp>
+#include <radar_extract/extractors/registry.hpp>
+#include <radar_extract/io/boreas_sequence.hpp>
+#include <radar_extract/io/oxford_sequence.hpp>
+#include <radar_extract/odometry/pipeline.hpp>
+#include <radar_extract/odometry/settings_parameters.hpp>
+#include <radar_extract/odometry/trajectory_output.hpp>
+#include <radar_extract/sim/dataset.hpp>
+#include <radar_extract/sim/sequence.hpp>
+
+namespace re = radar_extract;
+namespace odo = radar_extract::odometry;
+
+namespace {
+
+/// A dataset as a stream of scans with optional ground truth (T_world_sensor at the stamp).
+struct scan_source {
+  std::string name;
+  std::size_t size = 0;
+  double period_s = 0.25;
+  std::function<bool(re::polar_scan<std::uint8_t>&, std::optional<re::stamped_pose>&)> next;
+};
+
+struct sim_options {
+  double speed_mps = 0.0;
+  double length_m = 0.0;
+  std::size_t max_frames = 0;
+  std::size_t sequence = 0;
+};
+
+scan_source open_source(const std::string& spec, const sim_options& so) {
+  scan_source src;
+  if (spec.rfind("oxford:", 0) == 0) {
+    auto seq = std::make_shared<re::io::oxford_sequence>(spec.substr(7));
+    src.name = spec;
+    src.size = seq->size();
+    auto i = std::make_shared<std::size_t>(0);
+    src.next = [seq, i](re::polar_scan<std::uint8_t>& scan, std::optional<re::stamped_pose>& gt) {
+      if (*i >= seq->size()) return false;
+      scan = seq->read_frame(*i);
+      gt.reset();
+      if (!seq->ground_truth().empty()) gt = seq->ground_truth()[*i];
+      ++*i;
+      return true;
+    };
+    return src;
+  }
+  if (spec.rfind("boreas:", 0) == 0) {
+    auto seq = std::make_shared<re::io::boreas_sequence>(spec.substr(7));
+    src.name = spec;
+    src.size = seq->size();
+    auto i = std::make_shared<std::size_t>(0);
+    src.next = [seq, i](re::polar_scan<std::uint8_t>& scan, std::optional<re::stamped_pose>& gt) {
+      if (*i >= seq->size()) return false;
+      scan = seq->read_frame(*i);
+      gt.reset();
+      if (const auto r = seq->ground_truth_at(scan.timestamp_us())) gt = r->to_stamped_pose(true);
+      ++*i;
+      return true;
+    };
+    return src;
+  }
+  // A built-in simulated dataset: its testing sequence `sim.sequence` (default the first).
+  const re::sim::dataset_info info = re::sim::dataset(spec);
+  auto specs = info.of(re::sim::split::testing);
+  if (specs.empty()) throw re::input_error("--dataset " + spec, "has no testing sequence");
+  if (so.sequence >= specs.size())
+    throw re::input_error("--param sim.sequence",
+                          "only " + std::to_string(specs.size()) + " testing sequences");
+  re::sim::sequence_spec s = specs[so.sequence];
+  if (so.speed_mps > 0.0) {
+    s.drive.cruise_min_mps = s.drive.cruise_max_mps = s.drive.max_speed_mps = so.speed_mps;
+    s.drive.turn_speed_mps = std::min(s.drive.turn_speed_mps, so.speed_mps);
+  }
+  if (so.length_m > 0.0) s.drive.length_m = so.length_m;
+  if (so.max_frames > 0) s.max_frames = so.max_frames;
+  auto seq = std::make_shared<re::sim::sequence>(s);
+  auto buf = std::make_shared<re::sim::simulated_scan>();
+  src.name = s.name;
+  src.size = seq->size();
+  src.period_s = seq->sensor().period_s();
+  src.next = [seq, buf](re::polar_scan<std::uint8_t>& scan, std::optional<re::stamped_pose>& gt) {
+    if (!seq->next(*buf)) return false;
+    scan = buf->scan;
+    gt = re::stamped_pose{buf->truth.timestamp_us, buf->truth.pose.to_se3()};
+    return true;
+  };
+  return src;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Radar odometry: an extractor + continuous-time ICP over a sequence"};
+  std::string dataset, extractor, preset, out, format = "tum", plot;
+  std::vector<std::string> params;
+  double max_kitti_percent = 0.0;
+  bool quiet = false;
+  app.add_option("--dataset", dataset, "oxford:DIR | boreas:DIR | sim-F1 | sim-F2 | ...")
+      ->required();
+  app.add_option("--extractor", extractor, "registry name (kstrong, ca, cfear, ...)")->required();
+  app.add_option("--preset", preset, "paper-F1 | paper-F2 | defaults");
+  app.add_option("--param", params, "KEY=VALUE (extractor), icp.KEY=VALUE, sim.KEY=VALUE");
+  app.add_option("--out", out, "trajectory file to write")->required();
+  app.add_option("--format", format, "tum | kitti | boreas")
+      ->check(CLI::IsMember({"tum", "kitti", "boreas"}));
+  app.add_option("--plot", plot, "SVG of the estimate over the ground truth");
+  app.add_option("--max-kitti-percent", max_kitti_percent,
+                 "exit non-zero if the KITTI translational error exceeds this (checks)");
+  app.add_flag("--quiet", quiet, "no progress lines");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    re::extractors::parameter_map extractor_params;
+    odo::ct_icp::settings icp;
+    sim_options so;
+    for (const auto& kv : re::extractors::parse_key_values(params)) {
+      const auto& [key, value] = kv;
+      if (key.rfind("icp.", 0) == 0) {
+        odo::apply_parameter(icp, key.substr(4), value);
+      } else if (key.rfind("sim.", 0) == 0) {
+        const std::string k = key.substr(4);
+        if (k == "speed_mps")
+          so.speed_mps = std::stod(value);
+        else if (k == "length_m")
+          so.length_m = std::stod(value);
+        else if (k == "max_frames")
+          so.max_frames = std::stoul(value);
+        else if (k == "sequence")
+          so.sequence = std::stoul(value);
+        else
+          throw re::input_error("--param " + key,
+                                "valid sim keys: speed_mps, length_m, max_frames, sequence");
+      } else {
+        extractor_params.push_back(kv);
+      }
+    }
+    const auto fmt_out = odo::parse_trajectory_format(format, "--format");
+    const auto x = re::extractors::make_extractor(extractor, preset, extractor_params);
+    scan_source src = open_source(dataset, so);
+    odo::pipeline<re::extractors::any_extractor> odometry(x, icp);
+
+    fmt::print("odometry: {} with {} ({}), {} scans\n", src.name, extractor,
+               preset.empty() ? "defaults" : preset, src.size);
+    re::polar_scan<std::uint8_t> scan;
+    std::optional<re::stamped_pose> gt_pose;
+    re::trajectory gt, est_with_gt;
+    std::size_t k = 0, flagged = 0;
+    double total_ms = 0.0, extract_ms = 0.0, assoc_ms = 0.0, solve_ms = 0.0;
+    while (src.next(scan, gt_pose)) {
+      const auto r = odometry.process(scan.view());
+      ++k;
+      if (r.status != odo::scan_status::ok && r.status != odo::scan_status::first_scan) ++flagged;
+      total_ms += r.times.total_ms;
+      extract_ms += r.times.extract_ms;
+      assoc_ms += r.times.association_ms;
+      solve_ms += r.times.solve_ms;
+      if (gt_pose) {
+        gt.push_back(*gt_pose);
+        est_with_gt.push_back({r.timestamp_us, r.pose3});
+      }
+      if (!quiet && (k % 25 == 0 || k == src.size))
+        std::fprintf(
+            stderr,
+            "[%5zu/%5zu] %6.1f ms/scan (extract %.1f, assoc %.1f, solve %.1f), %zu flagged\n", k,
+            src.size, total_ms / static_cast<double>(k), extract_ms / static_cast<double>(k),
+            assoc_ms / static_cast<double>(k), solve_ms / static_cast<double>(k), flagged);
+    }
+    const auto& results = odometry.results();
+    odo::write_trajectory(out, results, fmt_out);
+    fmt::print("wrote {} ({} poses, {})\n", out, results.size(), format);
+    fmt::print(
+        "time per scan: {:.1f} ms (extract {:.1f}, association {:.1f}, solve {:.1f}); {} of {} "
+        "scans flagged\n",
+        total_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
+        extract_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
+        assoc_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
+        solve_ms / static_cast<double>(std::max<std::size_t>(k, 1)), flagged, k);
+
+    int rc = 0;
+    if (gt.size() >= 2) {
+      // Frame-to-frame errors (relative motion between consecutive scans).
+      double sum_t = 0.0, sum_r = 0.0;
+      for (std::size_t i = 1; i < gt.size(); ++i) {
+        const re::se2 g = re::se2::from_se3(gt[i - 1].pose.inverse() * gt[i].pose);
+        const re::se2 e =
+            re::se2::from_se3(est_with_gt[i - 1].pose.inverse() * est_with_gt[i].pose);
+        const re::se2 d = g.inverse() * e;
+        sum_t += std::hypot(d.x, d.y);
+        sum_r += std::abs(d.theta);
+      }
+      const double n = static_cast<double>(gt.size() - 1);
+      fmt::print("frame-to-frame error: {:.2f} cm, {:.4f} deg (mean over {} pairs)\n",
+                 100.0 * sum_t / n, sum_r / n * 180.0 / std::numbers::pi, gt.size() - 1);
+      // KITTI drift, radar-style: first frames every 4 scans (1 s at 4 Hz, as pyboreas 2D).
+      re::eval::kitti_options ko;
+      ko.step_frames = 4;
+      ko.frame_period_s = src.period_s;
+      std::vector<re::se2> g2, e2;
+      for (std::size_t i = 0; i < gt.size(); ++i) {
+        g2.push_back(gt[i].planar());
+        e2.push_back(est_with_gt[i].planar());
+      }
+      const auto kitti =
+          re::eval::kitti_errors(std::span<const re::se2>(g2), std::span<const re::se2>(e2), ko);
+      if (kitti.empty()) {
+        fmt::print("KITTI errors: trajectory shorter than 100 m, no segment\n");
+      } else {
+        fmt::print("KITTI translational error: {:.3f} %\n", kitti.translation_percent());
+        fmt::print("KITTI rotational error: {:.5f} deg/m ({:.3f} deg/100m) over {} segments\n",
+                   kitti.rotation_deg_per_m(), 100.0 * kitti.rotation_deg_per_m(),
+                   kitti.segments.size());
+        if (max_kitti_percent > 0.0 && kitti.translation_percent() > max_kitti_percent) {
+          fmt::print("FAILED: {:.3f} % > {:.3f} %\n", kitti.translation_percent(),
+                     max_kitti_percent);
+          rc = 1;
+        }
+      }
+      if (!plot.empty()) {
+        re::eval::trajectory_plot(gt, {{extractor, est_with_gt}}, src.name + " - " + extractor)
+            .save(plot);
+        fmt::print("wrote {}\n", plot);
+      }
+    } else {
+      fmt::print("no ground truth: errors not computed\n");
+      if (max_kitti_percent > 0.0) rc = 1;
+    }
+    return rc;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "odometry: %s\n", e.what());
+    return 2;
+  }
+}

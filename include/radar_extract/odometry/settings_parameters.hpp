@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <charconv>
+#include <cmath>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <radar_extract/error.hpp>
+#include <radar_extract/odometry/ct_icp.hpp>
+
+namespace radar_extract::odometry {
+
+/// The `key` names `apply_parameter` accepts, for help texts.
+[[nodiscard]] inline std::vector<std::string> settings_parameter_names() {
+  return {"voxel_size_m",
+          "map_lifetime_scans",
+          "max_pair_distance_m",
+          "loss",
+          "loss_scale_m",
+          "interpolation",
+          "motion_compensation",
+          "doppler_beta",
+          "qc_forward",
+          "qc_lateral",
+          "qc_yaw",
+          "min_range_m",
+          "max_range_m",
+          "min_points",
+          "min_matches",
+          "max_iterations",
+          "solver_iterations",
+          "initial_search_m",
+          "bootstrap",
+          "degeneracy_ratio",
+          "max_velocity_change_mps"};
+}
+
+/// @brief Sets one `ct_icp::settings` field from text (`loss`: l2|cauchy|huber,
+/// `interpolation`: gp|cv, booleans: 0|1|true|false). Throws input_error naming the key.
+inline void apply_parameter(ct_icp::settings& s, std::string_view key, std::string_view value) {
+  const std::string where = "odometry parameter '" + std::string(key) + "'";
+  auto real = [&]() {
+    double v = 0.0;
+    const auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+    if (ec != std::errc() || p != value.data() + value.size() || !std::isfinite(v))
+      throw input_error(where, "not a number: '" + std::string(value) + "'");
+    return v;
+  };
+  auto whole = [&]() {
+    long v = 0;
+    const auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+    if (ec != std::errc() || p != value.data() + value.size() || v < 0)
+      throw input_error(where, "not a non-negative integer: '" + std::string(value) + "'");
+    return v;
+  };
+  auto boolean = [&]() {
+    if (value == "1" || value == "true") return true;
+    if (value == "0" || value == "false") return false;
+    throw input_error(where, "not a boolean (0, 1, true, false): '" + std::string(value) + "'");
+  };
+  if (key == "voxel_size_m")
+    s.voxel_size_m = real();
+  else if (key == "map_lifetime_scans")
+    s.map_lifetime_scans = static_cast<int>(whole());
+  else if (key == "max_pair_distance_m")
+    s.max_pair_distance_m = real();
+  else if (key == "loss") {
+    if (value == "l2")
+      s.loss = robust_loss::l2;
+    else if (value == "cauchy")
+      s.loss = robust_loss::cauchy;
+    else if (value == "huber")
+      s.loss = robust_loss::huber;
+    else
+      throw input_error(where, "valid: l2, cauchy, huber");
+  } else if (key == "loss_scale_m")
+    s.loss_scale_m = real();
+  else if (key == "interpolation") {
+    if (value == "gp")
+      s.mode = interpolation::gp;
+    else if (value == "cv")
+      s.mode = interpolation::constant_velocity;
+    else
+      throw input_error(where, "valid: gp, cv");
+  } else if (key == "motion_compensation")
+    s.motion_compensation = boolean();
+  else if (key == "doppler_beta")
+    s.doppler_beta = real();
+  else if (key == "qc_forward")
+    s.qc[0] = real();
+  else if (key == "qc_lateral")
+    s.qc[1] = real();
+  else if (key == "qc_yaw")
+    s.qc[2] = real();
+  else if (key == "min_range_m")
+    s.min_range_m = real();
+  else if (key == "max_range_m")
+    s.max_range_m = real();
+  else if (key == "min_points")
+    s.min_points = static_cast<std::size_t>(whole());
+  else if (key == "min_matches")
+    s.min_matches = static_cast<std::size_t>(whole());
+  else if (key == "max_iterations")
+    s.max_iterations = static_cast<int>(whole());
+  else if (key == "solver_iterations")
+    s.solver_iterations = static_cast<int>(whole());
+  else if (key == "initial_search_m")
+    s.initial_search_m = real();
+  else if (key == "bootstrap")
+    s.bootstrap = boolean();
+  else if (key == "degeneracy_ratio")
+    s.degeneracy_ratio = real();
+  else if (key == "max_velocity_change_mps")
+    s.max_velocity_change_mps = real();
+  else {
+    std::string names;
+    for (const auto& n : settings_parameter_names()) names += (names.empty() ? "" : ", ") + n;
+    throw input_error(where, "unknown; valid: " + names);
+  }
+}
+
+}  // namespace radar_extract::odometry
