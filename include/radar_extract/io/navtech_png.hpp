@@ -104,6 +104,10 @@ inline void store_le_i64(std::uint8_t* p, std::int64_t value) noexcept {
   const auto header = detail::decode_png(
       bytes, name,
       [&](const detail::png_header& h) {
+        if (h.color_type == PNG_COLOR_TYPE_GRAY_ALPHA)
+          throw input_error(name,
+                            "grey+alpha PNG (colour type 4); Navtech scans are 8-bit "
+                            "greyscale without alpha");
         if (h.color_type != PNG_COLOR_TYPE_GRAY)
           throw input_error(name, "colour PNG (colour type " + std::to_string(h.color_type) +
                                       "); Navtech scans are 8-bit greyscale");
