@@ -59,6 +59,17 @@ void write_16bit_png(const std::filesystem::path& path, std::uint32_t w, std::ui
   REQUIRE(png_image_write_to_file(&desc, path.string().c_str(), 0, px.data(), 0, nullptr) != 0);
 }
 
+// An 8-bit grey+alpha PNG written with libpng's simplified API.
+void write_grey_alpha_png(const std::filesystem::path& path, std::uint32_t w, std::uint32_t h) {
+  ::png_image desc{};
+  desc.version = PNG_IMAGE_VERSION;
+  desc.width = w;
+  desc.height = h;
+  desc.format = PNG_FORMAT_GA;
+  std::vector<std::uint8_t> px(std::size_t{w} * h * 2, 77);
+  REQUIRE(png_image_write_to_file(&desc, path.string().c_str(), 0, px.data(), 0, nullptr) != 0);
+}
+
 }  // namespace
 
 TEST_CASE("navtech_png: write then read gives the identical scan for each known layout") {
@@ -162,6 +173,12 @@ TEST_CASE("navtech_png: every bad input throws input_error naming the file and t
     const auto path = out("sixteen.png");
     write_16bit_png(path, 40, 4);
     CHECK_THROWS_WITH_AS((void)io::read_navtech_png(path), doctest::Contains("16-bit"),
+                         input_error);
+  }
+  SUBCASE("grey with alpha") {
+    const auto path = out("grey_alpha.png");
+    write_grey_alpha_png(path, 40, 4);
+    CHECK_THROWS_WITH_AS((void)io::read_navtech_png(path), doctest::Contains("grey+alpha"),
                          input_error);
   }
   SUBCASE("11 columns or fewer") {
