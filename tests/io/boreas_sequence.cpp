@@ -73,6 +73,9 @@ TEST_CASE("boreas_sequence: the writer's output reads back lazily with ground tr
     ++k;
   }
   CHECK(k == 3);
+  k = 0;
+  for (const auto& frame : seq.frames()) CHECK(frame == written[k++]);
+  CHECK(k == 3);
   seq.seek(2);
   CHECK(seq.next(scan));
   CHECK_FALSE(seq.next(scan));

@@ -78,6 +78,12 @@ TEST_CASE("oxford_sequence: the real tiny sequence, frame by frame, with chained
     ++k;
   }
   CHECK(k == 11);
+  std::size_t n = 0;
+  for (const auto& frame : seq.frames()) {
+    CHECK(frame.timestamp_us() == seq.timestamps()[n]);
+    ++n;
+  }
+  CHECK(n == 11);
   // Chained poses: the vehicle drives about 10 m/s forward along +x of the first scan.
   const auto end = seq.ground_truth().back().planar();
   CHECK(end.x > 15.0);

@@ -18,6 +18,7 @@
 
 #include <radar_extract/error.hpp>
 #include <radar_extract/io/boreas_poses.hpp>
+#include <radar_extract/io/detail/frame_range.hpp>
 #include <radar_extract/io/navtech_png.hpp>
 #include <radar_extract/polar_scan.hpp>
 #include <radar_extract/stamped_pose.hpp>
@@ -151,6 +152,11 @@ class boreas_sequence {
   [[nodiscard]] std::size_t position() const noexcept { return position_; }
   /// Makes `next()` start again from frame `i`.
   void seek(std::size_t i = 0) noexcept { position_ = std::min(i, times_.size()); }
+  /// All frames in order for range-for (`for (const auto& scan : seq.frames())`), read
+  /// one at a time through `next()`; starts again from frame 0.
+  [[nodiscard]] detail::frame_range<boreas_sequence> frames() noexcept {
+    return detail::frame_range<boreas_sequence>(*this);
+  }
 
  private:
   std::filesystem::path folder_;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <radar_extract/error.hpp>
+#include <radar_extract/io/detail/frame_range.hpp>
 #include <radar_extract/io/detail/text_fields.hpp>
 #include <radar_extract/io/navtech_png.hpp>
 #include <radar_extract/io/oxford_odometry.hpp>
@@ -141,6 +142,11 @@ class oxford_sequence {
   [[nodiscard]] std::size_t position() const noexcept { return position_; }
   /// Makes `next()` start again from frame `i`.
   void seek(std::size_t i = 0) noexcept { position_ = std::min(i, times_.size()); }
+  /// All frames in order for range-for (`for (const auto& scan : seq.frames())`), read
+  /// one at a time through `next()`; starts again from frame 0.
+  [[nodiscard]] detail::frame_range<oxford_sequence> frames() noexcept {
+    return detail::frame_range<oxford_sequence>(*this);
+  }
 
  private:
   std::filesystem::path folder_;
