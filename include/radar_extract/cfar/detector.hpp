@@ -277,14 +277,12 @@ struct detector {
         // Squares span 50 decades: use cancellation-free block sums (see block_sums).
         const std::size_t lo = cuts.first - g - n;
         const std::size_t hi = cuts.last + g + n;
-        for (std::size_t i = lo; i < hi; ++i) ws.aux[i] = p[i] * p[i];
-        const detail::block_sums sum(p, lo, hi, n, ws.pre, ws.suf);
-        const detail::block_sums sum_sq(ws.aux, lo, hi, n, ws.pre2, ws.suf2);
+        const detail::block_sums_and_squares sum(p, lo, hi, n, ws.pre, ws.suf, ws.pre2, ws.suf2);
         for (std::size_t j = cuts.first; j < cuts.last; ++j) {
           s.lag = sum.window(j - g - n);
           s.lead = sum.window(j + g + 1);
-          s.lag_sq = sum_sq.window(j - g - n);
-          s.lead_sq = sum_sq.window(j + g + 1);
+          s.lag_sq = sum.window_sq(j - g - n);
+          s.lead_sq = sum.window_sq(j + g + 1);
           s.cut = p[j];
           z[j - cuts.first] = estimator.from_sums(s);
         }

@@ -22,3 +22,25 @@ TEST_CASE("block sums equal direct window sums and keep no residue of strong val
     REQUIRE(std::abs(sums.window(a) - direct) <= 1e-13 * direct);
   }
 }
+
+TEST_CASE("block sums of values and squares together equal direct sums") {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(1e3, 1e4);
+  std::vector<double> x(700);
+  for (auto& v : x) v = u(rng);
+  x[200] = 1e20;
+  std::vector<double> pre(x.size()), suf(x.size()), pre2(x.size()), suf2(x.size());
+  const std::size_t n = 50;
+  const radar_extract::cfar::detail::block_sums_and_squares sums(x, 0, 700, n, pre, suf, pre2,
+                                                                 suf2);
+  for (std::size_t a = 0; a + n <= 700; ++a) {
+    double s = 0.0;
+    double s2 = 0.0;
+    for (std::size_t i = a; i < a + n; ++i) {
+      s += x[i];
+      s2 += x[i] * x[i];
+    }
+    REQUIRE(std::abs(sums.window(a) - s) <= 1e-13 * s);
+    REQUIRE(std::abs(sums.window_sq(a) - s2) <= 1e-13 * s2);
+  }
+}

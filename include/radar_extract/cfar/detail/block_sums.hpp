@@ -35,4 +35,43 @@ class block_sums {
   std::span<double> suf_;
 };
 
+/// @brief block_sums of x and of x*x in one set of passes (VI's sums and sums of squares).
+class block_sums_and_squares {
+ public:
+  block_sums_and_squares(std::span<const double> x, std::size_t lo, std::size_t hi, std::size_t n,
+                         std::span<double> pre, std::span<double> suf, std::span<double> pre_sq,
+                         std::span<double> suf_sq) noexcept
+      : suf_(suf), suf_sq_(suf_sq) {
+    for (std::size_t b = lo; b < hi; b += n) {
+      const std::size_t e = b + n < hi ? b + n : hi;
+      double run = 0.0;
+      double run_sq = 0.0;
+      for (std::size_t i = b; i < e; ++i) {
+        pre[i] = run += x[i];
+        pre_sq[i] = run_sq += x[i] * x[i];
+      }
+      run = 0.0;
+      run_sq = 0.0;
+      for (std::size_t i = e; i-- > b;) {
+        suf[i] = run += x[i];
+        suf_sq[i] = run_sq += x[i] * x[i];
+      }
+    }
+    for (std::size_t b = lo; b < hi; b += n) {
+      for (std::size_t i = b + 1; i < b + n && i + n <= hi; ++i) {
+        suf[i] += pre[i + n - 1];
+        suf_sq[i] += pre_sq[i + n - 1];
+      }
+    }
+  }
+  /// Sum of x[a .. a+n-1].
+  [[nodiscard]] double window(std::size_t a) const noexcept { return suf_[a]; }
+  /// Sum of x[a .. a+n-1]^2.
+  [[nodiscard]] double window_sq(std::size_t a) const noexcept { return suf_sq_[a]; }
+
+ private:
+  std::span<double> suf_;
+  std::span<double> suf_sq_;
+};
+
 }  // namespace radar_extract::cfar::detail
