@@ -17,13 +17,11 @@ struct workspace {
   std::vector<double> power;
   std::vector<double> z;
   std::vector<cell_state> state;
-  std::vector<cell_state> states;  ///< per row of a block
-  std::vector<double> sorted;
-  std::vector<double> aux;                  ///< per-bin derived values (squares, minima)
+  std::vector<cell_state> states;           ///< per row of a block
+  std::vector<double> sorted;               ///< sorted window (float OS/TM)
   std::vector<double> pre, suf;             ///< block sums of power
-  std::vector<double> pre2, suf2;           ///< block sums of aux
+  std::vector<double> pre2, suf2;           ///< block sums of squares
   std::array<level_counts, rows> counts{};  ///< 8-bit window histograms, one per row
-  level_counts counts_lead{};               ///< second histogram (IS leading half)
 
   void ensure(std::size_t bins) {
     if (state.size() < bins) {
@@ -31,7 +29,6 @@ struct workspace {
       z.resize(rows * bins);
       state.resize(bins);
       states.resize(rows * bins);
-      aux.resize(bins);
       pre.resize(bins);
       suf.resize(bins);
       pre2.resize(bins);
