@@ -80,6 +80,8 @@ class radar_simulator {
     sin_.resize(n_az);
     az_.resize(n_az);
     vel_.resize(n_az);
+    beam_x_.resize(n_az);
+    beam_y_.resize(n_az);
     for (std::size_t a = 0; a < n_az; ++a) {
       const std::int64_t t = azimuth_time_us(start_us, a);
       out.timestamps_us()[a] = t;
@@ -89,6 +91,8 @@ class radar_simulator {
       poses_[a] = path.pose_at_us(t);
       cos_[a] = std::cos(poses_[a].theta);
       sin_[a] = std::sin(poses_[a].theta);
+      beam_x_[a] = std::cos(poses_[a].theta + az_[a]);
+      beam_y_[a] = std::sin(poses_[a].theta + az_[a]);
       const auto v = path.velocity_at_us(t);
       vel_[a] = Eigen::Vector2d(cos_[a], sin_[a]) * v.forward_mps;
     }
@@ -99,7 +103,9 @@ class radar_simulator {
     cast_occlusion();
     signal_.assign(n_az * n_bins, 0.0F);
     add_scatterers(scan_index);
-    if (p.azimuth_smear_db > -100.0) smear_azimuth();
+    smeared_ = p.azimuth_smear_db > -100.0;
+    if (smeared_) smear_azimuth();
+    zeros_.assign(smeared_ ? 0 : n_bins, 0.0F);
     render_rows(scan_index, out);
   }
 
@@ -230,6 +236,7 @@ class radar_simulator {
                                    p.range_skirt_m / p.range_resolution_m);
     // Azimuth pattern as a function of |offset| in rad, 1024 steps over the window.
     window_ = p.beam_window_deg * std::numbers::pi / 180.0;
+    tan_window_ = std::tan(window_);
     const double fwhm = p.beam_width_deg * std::numbers::pi / 180.0;
     const double side = std::pow(10.0, p.beam_sidelobe_db / 10.0);
     beam_.resize(1025);
@@ -315,7 +322,6 @@ class radar_simulator {
         }
       }
     }
-    for (std::size_t i = 0; i < signal_.size(); ++i) signal_[i] += smear_[i];
   }
 
   void add_one(const scatterer& s, std::uint64_t scan_index) {
@@ -329,8 +335,14 @@ class radar_simulator {
     const Eigen::Vector2d dm = s.position - Eigen::Vector2d(poses_[mid].x, poses_[mid].y);
     const double rm = dm.norm();
     if (rm > max_r + motion_extent_ || rm < 0.3) return;
-    const double bm = std::atan2(-sin_[mid] * dm.x() + cos_[mid] * dm.y(),
-                                 cos_[mid] * dm.x() + sin_[mid] * dm.y());
+    {
+      // Too weak to matter anywhere in the scan, even at the speckle maximum (~9x).
+      const double bin = std::clamp((rm - motion_extent_ - p.range_offset_m) / p.range_resolution_m,
+                                    0.0, static_cast<double>(p.bin_count - 1));
+      if (s.strength * loss_[static_cast<std::size_t>(bin)] * 9.0 < min_power_) return;
+    }
+    const double bm = detail::fast_atan2(-sin_[mid] * dm.x() + cos_[mid] * dm.y(),
+                                         cos_[mid] * dm.x() + sin_[mid] * dm.y());
     if (rm > 4.0 * motion_extent_ + 2.0) {
       // Hidden from the whole scan: behind the farthest occluder seen near its bearing.
       const double nk = static_cast<double>(occ_.size());
@@ -340,7 +352,7 @@ class radar_simulator {
     }
     const double widen =
         (rm > motion_extent_ ? std::asin(std::min(1.0, motion_extent_ / rm)) : std::numbers::pi) +
-        rotation_extent_ + window_ + 2.0 * step;
+        rotation_extent_ + window_ + step;
     long lo = 0, hi = static_cast<long>(n_az) - 1;
     if (widen < std::numbers::pi) {
       const double centre = (bm < 0 ? bm + 2.0 * std::numbers::pi : bm) / step;
@@ -348,6 +360,7 @@ class radar_simulator {
       hi = static_cast<long>(std::ceil(centre + widen / step));
     }
     const auto& expo = detail::exponential_table();
+    const std::uint64_t speckle_base = hash_counters(seed_ ^ 0x5BEC1EULL, scan_index, s.id);
     const float* kern = nullptr;
     const int half = kernel_.half;
     for (long ai = lo; ai <= hi; ++ai) {
@@ -356,9 +369,14 @@ class radar_simulator {
       const Eigen::Vector2d d = s.position - Eigen::Vector2d(poses_[a].x, poses_[a].y);
       const double r = d.norm();
       if (r > max_r || r < 0.3) continue;
-      const double bearing =
-          std::atan2(-sin_[a] * d.x() + cos_[a] * d.y(), cos_[a] * d.x() + sin_[a] * d.y());
-      const double off = wrap_angle(bearing - az_[a]);
+      // Offset from the beam axis without atan2: |offset| < window is a few degrees, where
+      // atan(t) = t - t^3/3 + t^5/5 is exact to 1e-9 rad.
+      const double along = beam_x_[a] * d.x() + beam_y_[a] * d.y();
+      const double cross = beam_x_[a] * d.y() - beam_y_[a] * d.x();
+      if (!(along > 0.0) || std::abs(cross) >= along * tan_window_) continue;
+      const double t = cross / along;
+      const double t2 = t * t;
+      const double off = t * (1.0 - t2 * (1.0 / 3.0 - t2 * 0.2));
       const double aoff = std::abs(off);
       if (aoff >= window_) continue;
       // Occlusion: the sub-ray nearest to the scatterer's bearing.
@@ -382,10 +400,10 @@ class radar_simulator {
       if (centre_bin < 0.0 || centre_bin >= static_cast<double>(p.bin_count)) continue;
       power *= loss_[static_cast<std::size_t>(centre_bin)];
       if (p.speckle) {
-        const std::uint64_t h = hash_counters(seed_ ^ 0x5BEC1EULL, scan_index, s.id, a);
+        const std::uint64_t h = mix64(speckle_base ^ (a * 0x9E3779B97F4A7C15ULL));
         power *= static_cast<double>(expo[h >> 52U]);
       }
-      if (power < 0.05) continue;
+      if (power < min_power_) continue;
       const int phase = std::clamp(static_cast<int>((fb - centre_bin + 0.5) * kernel_.phases), 0,
                                    kernel_.phases - 1);
       kern = kernel_.at_phase(phase);
@@ -445,6 +463,7 @@ class radar_simulator {
     for (std::size_t a = 0; a < p.azimuth_count; ++a) {
       random_stream rng(hash_counters(seed_, scan_index, a, 0x0015E));
       const float* sig = signal_.data() + a * n_bins;
+      const float* sm = smeared_ ? smear_.data() + a * n_bins : zeros_.data();
       auto row = out.row(a);
       float extra = 0.0F;
       if (p.interference_probability > 0.0 && rng.uniform() < p.interference_probability) {
@@ -459,7 +478,7 @@ class radar_simulator {
           const float e = expo[static_cast<std::size_t>(bits & 0xFFFU)];
           bits >>= 12U;
           // Blooming: an exponential tail of earlier returns, fluctuating like noise.
-          const float power = (noise_[j] + extra + tail_gain_ * tail) * e + sig[j];
+          const float power = (noise_[j] + extra + tail_gain_ * tail) * e + sig[j] + sm[j];
           tail = tail * tail_decay_ + sig[j];
           row[j] = q.byte_of(power);
         }
@@ -483,7 +502,9 @@ class radar_simulator {
   std::vector<double> beam_;
   std::vector<double> loss_;
   std::vector<float> noise_;
+  double min_power_ = 0.05;  ///< contributions below this many counts are dropped
   double window_ = 0.0;
+  double tan_window_ = 0.0;
   float tail_decay_ = 0.0F;
   float tail_gain_ = 0.0F;
   double ghost_threshold_ = 0.0;
@@ -493,12 +514,14 @@ class radar_simulator {
   double rotation_extent_ = 0.0;
   // Per-scan scratch.
   std::vector<se2> poses_;
-  std::vector<double> cos_, sin_, az_;
+  std::vector<double> cos_, sin_, az_, beam_x_, beam_y_;
   std::vector<Eigen::Vector2d> vel_;
   std::vector<double> occ_;
   std::vector<double> occ_window_max_;
   std::vector<float> signal_;
   std::vector<float> smear_;
+  std::vector<float> zeros_;
+  bool smeared_ = false;
   std::vector<float> acc_;
 };
 

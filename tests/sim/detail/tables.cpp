@@ -49,3 +49,15 @@ TEST_CASE("sim tables: exponential inverse CDF and range kernel") {
   // -3 dB width of about 4 bins: two bins off-centre the main lobe is near one half.
   CHECK(static_cast<double>(w[k.half + 2]) == doctest::Approx(0.5).epsilon(0.1));
 }
+
+TEST_CASE("sim tables: fast_atan2 agrees with std::atan2") {
+  radar_extract::sim::random_stream r(12);
+  double worst = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const double y = r.uniform(-100, 100), x = r.uniform(-100, 100);
+    worst = std::max(worst, std::abs(detail::fast_atan2(y, x) - std::atan2(y, x)));
+  }
+  CHECK(worst < 2e-6);
+  CHECK(detail::fast_atan2(0.0, -1.0) == doctest::Approx(3.141592653589793));
+  CHECK(detail::fast_atan2(0.0, 0.0) == 0.0);
+}

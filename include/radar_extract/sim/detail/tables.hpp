@@ -7,10 +7,27 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 /// Lookup tables that keep transcendental functions out of the per-cell loops.
 namespace radar_extract::sim::detail {
+
+/// atan2 to about 1e-6 rad (octant reduction and a minimax polynomial), for bucketing.
+[[nodiscard]] inline double fast_atan2(double y, double x) noexcept {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double mx = std::max(ax, ay);
+  if (mx == 0.0) return 0.0;
+  const double z = std::min(ax, ay) / mx;
+  const double z2 = z * z;
+  double a =
+      z * (0.99997726 +
+           z2 * (-0.33262347 +
+                 z2 * (0.19354346 + z2 * (-0.11643287 + z2 * (0.05265332 + z2 * -0.01172120)))));
+  if (ay > ax) a = std::numbers::pi / 2 - a;
+  if (x < 0.0) a = std::numbers::pi - a;
+  return y < 0.0 ? -a : a;
+}
 
 /// Inverse CDF of the unit exponential at 4096 cell midpoints: `table[k] = -ln(1-(k+0.5)/4096)`.
 inline const std::array<float, 4096>& exponential_table() {
