@@ -36,7 +36,7 @@
 #include <radar_extract/extractors/registry.hpp>
 #include <radar_extract/io/boreas_sequence.hpp>
 #include <radar_extract/io/tum_poses.hpp>
-#include <radar_extract/odometry/ct_icp.hpp>
+#include <radar_extract/odometry/pipeline.hpp>
 #include <radar_extract/sim/dataset.hpp>
 #include <radar_extract/sim/sequence.hpp>
 
@@ -108,8 +108,8 @@ class boreas_source final : public frame_source {
 /// One extractor's run over one sequence.
 struct run {
   std::string extractor;
-  ex::any_extractor x;
-  std::unique_ptr<odo::ct_icp> odometry;
+  ex::any_extractor x;                                         // extraction-only mode
+  std::unique_ptr<odo::pipeline<ex::any_extractor>> odometry;  // extractor -> ct_icp
   eval::runtime_statistics extract_time;
   std::vector<double> points;
   std::size_t flagged = 0;
@@ -231,19 +231,23 @@ int main(int argc, char** argv) {
       for (std::size_t e = 0; e < names.size(); ++e) {
         runs[e].extractor = names[e];
         runs[e].x = reg.make(names[e], used_preset, per_extractor[names[e]]);
-        runs[e].odometry = std::make_unique<odo::ct_icp>();
+        runs[e].odometry = std::make_unique<odo::pipeline<ex::any_extractor>>(runs[e].x);
       }
       frame f;
       point_cloud cloud;
       const auto t0 = std::chrono::steady_clock::now();
       for (std::size_t k = 0; k < total && src.next(f); ++k) {
         for (auto& r : runs) {
-          cloud.clear();
-          cloud.scan_timestamp_us = f.scan.timestamp_us();
-          r.extract_time.time([&] { r.x.extract(f.scan.view(), cloud); });
-          r.points.push_back(static_cast<double>(cloud.size()));
-          if (no_odometry) continue;
-          const odo::scan_result res = r.odometry->register_cloud(cloud);
+          if (no_odometry) {
+            cloud.clear();
+            cloud.scan_timestamp_us = f.scan.timestamp_us();
+            r.extract_time.time([&] { r.x.extract(f.scan.view(), cloud); });
+            r.points.push_back(static_cast<double>(cloud.size()));
+            continue;
+          }
+          const odo::scan_result res = r.odometry->process(f.scan.view());
+          r.extract_time.add_ms(res.times.extract_ms);
+          r.points.push_back(static_cast<double>(r.odometry->last_cloud().size()));
           if (res.status != odo::scan_status::ok && res.status != odo::scan_status::first_scan)
             ++r.flagged;
           if (f.truth) {
