@@ -58,9 +58,10 @@ enum class domain { raw, normalised, decibel, linear_power, square_law_power };
 [[nodiscard]] inline double byte_to_square_law_power(double b) noexcept {
   return std::pow(10.0, b / 10.0);
 }
-/// A static threshold given in dB, as a square-law power (BFAR's b).
+/// A level given in Navtech dB (byte / 2), as the square-law power of that byte:
+/// 10^((2 dB) / 10). This is how BFAR's static offset b (dB) enters the power domain.
 [[nodiscard]] inline double db_to_square_law_power(double db) noexcept {
-  return std::pow(10.0, db / 10.0);
+  return byte_to_square_law_power(2.0 * db);
 }
 
 /// A 256-entry lookup table mapping every 8-bit sample to `d`, in precision T.

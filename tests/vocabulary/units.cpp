@@ -15,7 +15,9 @@ TEST_CASE("units: the Navtech conventions") {
   // Square law is the square of linear power (vtr3: P = W^2).
   CHECK(units::byte_to_square_law_power(77) ==
         doctest::Approx(std::pow(units::byte_to_linear_power(77), 2)));
-  CHECK(units::db_to_square_law_power(19.13) == doctest::Approx(std::pow(10.0, 1.913)));
+  // BFAR's b = 19.125 dB is the code's z_s = 0.15: S = (10^(255 z_s / 20))^2.
+  CHECK(units::db_to_square_law_power(19.125) ==
+        doctest::Approx(std::pow(std::pow(10.0, 255 * 0.15 / 20), 2)));
 }
 
 TEST_CASE("units: tables agree with the functions and invert") {
