@@ -48,7 +48,7 @@ struct sensor_profile {
   double range_tail_db = -23.0;     ///< blooming behind returns (share, dB)
   double range_tail_m = 2.5;        ///< decay length of the blooming tail
   // Received power.
-  double reference_byte = 101.0;     ///< byte of a 0 dB reflector at normal incidence, 10 m
+  double reference_byte = 100.0;     ///< byte of a 0 dB reflector at normal incidence, 10 m
   double range_exponent = 1.4;       ///< received power ~ range^-exponent (after sensor gain)
   double rolloff_start_m = 50.0;     ///< beyond this, an extra loss of...
   double rolloff_db_per_10m = 1.0;   ///< ... this many dB (power) per 10 m

@@ -19,7 +19,7 @@ TEST_CASE("sim tables: the quantiser table equals the exact rule") {
   for (int i = 0; i < 20000; ++i) {
     const double b = r.uniform(0.0, 260.0);
     const auto p = static_cast<float>(std::pow(10.0, b / 20.0));
-    const int got = q.byte_of(p), want = detail::quantiser::exact(p);
+    const int got = q.byte_of(p), want = detail::quantiser::exact(static_cast<double>(p));
     if (got != want) {
       ++mismatches;
       const double exact_b = 20.0 * std::log10(std::floor(static_cast<double>(p) + 0.5));
