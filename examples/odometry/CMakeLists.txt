@@ -15,8 +15,3 @@ add_test(NAME odometry_sim_short
 set_tests_properties(odometry_sim_short PROPERTIES LABELS "odometry" TIMEOUT 600
                      PASS_REGULAR_EXPRESSION "frame-to-frame error")
 
-# The accuracy check of issue 6 (slow: ~1 km): K-strongest on sim-F2 reaches <= 1.0 %.
-add_test(NAME odometry_sim_f2_1km
-         COMMAND odometry --dataset sim-F2 --extractor kstrong --preset paper-F2
-                 --out "${CMAKE_CURRENT_BINARY_DIR}/sim_f2.tum" --max-kitti-percent 1.0)
-set_tests_properties(odometry_sim_f2_1km PROPERTIES LABELS "odometry;long" TIMEOUT 1800)

@@ -213,6 +213,14 @@ int main(int argc, char** argv) {
         sum_r += std::abs(d.theta);
       }
       const double n = static_cast<double>(gt.size() - 1);
+      const re::se2 g_end = re::se2::from_se3(gt.front().pose.inverse() * gt.back().pose);
+      const re::se2 e_end =
+          re::se2::from_se3(est_with_gt.front().pose.inverse() * est_with_gt.back().pose);
+      fmt::print(
+          "end pose in the first frame: estimate ({:.2f}, {:.2f}, {:.2f} deg), ground truth "
+          "({:.2f}, {:.2f}, {:.2f} deg)\n",
+          e_end.x, e_end.y, e_end.theta * 180.0 / std::numbers::pi, g_end.x, g_end.y,
+          g_end.theta * 180.0 / std::numbers::pi);
       fmt::print("frame-to-frame error: {:.2f} cm, {:.4f} deg (mean over {} pairs)\n",
                  100.0 * sum_t / n, sum_r / n * 180.0 / std::numbers::pi, gt.size() - 1);
       // KITTI drift, radar-style: first frames every 4 scans (1 s at 4 Hz, as pyboreas 2D).

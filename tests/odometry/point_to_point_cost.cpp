@@ -23,16 +23,17 @@ TEST_CASE("point_to_point_cost: residuals use the interpolated pose, Jacobians f
   m[2].sqrt_weight = 2.0;
   for (auto mode : {interpolation::gp, interpolation::constant_velocity}) {
     std::unique_ptr<ceres::CostFunction> cost(
-        azimuth_points_cost::make_cost(p0, window_time::at(tau, dt, mode), m));
+        azimuth_points_cost::make_cost(window_time::at(tau, dt, mode), m));
     CHECK(cost->num_residuals() == 6);
-    const double* params[3] = {v.data(), p1.data(), v.data()};
-    double r[6], j0[18], j1[18], j2[18];
-    double* jac[3] = {j0, j1, j2};
+    const double* params[4] = {p0.data(), v.data(), p1.data(), v.data()};
+    double r[6], jp[18], j0[18], j1[18], j2[18];
+    double* jac[4] = {jp, j0, j1, j2};
     REQUIRE(cost->Evaluate(params, r, jac));
     for (int i = 0; i < 4; ++i) CHECK(std::abs(r[i]) < 1e-12);
     CHECK(r[4] == doctest::Approx(0.6));
     CHECK(r[5] == doctest::Approx(-0.2));
     for (int i = 0; i < 18; ++i) {
+      CHECK(std::isfinite(jp[i]));
       CHECK(std::isfinite(j0[i]));
       CHECK(std::isfinite(j1[i]));
       CHECK(std::isfinite(j2[i]));
@@ -52,18 +53,17 @@ TEST_CASE("point_to_point_cost: window_time classifies times") {
 }
 
 TEST_CASE("point_to_point_cost: autodiff Jacobians match finite differences at zero rotation") {
-  const vec3<double> p0 = vec3<double>::Zero();
   std::vector<point_match> m = {{5.0, 1.0, 7.0, 1.5, 1.0}, {-3.0, 7.0, -2.0, 6.0, 0.5}};
   for (double tau : {0.05, 0.2}) {
     std::unique_ptr<ceres::CostFunction> cost(
-        azimuth_points_cost::make_cost(p0, window_time::at(tau, 0.25, interpolation::gp), m));
-    double x[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    const double* params[3] = {x[0], x[1], x[2]};
-    double r[4], j[3][12];
-    double* jac[3] = {j[0], j[1], j[2]};
+        azimuth_points_cost::make_cost(window_time::at(tau, 0.25, interpolation::gp), m));
+    double x[4][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    const double* params[4] = {x[0], x[1], x[2], x[3]};
+    double r[4], j[4][12];
+    double* jac[4] = {j[0], j[1], j[2], j[3]};
     REQUIRE(cost->Evaluate(params, r, jac));
     const double h = 1e-6;
-    for (int b = 0; b < 3; ++b)
+    for (int b = 0; b < 4; ++b)
       for (int k = 0; k < 3; ++k) {
         double rp[4], rm[4];
         x[b][k] = h;

@@ -21,6 +21,7 @@
 #include <radar_extract/error.hpp>
 #include <radar_extract/odometry/gp_interpolation.hpp>
 #include <radar_extract/odometry/point_to_point_cost.hpp>
+#include <radar_extract/odometry/pose_prior.hpp>
 #include <radar_extract/odometry/scan_result.hpp>
 #include <radar_extract/odometry/se2_lie.hpp>
 #include <radar_extract/odometry/velocity_prior.hpp>
@@ -51,8 +52,13 @@ class ct_icp {
     double doppler_beta = 0.0;        ///< range += beta * (ray . v): 0 turns the correction off
     std::array<double, 3> qc = {1.0, 1e-3, 1e-2};  ///< WNOA PSD (forward, lateral, yaw)
     std::array<double, 3> velocity_prior_sigma = {5.0, 5.0, 1.0};  ///< weak prior on knot k's twist
-    double min_range_m = 2.0;                                      ///< points nearer are dropped
-    double max_range_m = 200.0;                                    ///< points farther are dropped
+    /// true: knot k's pose is locked (vtr3 2023); false: free under a prior of
+    /// `previous_pose_sigma` around the previous window's estimate, so this scan's points can
+    /// still refine it (matters when the scan stamp is the first azimuth, as on Oxford).
+    bool lock_previous_pose = true;
+    std::array<double, 3> previous_pose_sigma = {0.05, 0.05, 0.002};  ///< x, y [m], heading [rad]
+    double min_range_m = 2.0;                                         ///< points nearer are dropped
+    double max_range_m = 200.0;      ///< points farther are dropped
     std::size_t min_points = 20;     ///< fewer usable points: prior only
     std::size_t min_matches = 15;    ///< fewer matches: prior only
     double min_matched_ratio = 0.2;  ///< matches / points below this: prior only
@@ -193,8 +199,8 @@ class ct_icp {
     const double dt = 1e-6 * static_cast<double>(t_end - prev_->t_us);
     const window_time at_scan = window_time::at(
         1e-6 * static_cast<double>(cloud.scan_timestamp_us - prev_->t_us), dt, s_.mode);
-    const vec3<double> pose = at_scan.pose<double>(prev_->pose, w.vel0, w.pose1, w.vel1);
-    const vec3<double> vel = velocity_at(at_scan, prev_->pose, w.vel0, w.pose1, w.vel1);
+    const vec3<double> pose = at_scan.pose<double>(w.pose0, w.vel0, w.pose1, w.vel1);
+    const vec3<double> vel = velocity_at(at_scan, w.pose0, w.vel0, w.pose1, w.vel1);
     out.pose = to_se2(pose);
     out.pose3 = out.pose.to_se3();
     out.velocity = vel;
@@ -387,6 +393,7 @@ class ct_icp {
     w.pose1 = cv_extrapolate_pose<double>(k0.pose, k0.vel, dt);  // constant-velocity guess
     const vec3<double> pred_pose = w.pose1;
     auto fall_back = [&](scan_status why) {
+      w.pose0 = k0.pose;
       w.pose1 = pred_pose;
       w.vel0 = k0.vel;
       w.vel1 = k0.vel;
@@ -455,27 +462,32 @@ class ct_icp {
       {
         ceres::Problem problem;
         problem.AddResidualBlock(wnoa_prior::make_cost(dt, s_.qc), nullptr, p0, v0, p1, v1);
-        problem.SetParameterBlockConstant(p0);
+        if (s_.lock_previous_pose)
+          problem.SetParameterBlockConstant(p0);
+        else
+          problem.AddResidualBlock(pose_prior::make_cost(k0.pose, s_.previous_pose_sigma), nullptr,
+                                   p0);
         problem.AddResidualBlock(
             velocity_prior::make_cost({k0.vel[0], k0.vel[1], k0.vel[2]}, s_.velocity_prior_sigma),
             nullptr, v0);
         for (std::size_t g = 0; g < groups; ++g) {
           if (matches[g].empty()) continue;
-          problem.AddResidualBlock(
-              azimuth_points_cost::make_cost(w.pose0, when[g], std::move(matches[g])), nullptr, v0,
-              p1, v1);
+          problem.AddResidualBlock(azimuth_points_cost::make_cost(when[g], std::move(matches[g])),
+                                   nullptr, p0, v0, p1, v1);
         }
         ceres::Solver::Summary summary;
         ceres::Solve(options, &problem, &summary);
         times.solve_ms += ms_since(ts);
+        const vec3<double> np0(p0[0], p0[1], p0[2]);
         const vec3<double> np1(p1[0], p1[1], p1[2]), nv0(v0[0], v0[1], v0[2]),
             nv1(v1[0], v1[1], v1[2]);
-        if (!summary.IsSolutionUsable() || !np1.allFinite() || !nv0.allFinite() ||
-            !nv1.allFinite()) {
+        if (!summary.IsSolutionUsable() || !np0.allFinite() || !np1.allFinite() ||
+            !nv0.allFinite() || !nv1.allFinite()) {
           fall_back(scan_status::diverged);
           return w;
         }
         const vec3<double> step = se2_between<double>(w.pose1, np1);
+        w.pose0 = np0;
         w.pose1 = np1;
         w.vel0 = nv0;
         w.vel1 = nv1;

@@ -65,22 +65,19 @@ struct window_time {
 
 /// @brief Point-to-point residuals of every matched point of one azimuth:
 /// r_i = sqrt(w_i) (m_i - T(t) q_i), with T(t) the pose interpolated at the azimuth's time.
-/// The interpolation is evaluated once per azimuth, not once per point. Blocks: vel_k[3],
-/// pose_k1[3], vel_k1[3]; knot k's pose is locked in the window, so it is data here, which
-/// keeps the Jets at 9 derivatives instead of 12.
+/// The interpolation is evaluated once per azimuth, not once per point. Blocks: pose_k[3],
+/// vel_k[3], pose_k1[3], vel_k1[3].
 class azimuth_points_cost {
  public:
-  /// @param pose0   knot k's (fixed) pose
   /// @param when    the azimuth's time in the window
   /// @param matches the associations of this azimuth's points (non-empty)
-  azimuth_points_cost(const vec3<double>& pose0, const window_time& when,
-                      std::vector<point_match> matches)
-      : pose0_(pose0), when_(when), matches_(std::move(matches)) {}
+  azimuth_points_cost(const window_time& when, std::vector<point_match> matches)
+      : when_(when), matches_(std::move(matches)) {}
 
   /// Ceres residual (2 per match).
   template <class T>
-  bool operator()(const T* vel0, const T* pose1, const T* vel1, T* residual) const {
-    const vec3<T> p0 = pose0_.cast<T>();
+  bool operator()(const T* pose0, const T* vel0, const T* pose1, const T* vel1, T* residual) const {
+    const vec3<T> p0(pose0[0], pose0[1], pose0[2]);
     const vec3<T> v0(vel0[0], vel0[1], vel0[2]), p1(pose1[0], pose1[1], pose1[2]),
         v1(vel1[0], vel1[1], vel1[2]);
     const vec3<T> pose = when_.pose<T>(p0, v0, p1, v1);
@@ -103,16 +100,14 @@ class azimuth_points_cost {
   }
 
   /// A Ceres cost with a dynamic residual count; Ceres takes ownership.
-  [[nodiscard]] static ceres::CostFunction* make_cost(const vec3<double>& pose0,
-                                                      const window_time& when,
+  [[nodiscard]] static ceres::CostFunction* make_cost(const window_time& when,
                                                       std::vector<point_match> matches) {
-    auto* functor = new azimuth_points_cost(pose0, when, std::move(matches));
-    return new ceres::AutoDiffCostFunction<azimuth_points_cost, ceres::DYNAMIC, 3, 3, 3>(
+    auto* functor = new azimuth_points_cost(when, std::move(matches));
+    return new ceres::AutoDiffCostFunction<azimuth_points_cost, ceres::DYNAMIC, 3, 3, 3, 3>(
         functor, functor->residual_count());
   }
 
  private:
-  vec3<double> pose0_;
   window_time when_;
   std::vector<point_match> matches_;
 };
