@@ -48,25 +48,25 @@ TEST_CASE("presets carry Table I values and can be listed") {
 }
 
 TEST_CASE("bad names, presets and parameters are named in the error") {
-  CHECK_THROWS_WITH_AS(ex::make_extractor("cfar"), doctest::Contains("valid names: ca, cago"),
+  CHECK_THROWS_WITH_AS((void)ex::make_extractor("cfar"), doctest::Contains("valid names: ca, cago"),
                        rx::input_error);
-  CHECK_THROWS_WITH_AS(ex::make_extractor("ca", "paper-F3"), doctest::Contains("paper-F1"),
+  CHECK_THROWS_WITH_AS((void)ex::make_extractor("ca", "paper-F3"), doctest::Contains("paper-F1"),
                        rx::input_error);
-  CHECK_THROWS_WITH_AS(ex::make_extractor("cfear", "", {{"radius", "1"}}),
+  CHECK_THROWS_WITH_AS((void)ex::make_extractor("cfear", "", {{"radius", "1"}}),
                        doctest::Contains("cfear.radius"), rx::input_error);
-  CHECK_THROWS_WITH_AS(ex::make_extractor("cfear", "", {{"radius", "1"}}),
+  CHECK_THROWS_WITH_AS((void)ex::make_extractor("cfear", "", {{"radius", "1"}}),
                        doctest::Contains("k, z_min, r, f"), rx::input_error);
-  CHECK_THROWS_WITH_AS(ex::make_extractor("kstrong", "", {{"k", "three"}}),
+  CHECK_THROWS_WITH_AS((void)ex::make_extractor("kstrong", "", {{"k", "three"}}),
                        doctest::Contains("kstrong.k"), rx::input_error);
-  CHECK_THROWS_WITH_AS(ex::make_extractor("kstrong", "", {{"k", "-3"}}),
+  CHECK_THROWS_WITH_AS((void)ex::make_extractor("kstrong", "", {{"k", "-3"}}),
                        doctest::Contains("non-negative"), rx::input_error);
-  CHECK_THROWS_WITH_AS(ex::make_extractor("cfear", "", {{"r", "-1"}}), doctest::Contains("cfear.r"),
-                       rx::input_error);
-  CHECK_THROWS_WITH_AS(ex::make_extractor("tm", "paper-F1", {{"n1", "60"}}),
+  CHECK_THROWS_WITH_AS((void)ex::make_extractor("cfear", "", {{"r", "-1"}}),
+                       doctest::Contains("cfear.r"), rx::input_error);
+  CHECK_THROWS_WITH_AS((void)ex::make_extractor("tm", "paper-F1", {{"n1", "60"}}),
                        doctest::Contains("n1"), rx::input_error);
-  CHECK_THROWS_WITH_AS(ex::make_extractor("ca", "", {{"fidelity", "textbook"}}),
+  CHECK_THROWS_WITH_AS((void)ex::make_extractor("ca", "", {{"fidelity", "textbook"}}),
                        doctest::Contains("ca.fidelity"), rx::input_error);
-  CHECK_THROWS_WITH_AS(ex::parse_key_values({"k"}), doctest::Contains("KEY=VALUE"),
+  CHECK_THROWS_WITH_AS((void)ex::parse_key_values({"k"}), doctest::Contains("KEY=VALUE"),
                        rx::input_error);
   CHECK(ex::parse_key_values({"k=3", "fidelity=paper"}).size() == 2);
 }

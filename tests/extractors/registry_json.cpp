@@ -20,12 +20,12 @@ TEST_CASE("extractors from JSON configurations") {
 }
 
 TEST_CASE("bad JSON configurations name the key") {
-  CHECK_THROWS_WITH_AS(ex::make_extractor(nlohmann::json::parse(R"({"name": "ca"})")),
+  CHECK_THROWS_WITH_AS((void)ex::make_extractor(nlohmann::json::parse(R"({"name": "ca"})")),
                        doctest::Contains("config.name"), rx::input_error);
-  CHECK_THROWS_WITH_AS(
-      ex::make_extractor(nlohmann::json::parse(R"({"extractor": "os", "parameters": {"k": [1]}})")),
-      doctest::Contains("parameters.k"), rx::input_error);
-  CHECK_THROWS_WITH_AS(
-      ex::make_extractor(nlohmann::json::parse(R"({"extractor": "os", "parameters": {"k": 2.5}})")),
-      doctest::Contains("os.k"), rx::input_error);
+  CHECK_THROWS_WITH_AS((void)ex::make_extractor(nlohmann::json::parse(
+                           R"({"extractor": "os", "parameters": {"k": [1]}})")),
+                       doctest::Contains("parameters.k"), rx::input_error);
+  CHECK_THROWS_WITH_AS((void)ex::make_extractor(nlohmann::json::parse(
+                           R"({"extractor": "os", "parameters": {"k": 2.5}})")),
+                       doctest::Contains("os.k"), rx::input_error);
 }

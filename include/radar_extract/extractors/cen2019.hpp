@@ -104,7 +104,7 @@ void cen2019::extract(const polar_scan_view<Sample>& scan, point_cloud& out) con
   for (std::size_t a = 0; a < rows; ++a)
     for (std::size_t c = 0; c < wcols; ++c)
       keys[a * wcols + c] = detail::descending_key(img.h(a, c));
-  constexpr std::size_t bucket_bits = 12;
+  constexpr std::size_t bucket_bits = 16;
   constexpr std::size_t nbuckets = std::size_t{1} << bucket_bits;
   std::vector<std::uint32_t> start(nbuckets + 1, 0);
   for (const std::uint32_t k : keys) ++start[(k >> (32 - bucket_bits)) + 1];

@@ -145,7 +145,9 @@ void registry::add(std::string name, std::string description, X defaults,
       throw input_error("preset '" + std::string(preset) + "'",
                         "unknown; valid presets: paper-F1, paper-F2, defaults");
     }
-    for (const auto& [key, value] : values) {
+    for (const auto& kv : values) {
+      const std::string& key = kv.first;
+      const std::string& value = kv.second;
       const auto it = std::find_if(params.begin(), params.end(),
                                    [&](const parameter<X>& p) { return p.name == key; });
       if (it == params.end()) {

@@ -51,8 +51,8 @@ point_cloud cen2019(const polar_scan_view<Sample>& scan, const extractors::cen20
     lo = mag[i] < lo ? mag[i] : lo;
     hi = mag[i] > hi ? mag[i] : hi;
   }
-  const double gmin = lo;
-  const double gmax = hi;
+  const auto gmin = static_cast<double>(lo);
+  const auto gmax = static_cast<double>(hi);
   const double scale =
       gmax - gmin > std::numeric_limits<double>::epsilon() ? 1.0 / (gmax - gmin) : 0.0;
   const double shift = -gmin * scale;
