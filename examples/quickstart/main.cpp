@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
 
   // A preset from Table I (F2), and a detector composed from policies.
   const auto ca = rx::cfar::presets::ca(rx::cfar::dataset::f2);
-  const rx::cfar::os_cfar os{.estimator = {.k = 75},
+  const rx::cfar::os_cfar os{.estimator = {.k = 48},
                              .threshold = {.scale = 30.0},
                              .window = {.guard = 4, .cells = 32},
                              .gate = {.min_range_m = 2.0, .max_range_m = 80.0}};
