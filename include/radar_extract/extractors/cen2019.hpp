@@ -95,28 +95,34 @@ void cen2019::extract(const polar_scan_view<Sample>& scan, point_cloud& out) con
     return;
   const std::size_t wcols = c_last - c_first;
 
-  const detail::cen2019_image img(scan, c_first, c_last);
+  detail::cen2019_workspace& w = detail::cen2019_scratch();
+  const detail::cen2019_image img(scan, c_first, c_last, w);
 
   // Order the candidate pixels by descending H with a bucket pass on the float's bit pattern;
   // buckets are sorted only when the region loop reaches them.
   const std::size_t count = rows * wcols;
-  std::vector<std::uint32_t> keys(count);
+  std::vector<std::uint32_t>& keys = w.keys;
+  keys.resize(count);
   for (std::size_t a = 0; a < rows; ++a)
     for (std::size_t c = 0; c < wcols; ++c)
       keys[a * wcols + c] = detail::descending_key(img.h(a, c));
   constexpr std::size_t bucket_bits = 16;
   constexpr std::size_t nbuckets = std::size_t{1} << bucket_bits;
-  std::vector<std::uint32_t> start(nbuckets + 1, 0);
+  std::vector<std::uint32_t>& start = w.start;
+  start.assign(nbuckets + 1, 0);
   for (const std::uint32_t k : keys) ++start[(k >> (32 - bucket_bits)) + 1];
   for (std::size_t b = 0; b < nbuckets; ++b) start[b + 1] += start[b];
-  std::vector<std::uint32_t> order(count);
+  std::vector<std::uint32_t>& order = w.order;
+  order.resize(count);
   {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    std::vector<std::uint32_t>& fill = w.fill;
+    fill.assign(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < count; ++i)
       order[fill[keys[i] >> (32 - bucket_bits)]++] = static_cast<std::uint32_t>(i);
   }
 
-  std::vector<std::uint8_t> visited(rows * cols, 0);
+  std::vector<std::uint8_t>& visited = w.visited;
+  visited.assign(rows * cols, 0);
   struct region {
     std::size_t a;
     long lo;

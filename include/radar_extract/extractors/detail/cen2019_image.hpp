@@ -31,13 +31,34 @@ namespace radar_extract::extractors::detail {
   return (bits & 0x80000000U) != 0 ? ~bits : bits | 0x80000000U;
 }
 
+/// Per-thread scratch buffers of Cen 2019, reused from scan to scan: the images are a few MB,
+/// and allocating them per call cost more (page faults, zeroing) than computing them.
+struct cen2019_workspace {
+  std::vector<float> sp;              ///< s' over the extended window
+  std::vector<float> h;               ///< H over the extended window (|g|^2 first)
+  std::vector<float> rows3;           ///< three dB rows for the Prewitt pass
+  std::vector<std::uint32_t> keys;    ///< descending keys of the candidates
+  std::vector<std::uint32_t> order;   ///< candidates bucketed by key
+  std::vector<std::uint32_t> start;   ///< bucket starts
+  std::vector<std::uint32_t> fill;    ///< bucket fill cursors
+  std::vector<std::uint8_t> visited;  ///< the authors' R (inverted: 1 = visited)
+};
+
+/// This thread's Cen 2019 workspace.
+[[nodiscard]] inline cen2019_workspace& cen2019_scratch() {
+  thread_local cen2019_workspace w;
+  return w;
+}
+
 /// @brief Cen 2019's per-pixel images: s' and H over columns [c_first-1, c_last+1) (clamped),
 /// with the min/max gradient normalisation and the mean taken over the whole image.
+/// The dB image is never materialised: three dB rows at a time feed the Prewitt pass.
 class cen2019_image {
  public:
   template <ScanSample Sample>
-  cen2019_image(const polar_scan_view<Sample>& scan, std::size_t c_first, std::size_t c_last)
-      : rows_(scan.azimuth_count), cols_(scan.bin_count) {
+  cen2019_image(const polar_scan_view<Sample>& scan, std::size_t c_first, std::size_t c_last,
+                cen2019_workspace& w)
+      : rows_(scan.azimuth_count), cols_(scan.bin_count), sp_(w.sp), h_(w.h) {
     e_first_ = c_first > 0 ? c_first - 1 : 0;
     e_last_ = std::min(cols_, c_last + 1);
     ew_ = e_last_ - e_first_;
@@ -52,21 +73,35 @@ class cen2019_image {
       for (const float b : scan.samples) sum += static_cast<double>(b * 0.5F);
     }
     const double mean = sum / static_cast<double>(scan.samples.size());
-    // dB rows, three at a time, for the whole-image gradient extremes.
-    std::vector<float> db(rows_ * cols_);
-    for (std::size_t i = 0; i < db.size(); ++i) db[i] = static_cast<float>(scan.samples[i]) * 0.5F;
-    std::vector<float> mag(rows_ * ew_);
+    // dB rows in a three-slot ring (slot = row % 3), converted once each.
+    w.rows3.resize(3 * cols_);
+    std::size_t held[3] = {rows_, rows_, rows_};  // rows_ = none
+    auto db_row = [&](std::size_t r) -> const float* {
+      float* dst = w.rows3.data() + (r % 3) * cols_;
+      if (held[r % 3] != r) {
+        const Sample* src = scan.samples.data() + r * cols_;
+        for (std::size_t j = 0; j < cols_; ++j) dst[j] = static_cast<float>(src[j]) * 0.5F;
+        held[r % 3] = r;
+      }
+      return dst;
+    };
+    // |g|^2 over the extended window goes into h_ first; H overwrites it below.
+    h_.resize(rows_ * ew_);
+    sp_.resize(rows_ * ew_);
     float lo = std::numeric_limits<float>::infinity();
     float hi = -std::numeric_limits<float>::infinity();
     for (std::size_t a = 0; a < rows_; ++a) {
-      const float* u = db.data() + reflect_101(static_cast<std::ptrdiff_t>(a) - 1, rows_) * cols_;
-      const float* m = db.data() + a * cols_;
-      const float* d = db.data() + reflect_101(static_cast<std::ptrdiff_t>(a) + 1, rows_) * cols_;
+      const std::size_t ru = reflect_101(static_cast<std::ptrdiff_t>(a) - 1, rows_);
+      const std::size_t rd = reflect_101(static_cast<std::ptrdiff_t>(a) + 1, rows_);
+      const float* u = db_row(ru);
+      const float* m = db_row(a);
+      const float* d = db_row(rd);
+      float* mag = h_.data() + a * ew_;
       if (cols_ == 1) {
         const float v = prewitt_mag2(u, m, d, 0, 0, 0);
         lo = std::min(lo, v);
         hi = std::max(hi, v);
-        mag[a * ew_] = v;
+        mag[0] = v;
         continue;
       }
       const float e0 = prewitt_mag2(u, m, d, 1, 0, 1);
@@ -84,7 +119,7 @@ class cen2019_image {
         const std::size_t j = e_first_ + c;
         const std::size_t jm = reflect_101(static_cast<std::ptrdiff_t>(j) - 1, cols_);
         const std::size_t jp = reflect_101(static_cast<std::ptrdiff_t>(j) + 1, cols_);
-        mag[a * ew_ + c] = prewitt_mag2(u, m, d, jm, j, jp);
+        mag[c] = prewitt_mag2(u, m, d, jm, j, jp);
       }
     }
     const double gmin = static_cast<double>(std::sqrt(lo));
@@ -92,16 +127,16 @@ class cen2019_image {
     const double scale =
         gmax - gmin > std::numeric_limits<double>::epsilon() ? 1.0 / (gmax - gmin) : 0.0;
     const double shift = -gmin * scale;
-    sp_.resize(rows_ * ew_);
-    h_.resize(rows_ * ew_);
     for (std::size_t a = 0; a < rows_; ++a) {
+      const Sample* src = scan.samples.data() + a * cols_ + e_first_;
+      float* hr = h_.data() + a * ew_;
+      float* sr = sp_.data() + a * ew_;
       for (std::size_t c = 0; c < ew_; ++c) {
-        const std::size_t i = a * ew_ + c;
-        const float g = static_cast<float>(static_cast<double>(std::sqrt(mag[i])) * scale + shift);
+        const float g = static_cast<float>(static_cast<double>(std::sqrt(hr[c])) * scale + shift);
         const float s =
-            static_cast<float>(static_cast<double>(db[a * cols_ + e_first_ + c]) - mean);
-        sp_[i] = s;
-        h_[i] = (1.0F - g) * s;
+            static_cast<float>(static_cast<double>(static_cast<float>(src[c]) * 0.5F) - mean);
+        sr[c] = s;
+        hr[c] = (1.0F - g) * s;
       }
     }
   }
@@ -126,8 +161,8 @@ class cen2019_image {
   std::size_t e_last_ = 0;
   std::size_t ew_ = 0;
   std::size_t c_first_off_ = 0;
-  std::vector<float> sp_;
-  std::vector<float> h_;
+  std::vector<float>& sp_;
+  std::vector<float>& h_;
 };
 
 }  // namespace radar_extract::extractors::detail
