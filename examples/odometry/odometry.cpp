@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
   std::string dataset, extractor, preset, out, format = "tum", plot;
   std::vector<std::string> params;
   double max_kitti_percent = 0.0;
-  bool quiet = false;
+  bool quiet = false, per_scan = false;
   app.add_option("--dataset", dataset, "oxford:DIR | boreas:DIR | sim-F1 | sim-F2 | ...")
       ->required();
   app.add_option("--extractor", extractor, "registry name (kstrong, ca, cfear, ...)")->required();
@@ -131,6 +131,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-kitti-percent", max_kitti_percent,
                  "exit non-zero if the KITTI translational error exceeds this (checks)");
   app.add_flag("--quiet", quiet, "no progress lines");
+  app.add_flag("--per-scan", per_scan,
+               "one line per scan: status, points, matches, iterations, twist, frame error");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -181,6 +183,25 @@ int main(int argc, char** argv) {
       if (gt_pose) {
         gt.push_back(*gt_pose);
         est_with_gt.push_back({r.timestamp_us, r.pose3});
+      }
+      if (per_scan) {
+        double err_t = 0.0, err_r = 0.0, gt_step = 0.0;
+        const std::size_t n_gt = gt.size();
+        if (gt_pose && n_gt >= 2) {
+          const re::se2 g = re::se2::from_se3(gt[n_gt - 2].pose.inverse() * gt[n_gt - 1].pose);
+          const re::se2 e =
+              re::se2::from_se3(est_with_gt[n_gt - 2].pose.inverse() * est_with_gt[n_gt - 1].pose);
+          const re::se2 d = g.inverse() * e;
+          err_t = std::hypot(d.x, d.y);
+          err_r = d.theta;
+          gt_step = std::hypot(g.x, g.y);
+        }
+        std::fprintf(stderr,
+                     "scan %5zu status %2u points %5zu matches %5zu it %2d v (%7.3f %7.3f %8.5f) "
+                     "gt step %6.3f m err %7.4f m %8.4f deg\n",
+                     k, static_cast<unsigned>(r.status), r.points_used, r.matches, r.iterations,
+                     r.velocity[0], r.velocity[1], r.velocity[2], gt_step, err_t,
+                     err_r * 180.0 / std::numbers::pi);
       }
       if (!quiet && (k % 25 == 0 || k == src.size))
         std::fprintf(

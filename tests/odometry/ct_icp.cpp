@@ -187,13 +187,16 @@ TEST_CASE("ct_icp: failures are flagged, the prior carries on, nothing is NaN") 
     const auto sparse = jittered_grid(9.0, 70.0, 4);
     auto shifted = sparse;
     for (auto& p : shifted) p.x() += 1.0;
+    // A weak twist prior, so the solve follows the scene and the gate has a jump to catch.
     ct_icp::settings s;
+    s.velocity_prior_sigma = {5.0, 5.0, 1.0};
     s.max_velocity_change_mps = 2.0;
     ct_icp icp(s);
     icp.start(t0, to_se2(pose0), v, shifted);
     check_prior(icp.register_cloud(observe(sparse, t0, scan_us, truth)), scan_status::diverged);
     // Without the gate the same scan is accepted and moves the estimate.
     ct_icp::settings ls;
+    ls.velocity_prior_sigma = s.velocity_prior_sigma;
     ls.max_velocity_change_mps = 100.0;
     ls.max_yaw_rate_change_rps = 100.0;
     ct_icp loose(ls);

@@ -51,15 +51,21 @@ class ct_icp {
     bool motion_compensation = true;  ///< false: every point uses the pose at the scan time
     double doppler_beta = 0.0;        ///< range += beta * (ray . v): 0 turns the correction off
     std::array<double, 3> qc = {1.0, 1e-3, 1e-2};  ///< WNOA PSD (forward, lateral, yaw)
-    std::array<double, 3> velocity_prior_sigma = {5.0, 5.0, 1.0};  ///< weak prior on knot k's twist
+    /// Prior on knot k's twist around the previous window's estimate (m/s, m/s, rad/s). Tight
+    /// enough to carry the velocity from scan to scan (a loose one, 5 / 5 / 1, let the twist
+    /// be re-guessed from each scan alone: 5.9 % KITTI drift on sim-F2 instead of 1.2 %).
+    std::array<double, 3> velocity_prior_sigma = {0.3, 0.3, 0.05};
     /// true: knot k's pose is locked (vtr3 2023); false: free under a prior of
     /// `previous_pose_sigma` around the previous window's estimate, so this scan's points can
     /// still refine it (matters when the scan stamp is the first azimuth, as on Oxford).
     bool lock_previous_pose = true;
     std::array<double, 3> previous_pose_sigma = {0.05, 0.05, 0.002};  ///< x, y [m], heading [rad]
     double min_range_m = 2.0;                                         ///< points nearer are dropped
-    double max_range_m = 200.0;      ///< points farther are dropped
-    std::size_t min_points = 20;     ///< fewer usable points: prior only
+    double max_range_m = 200.0;   ///< points farther are dropped
+    std::size_t min_points = 20;  ///< fewer usable points: prior only
+    /// fewer usable points than this fraction of the previous scan's: prior only (a sudden
+    /// drop, e.g. a blocked sensor, leaves too little structure to trust); 0 turns it off
+    double min_points_ratio = 0.5;
     std::size_t min_matches = 15;    ///< fewer matches: prior only
     double min_matched_ratio = 0.2;  ///< matches / points below this: prior only
     int min_iterations = 2;          ///< ICP steps before convergence may be declared
@@ -70,7 +76,14 @@ class ct_icp {
     double max_velocity_change_mps = 5.0;  ///< per scan; larger jumps count as divergence
     double max_yaw_rate_change_rps = 1.5;  ///< per scan
     double degeneracy_ratio = 0.03;  ///< min/max eigenvalue of sum(n n^T) below this: degenerate
-    bool bootstrap = true;           ///< re-solve the second scan after undistorting the first
+    /// true: a degenerate scan also takes its heading and yaw rate from the prediction (few,
+    /// line-like points let the heading slip, and a wrong heading poisons the map).
+    bool degenerate_hold_heading = true;
+    /// After this many fallbacks in a row the velocity-jump gate is skipped once: its
+    /// reference twist is then only a stale prediction, and gating against a wrong one locks
+    /// the odometry in fallback for good. 0: always gate.
+    int gate_reset_after = 2;
+    bool bootstrap = true;  ///< re-solve the second scan after undistorting the first
     /// The second scan has no velocity to extrapolate: search translations within this radius
     /// (and headings within `initial_search_rad`) for the best overlap first; 0 turns it off.
     double initial_search_m = 8.0;
@@ -93,6 +106,9 @@ class ct_icp {
           bad("velocity_prior_sigma", "entries must be positive");
       if (!(min_range_m >= 0.0) || !(max_range_m > min_range_m))
         bad("min_range_m/max_range_m", "need 0 <= min < max");
+      if (!(min_points_ratio >= 0.0) || min_points_ratio >= 1.0)
+        bad("min_points_ratio", "must be in [0, 1)");
+      if (gate_reset_after < 0) bad("gate_reset_after", "must be >= 0");
       if (min_iterations < 1 || max_iterations < min_iterations)
         bad("min_iterations/max_iterations", "need 1 <= min <= max");
       if (solver_iterations < 1) bad("solver_iterations", "must be >= 1");
@@ -141,6 +157,7 @@ class ct_icp {
       prev_ = knot{t_end, vec3<double>::Zero(), vec3<double>::Zero()};
       first_ = prep;
       first_t_scan_ = cloud.scan_timestamp_us;
+      last_points_ = prep.q.size();
       const auto tm = clock::now();
       update_map(prep, *prev_, window{}, true);
       out.times.map_ms = ms_since(tm);
@@ -208,6 +225,8 @@ class ct_icp {
     out.iterations = w.iterations;
     out.converged = w.converged;
     out.status = w.status;
+    fallbacks_in_row_ = w.fallback ? fallbacks_in_row_ + 1 : 0;
+    last_points_ = prep.q.size();
 
     const auto tm = clock::now();
     update_map(prep, *prev_, w, true);
@@ -234,6 +253,8 @@ class ct_icp {
     map_.clear();
     first_ = prepared{};
     scans_ = 0;
+    fallbacks_in_row_ = 0;
+    last_points_ = 0;
   }
 
  private:
@@ -402,7 +423,8 @@ class ct_icp {
       w.status = w.status | why;
     };
     const std::size_t n = prep.q.size();
-    if (n < s_.min_points || map_.empty()) {
+    if (n < s_.min_points || map_.empty() ||
+        static_cast<double>(n) < s_.min_points_ratio * static_cast<double>(last_points_)) {
       fall_back(scan_status::too_few_points);
       return w;
     }
@@ -498,7 +520,8 @@ class ct_icp {
         }
       }
     }
-    if (jumped(w.vel1, k0.vel) || jumped(w.vel0, k0.vel)) {
+    if ((s_.gate_reset_after == 0 || fallbacks_in_row_ < s_.gate_reset_after) &&
+        (jumped(w.vel1, k0.vel) || jumped(w.vel0, k0.vel))) {
       fall_back(scan_status::diverged);
       return w;
     }
@@ -530,6 +553,11 @@ class ct_icp {
     const Eigen::Vector2d weak = eig.eigenvectors().col(0);
     const Eigen::Vector2d d = w.pose1.head<2>() - pred_pose.head<2>();
     w.pose1.head<2>() -= d.dot(weak) * weak;
+    if (s_.degenerate_hold_heading) {
+      w.pose1[2] = pred_pose[2];
+      w.vel0[2] = pred_vel[2];
+      w.vel1[2] = pred_vel[2];
+    }
     // The same direction in the body frame for the twists.
     const double c = std::cos(w.pose1[2]), s = std::sin(w.pose1[2]);
     const Eigen::Vector2d weak_body(c * weak.x() + s * weak.y(), -s * weak.x() + c * weak.y());
@@ -572,6 +600,8 @@ class ct_icp {
   prepared first_;
   std::int64_t first_t_scan_ = 0;
   std::size_t scans_ = 0;
+  int fallbacks_in_row_ = 0;
+  std::size_t last_points_ = 0;
 };
 
 }  // namespace radar_extract::odometry

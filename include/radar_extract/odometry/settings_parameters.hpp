@@ -34,6 +34,11 @@ namespace radar_extract::odometry {
           "initial_search_m",
           "bootstrap",
           "degeneracy_ratio",
+          "degenerate_hold_heading",
+          "gate_reset_after",
+          "min_points_ratio",
+          "velocity_prior_sigma_linear",
+          "velocity_prior_sigma_yaw",
           "max_velocity_change_mps"};
 }
 
@@ -112,6 +117,16 @@ inline void apply_parameter(ct_icp::settings& s, std::string_view key, std::stri
     s.bootstrap = boolean();
   else if (key == "degeneracy_ratio")
     s.degeneracy_ratio = real();
+  else if (key == "degenerate_hold_heading")
+    s.degenerate_hold_heading = boolean();
+  else if (key == "gate_reset_after")
+    s.gate_reset_after = static_cast<int>(whole());
+  else if (key == "min_points_ratio")
+    s.min_points_ratio = real();
+  else if (key == "velocity_prior_sigma_linear")
+    s.velocity_prior_sigma[0] = s.velocity_prior_sigma[1] = real();
+  else if (key == "velocity_prior_sigma_yaw")
+    s.velocity_prior_sigma[2] = real();
   else if (key == "max_velocity_change_mps")
     s.max_velocity_change_mps = real();
   else {
