@@ -13,6 +13,7 @@
 #include <radar_extract/error.hpp>
 #include <radar_extract/extractors/detail/columns.hpp>
 #include <radar_extract/extractors/detail/gaussian_kernel.hpp>
+#include <radar_extract/extractors/detail/simd.hpp>
 #include <radar_extract/extractors/fidelity.hpp>
 #include <radar_extract/point_cloud.hpp>
 #include <radar_extract/polar_scan.hpp>
@@ -105,10 +106,19 @@ void cen2018::extract(const polar_scan_view<Sample>& scan, point_cloud& out) con
     double mean = 0.0;
     std::array<std::uint32_t, 256> hist{};
     if constexpr (std::is_same_v<Sample, std::uint8_t>) {
-      std::uint64_t isum = 0;
-      for (std::size_t j = win.first; j < win.last; ++j) {
-        isum += row[j];
+      // Two histograms halve the store-to-load chains of runs of equal bytes; the sum
+      // comes from the histogram.
+      std::array<std::uint32_t, 256> hist2{};
+      std::size_t j = win.first;
+      for (; j + 1 < win.last; j += 2) {
         ++hist[row[j]];
+        ++hist2[row[j + 1]];
+      }
+      if (j < win.last) ++hist[row[j]];
+      std::uint64_t isum = 0;
+      for (std::size_t v = 0; v < 256; ++v) {
+        hist[v] += hist2[v];
+        isum += v * hist[v];
       }
       sum = static_cast<double>(isum) / 2.0;
     } else {
@@ -117,8 +127,12 @@ void cen2018::extract(const polar_scan_view<Sample>& scan, point_cloud& out) con
     mean = sum / n_mean;
     double max_abs_q = 0.0;
     for (std::size_t t = 0; t < q.size(); ++t) {
-      const std::size_t j = detail::reflect_101(
-          first - static_cast<std::ptrdiff_t>(mu) + static_cast<std::ptrdiff_t>(t), cols);
+      // reflect_101 (a division) only off the row's ends.
+      const std::ptrdiff_t jj =
+          first - static_cast<std::ptrdiff_t>(mu) + static_cast<std::ptrdiff_t>(t);
+      const std::size_t j = jj >= 0 && jj < static_cast<std::ptrdiff_t>(cols)
+                                ? static_cast<std::size_t>(jj)
+                                : detail::reflect_101(jj, cols);
       const double s = static_cast<double>(row[j]) / 2.0;
       q[t] = (j >= win.first && j < win.last) ? s - mean : s;
       qf[t] = static_cast<float>(q[t]);
@@ -147,14 +161,7 @@ void cen2018::extract(const polar_scan_view<Sample>& scan, point_cloud& out) con
     const double sigma_q = neg > 0 ? std::sqrt(sq / static_cast<double>(neg)) : 0.034;
     const double thres = zq * sigma_q;
     // 2. approximate blur in float (vectorises); exact double only where y could pass.
-    for (std::size_t i = 0; i < n; ++i) pf[i] = wf[0] * qf[i + mu];
-    for (std::size_t k = 1; k <= mu; ++k) {
-      const float wk = wf[k];
-      const float* lo = qf.data() + mu - k;
-      const float* hi = qf.data() + mu + k;
-      float* dst = pf.data();
-      for (std::size_t i = 0; i < n; ++i) dst[i] += wk * (lo[i] + hi[i]);
-    }
+    detail::symmetric_blur(qf.data() + mu, n, wf.data(), mu, pf.data());
     // |pf - p| is below ~1e-5 max|q| (float rounding over <= 2001 taps); keep 10x headroom.
     const double margin = 1e-4 * (1.0 + max_abs_q) * (1.0 + static_cast<double>(w.size()) / 61.0);
     const auto exact_p = [&](std::size_t i) {
