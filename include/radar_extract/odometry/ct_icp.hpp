@@ -63,9 +63,10 @@ class ct_icp {
     double min_range_m = 2.0;                                         ///< points nearer are dropped
     double max_range_m = 200.0;   ///< points farther are dropped
     std::size_t min_points = 20;  ///< fewer usable points: prior only
-    /// fewer usable points than this fraction of the previous scan's: prior only (a sudden
-    /// drop, e.g. a blocked sensor, leaves too little structure to trust); 0 turns it off
-    double min_points_ratio = 0.5;
+    /// Fewer usable points than this fraction of the previous scan's: prior only (a sudden
+    /// drop, e.g. a blocked sensor). Off (0) by default: with the tight twist prior the few
+    /// points still help (sim-F2 1 km: 1.09 % KITTI off vs 1.24 % at 0.5).
+    double min_points_ratio = 0.0;
     std::size_t min_matches = 15;    ///< fewer matches: prior only
     double min_matched_ratio = 0.2;  ///< matches / points below this: prior only
     int min_iterations = 2;          ///< ICP steps before convergence may be declared
