@@ -235,4 +235,13 @@ TEST_CASE("ct_icp: bad settings are input errors") {
   s = {};
   s.qc[1] = 0.0;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s = {};
+  s.min_points_ratio = 1.0;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s = {};
+  s.gate_reset_after = -1;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s = {};
+  s.velocity_prior_sigma[2] = 0.0;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
 }
