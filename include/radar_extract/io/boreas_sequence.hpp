@@ -78,7 +78,7 @@ inline std::optional<std::int64_t> boreas_folder_date_us(const std::string& name
 /// The range resolution of 3360-bin (CIR204) frames comes from the sequence date (the
 /// `boreas-YYYY-MM-DD-HH-MM` folder name, else the first frame's timestamp): 0.0596 m
 /// before 2021-09-21, 0.04381 m after; `options.range_resolution` overrides it.
-class boreas_sequence {
+class boreas_sequence : public detail::sequential_frames<boreas_sequence> {
  public:
   /// Opens `folder`; throws input_error if `radar/` is missing or has no frames.
   explicit boreas_sequence(std::filesystem::path folder, boreas_sequence_options options = {})
@@ -142,21 +142,6 @@ class boreas_sequence {
       scan.set_range_resolution(date_resolution_);
     return scan;
   }
-  /// Reads the next frame into `scan`; false after the last one.
-  bool next(polar_scan<std::uint8_t>& scan) {
-    if (position_ >= times_.size()) return false;
-    scan = read_frame(position_++);
-    return true;
-  }
-  /// Index of the frame `next()` reads.
-  [[nodiscard]] std::size_t position() const noexcept { return position_; }
-  /// Makes `next()` start again from frame `i`.
-  void seek(std::size_t i = 0) noexcept { position_ = std::min(i, times_.size()); }
-  /// All frames in order for range-for (`for (const auto& scan : seq.frames())`), read
-  /// one at a time through `next()`; starts again from frame 0.
-  [[nodiscard]] detail::frame_range<boreas_sequence> frames() noexcept {
-    return detail::frame_range<boreas_sequence>(*this);
-  }
 
  private:
   std::filesystem::path folder_;
@@ -164,7 +149,6 @@ class boreas_sequence {
   std::vector<std::int64_t> times_;
   std::vector<boreas_pose_record> ground_truth_;
   double date_resolution_ = boreas_new_range_resolution;
-  std::size_t position_ = 0;
 };
 
 /// @brief Writes frames in the Boreas layout: `radar/<timestamp_us>.png` per scan and one

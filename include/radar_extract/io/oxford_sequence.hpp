@@ -73,7 +73,7 @@ struct oxford_sequence_options {
 /// `radar.timestamps` (else the PNG names). Ground truth is chained into absolute poses
 /// `T_first_k` (first frame = identity) as the Oxford SDK does; see oxford_odometry.hpp
 /// for the direction convention.
-class oxford_sequence {
+class oxford_sequence : public detail::sequential_frames<oxford_sequence> {
  public:
   /// Opens `folder`; throws input_error for a missing folder, an unreadable timestamps
   /// file, or ground truth that lacks a consecutive pair of the frames.
@@ -132,21 +132,6 @@ class oxford_sequence {
   [[nodiscard]] polar_scan<std::uint8_t> read_frame(std::size_t i) const {
     return read_navtech_png(frame_path(i), options_.png);
   }
-  /// Reads the next frame into `scan`; false after the last one.
-  bool next(polar_scan<std::uint8_t>& scan) {
-    if (position_ >= times_.size()) return false;
-    scan = read_frame(position_++);
-    return true;
-  }
-  /// Index of the frame `next()` reads.
-  [[nodiscard]] std::size_t position() const noexcept { return position_; }
-  /// Makes `next()` start again from frame `i`.
-  void seek(std::size_t i = 0) noexcept { position_ = std::min(i, times_.size()); }
-  /// All frames in order for range-for (`for (const auto& scan : seq.frames())`), read
-  /// one at a time through `next()`; starts again from frame 0.
-  [[nodiscard]] detail::frame_range<oxford_sequence> frames() noexcept {
-    return detail::frame_range<oxford_sequence>(*this);
-  }
 
  private:
   std::filesystem::path folder_;
@@ -155,7 +140,6 @@ class oxford_sequence {
   std::vector<std::int64_t> times_;
   trajectory ground_truth_;
   std::vector<Eigen::Isometry3d> relative_;
-  std::size_t position_ = 0;
 };
 
 }  // namespace radar_extract::io

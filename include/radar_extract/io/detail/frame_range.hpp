@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
@@ -51,6 +52,34 @@ class frame_range {
 
  private:
   Sequence* sequence_;
+};
+
+/// @brief The in-order reading shared by the sequence readers (CRTP): `Sequence` provides
+/// `size()` and `read_frame(i)`; this adds `next()`, `position()`, `seek()` and `frames()`.
+template <class Sequence>
+class sequential_frames {
+ public:
+  /// Reads the next frame into `scan`; false after the last one.
+  bool next(polar_scan<std::uint8_t>& scan) {
+    const auto& self = static_cast<const Sequence&>(*this);
+    if (position_ >= self.size()) return false;
+    scan = self.read_frame(position_++);
+    return true;
+  }
+  /// Index of the frame `next()` reads.
+  [[nodiscard]] std::size_t position() const noexcept { return position_; }
+  /// Makes `next()` start again from frame `i`.
+  void seek(std::size_t i = 0) noexcept {
+    position_ = std::min(i, static_cast<const Sequence&>(*this).size());
+  }
+  /// All frames in order for range-for (`for (const auto& scan : seq.frames())`), read
+  /// one at a time through `next()`; starts again from frame 0.
+  [[nodiscard]] frame_range<Sequence> frames() noexcept {
+    return frame_range<Sequence>(static_cast<Sequence&>(*this));
+  }
+
+ private:
+  std::size_t position_ = 0;
 };
 
 }  // namespace radar_extract::io::detail
