@@ -37,7 +37,7 @@ cmake --build build/asan -j "$jobs"
 
 step "clang ASan+UBSan tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build/asan -j "$jobs" --output-on-failure -LE package
+  ctest --test-dir build/asan -j "$jobs" --output-on-failure -LE "package|long"
 
 if [ -x tests/fuzz/run_smoke.sh ] || [ -f tests/fuzz/run_smoke.sh ]; then
   step "fuzz smoke runs (${fuzz_seconds}s each)"

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -175,6 +176,24 @@ inline void check_poses(std::span<const Eigen::Matrix4d> gt, std::span<const Eig
       throw input_error(where, "pose " + std::to_string(i) + " is not finite");
 }
 
+/// Mean errors of the segments selected by `in_bin`; nothing when `count <= min_count`.
+template <class InBin>
+[[nodiscard]] std::optional<error_bin> mean_segment_error(const kitti_result& result, double key,
+                                                          double min_count, InBin in_bin) {
+  error_bin b;
+  b.key = key;
+  for (const auto& s : result.segments)
+    if (in_bin(s)) {
+      b.translation_error += s.translation_per_m;
+      b.rotation_error += s.rotation_per_m;
+      ++b.count;
+    }
+  if (!(static_cast<double>(b.count) > min_count)) return std::nullopt;
+  b.translation_error /= static_cast<double>(b.count);
+  b.rotation_error /= static_cast<double>(b.count);
+  return b;
+}
+
 }  // namespace detail
 
 /// @brief The KITTI odometry devkit procedure (`evaluate_odometry.cpp`, `calcSequenceErrors`)
@@ -290,21 +309,11 @@ inline void check_poses(std::span<const Eigen::Matrix4d> gt, std::span<const Eig
                                                              std::span<const double> lengths_m,
                                                              double min_count = 2.5) {
   std::vector<error_bin> bins;
-  for (const double length : lengths_m) {
-    error_bin b;
-    b.key = length;
-    for (const auto& s : result.segments)
-      if (std::abs(s.length_m - length) < 1.0) {
-        b.translation_error += s.translation_per_m;
-        b.rotation_error += s.rotation_per_m;
-        ++b.count;
-      }
-    if (static_cast<double>(b.count) > min_count) {
-      b.translation_error /= static_cast<double>(b.count);
-      b.rotation_error /= static_cast<double>(b.count);
-      bins.push_back(b);
-    }
-  }
+  for (const double length : lengths_m)
+    if (auto b = detail::mean_segment_error(result, length, min_count, [&](const segment_error& s) {
+          return std::abs(s.length_m - length) < 1.0;
+        }))
+      bins.push_back(*b);
   return bins;
 }
 
@@ -320,19 +329,11 @@ inline void check_poses(std::span<const Eigen::Matrix4d> gt, std::span<const Eig
                                                             double min_count = 2.5) {
   std::vector<error_bin> bins;
   for (int k = 1; k <= 12; ++k) {
-    error_bin b;
-    b.key = 2.0 * k;
-    for (const auto& s : result.segments)
-      if (std::abs(s.speed_mps - b.key) < 2.0) {
-        b.translation_error += s.translation_per_m;
-        b.rotation_error += s.rotation_per_m;
-        ++b.count;
-      }
-    if (static_cast<double>(b.count) > min_count) {
-      b.translation_error /= static_cast<double>(b.count);
-      b.rotation_error /= static_cast<double>(b.count);
-      bins.push_back(b);
-    }
+    const double speed = 2.0 * k;
+    if (auto b = detail::mean_segment_error(result, speed, min_count, [&](const segment_error& s) {
+          return std::abs(s.speed_mps - speed) < 2.0;
+        }))
+      bins.push_back(*b);
   }
   return bins;
 }

@@ -152,16 +152,24 @@ inline void validate(const sensor_profile& p) {
   return p;
 }
 
+namespace detail {
+/// What both Boreas firmwares share: 3360 bins, -0.31 m range offset, no flag bytes.
+[[nodiscard]] inline sensor_profile boreas_profile(std::string name, double resolution_m) {
+  sensor_profile p;
+  p.name = std::move(name);
+  p.bin_count = 3360;
+  p.range_resolution_m = resolution_m;
+  p.range_offset_m = -0.31;
+  p.flag_value = 0;
+  return p;
+}
+}  // namespace detail
+
 /// Boreas CIR204 firmware before 2021-09-21 (paper dataset F1): 0.0596 m x 3360 bins,
 /// offset -0.31 m, lower noise floor, uneven azimuth spacing.
 [[nodiscard]] inline sensor_profile profile_f1() {
-  sensor_profile p;
-  p.name = "F1";
-  p.bin_count = 3360;
-  p.range_resolution_m = 0.0596;
-  p.range_offset_m = -0.31;
+  sensor_profile p = detail::boreas_profile("F1", 0.0596);
   p.encoder_wobble_counts = 1.5;
-  p.flag_value = 0;
   // Boreas bytes sit higher than Oxford's: the paper's K-strongest floor is 63.75 (F1).
   p.reference_byte = 112.0;
   p.noise_floor = {{0.0, 70.0},  {1.5, 55.0},  {2.5, 34.0},   {6.0, 38.0},  {15.0, 42.0},
@@ -172,12 +180,7 @@ inline void validate(const sensor_profile& p) {
 /// Boreas firmware after 2021-09-21 (paper dataset F2): 0.04381 m x 3360 bins, offset
 /// -0.31 m, higher noise floor (the paper's K-strongest floor is 89.25).
 [[nodiscard]] inline sensor_profile profile_f2() {
-  sensor_profile p;
-  p.name = "F2";
-  p.bin_count = 3360;
-  p.range_resolution_m = 0.04381;
-  p.range_offset_m = -0.31;
-  p.flag_value = 0;
+  sensor_profile p = detail::boreas_profile("F2", 0.04381);
   p.reference_byte = 124.0;
   p.noise_floor = {{0.0, 84.0},  {1.5, 70.0},  {2.5, 52.0},   {6.0, 58.0},  {15.0, 62.0},
                    {30.0, 60.0}, {60.0, 57.0}, {120.0, 55.0}, {200.0, 54.0}};
