@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include <radar_extract/cfar/cell_average.hpp>
 #include <radar_extract/cfar/concepts.hpp>
 #include <radar_extract/cfar/detail/block_sums.hpp>
+#include <radar_extract/cfar/detail/order_prescreen.hpp>
 #include <radar_extract/cfar/detail/workspace.hpp>
 #include <radar_extract/cfar/detector_law.hpp>
 #include <radar_extract/cfar/mean_bin_grouping.hpp>
@@ -86,6 +88,12 @@ struct detector {
     // together: each row's sum is a serial chain of adds, and interleaving independent
     // rows hides its latency while keeping every row's operations (and result) unchanged.
     constexpr std::size_t block = detail::workspace::rows;
+    constexpr bool ranked_bytes = RankedEstimator<Estimator> && !RowEstimator<Estimator> &&
+                                  !RunningSumEstimator<Estimator> &&
+                                  std::is_same_v<Sample, std::uint8_t> && Law::is_monotone;
+    detail::order_prescreen screen;
+    if constexpr (ranked_bytes)
+      screen = make_prescreen(rule, Law::table(), estimator.ranks(2 * w.cells, mode));
     for (std::size_t a0 = 0; a0 < scan.azimuth_count; a0 += block) {
       const std::size_t nb = std::min(block, scan.azimuth_count - a0);
       for (std::size_t r = 0; r < nb; ++r) {
@@ -102,14 +110,11 @@ struct detector {
           RunningSumEstimator<Estimator> && !RowEstimator<Estimator> && !requires {
         requires Estimator::needs_squares;
       };
-      constexpr bool ranked_bytes = RankedEstimator<Estimator> && !RowEstimator<Estimator> &&
-                                    !RunningSumEstimator<Estimator> &&
-                                    std::is_same_v<Sample, std::uint8_t> && Law::is_monotone;
       constexpr bool fused = plain_sums || ranked_bytes;
       if constexpr (ranked_bytes) {
         // One row at a time: interleaving rows does not pay for histograms (measured).
         for (std::size_t r = 0; r < nb; ++r)
-          ranked_rows<1>(scan, a0 + r, ws, bins, cuts, w, rule, r);
+          ranked_row(scan, a0 + r, ws, bins, cuts, w, rule, screen, r);
       }
       if constexpr (plain_sums) {
         if (nb == block) {
@@ -168,59 +173,78 @@ struct detector {
     return rule.decide(cut, z);
   }
 
-  /// Exact order statistics / trimmed means of NB 8-bit rows at once from sliding 256-level
-  /// histograms (the law is monotone, so ranking bytes ranks powers); a cursor follows the
-  /// first rank, and a trimmed mean walks the levels from there.
-  template <std::size_t NB, class Sample, class Rule>
-  void ranked_rows(const polar_scan_view<Sample>& scan, std::size_t a0, detail::workspace& ws,
-                   std::size_t bins, bin_span cuts, const reference_window& w, const Rule& rule,
-                   std::size_t first_row = 0) const {
+  /// Exact order statistics / trimmed means of one 8-bit row from a sliding 256-level
+  /// histogram (the law is monotone, so ranking bytes ranks powers).
+  ///
+  /// The histogram covers the whole span [j-g-n, j+g+n] (window, guard cells and CUT): two
+  /// updates per step instead of four. Counting the span over-counts the window, so the
+  /// cursor kept on the span's rank `first` is a *lower bound* of the window's level there,
+  /// which is all the pre-screen needs to clear most CUTs. Only the remaining CUTs take the
+  /// guard cells out, settle the cursor exactly on the window and compute Z exactly (a
+  /// trimmed mean walks the levels of its ranks).
+  template <class Sample, class Rule>
+  void ranked_row(const polar_scan_view<Sample>& scan, std::size_t a, detail::workspace& ws,
+                  std::size_t bins, bin_span cuts, const reference_window& w, const Rule& rule,
+                  const detail::order_prescreen& screen, std::size_t row_in_block) const {
     const std::size_t g = w.guard;
     const std::size_t n = w.cells;
     const rank_range rr = estimator.ranks(2 * n, mode);
     const bool single = rr.last == rr.first + 1;
     const auto& v = Law::table();
+    const std::uint8_t* b = scan.row(a).data();
+    const double* p = ws.power.data() + row_in_block * bins;
+    cell_state* st = ws.states.data() + row_in_block * bins;
+    auto& c = ws.counts[0];
+    c.fill(0);
     const std::size_t j0 = cuts.first - 1;
-    const std::uint8_t* b[NB];
-    const double* p[NB];
-    cell_state* st[NB];
-    detail::rank_cursor<false> lo[NB];
-    for (std::size_t r = 0; r < NB; ++r) {
-      b[r] = scan.row(a0 + r).data();
-      p[r] = ws.power.data() + (first_row + r) * bins;
-      st[r] = ws.states.data() + (first_row + r) * bins;
-      auto& c = ws.counts[r];
-      c.fill(0);
-      for (std::size_t i = j0 - g - n; i < j0 - g; ++i) ++c[b[r][i]];
-      for (std::size_t i = j0 + g + 1; i <= j0 + g + n; ++i) ++c[b[r][i]];
-      lo[r].reset(rr.first);
-      lo[r].settle(c, v);
-    }
+    for (std::size_t i = j0 - g - n; i <= j0 + g + n; ++i) ++c[b[i]];
+    detail::rank_cursor<false> lo;
+    lo.reset(rr.first);
+    lo.settle_down(c, v);
     const double denom = static_cast<double>(rr.last - rr.first);
     for (std::size_t j = cuts.first; j < cuts.last; ++j) {
-      for (std::size_t r = 0; r < NB; ++r) {
-        auto& c = ws.counts[r];
-        const std::uint8_t out1 = b[r][j - g - n - 1];
-        const std::uint8_t in1 = b[r][j - g - 1];
-        const std::uint8_t out2 = b[r][j + g];
-        const std::uint8_t in2 = b[r][j + g + n];
-        --c[out1];
-        ++c[in1];
-        --c[out2];
-        ++c[in2];
-        lo[r].on_remove(out1, v);
-        lo[r].on_add(in1, v);
-        lo[r].on_remove(out2, v);
-        lo[r].on_add(in2, v);
-        lo[r].settle(c, v);
-        // Ranks [first, last) walked level by level from the cursor: positive terms only,
-        // so no residue from values that left the window.
-        const double z =
-            single ? v[lo[r].level]
-                   : detail::ranked_sum(c, v, lo[r].level, lo[r].below, rr.first, rr.last) / denom;
-        st[r][j - cuts.first] =
-            single ? rule.decide(p[r][j], z) : decide_checked(rule, p[r], j, z, w);
+      const std::uint8_t out = b[j - g - n - 1];
+      const std::uint8_t in = b[j + g + n];
+      --c[out];
+      ++c[in];
+      lo.on_remove(out, v);
+      lo.on_add(in, v);
+      lo.settle_down(c, v);
+      const std::uint8_t cut_level = b[j];
+      if (lo.level >= screen.from[cut_level]) {
+        st[j - cuts.first] = screen.state[cut_level];
+        continue;
       }
+      for (std::size_t i = j - g; i <= j + g; ++i) {  // the window alone
+        --c[b[i]];
+        lo.on_remove(b[i], v);
+      }
+      lo.settle(c, v);
+      // Ranks [first, last) walked level by level from the cursor: positive terms only,
+      // so no residue from values that left the window.
+      const double z =
+          single ? v[lo.level]
+                 : detail::ranked_sum(c, v, lo.level, lo.below, rr.first, rr.last) / denom;
+      st[j - cuts.first] = single ? rule.decide(p[j], z) : decide_checked(rule, p, j, z, w);
+      for (std::size_t i = j - g; i <= j + g; ++i) {
+        ++c[b[i]];
+        lo.on_add(b[i], v);
+      }
+      lo.settle_down(c, v);
+    }
+  }
+
+  /// The pre-screen for the ranked path; rules not known to be monotone in Z get none.
+  template <class Rule>
+  [[nodiscard]] static detail::order_prescreen make_prescreen(const Rule& rule,
+                                                              const std::array<double, 256>& v,
+                                                              rank_range ranks) {
+    if constexpr (detail::monotone_rule<Rule>) {
+      return detail::make_order_prescreen(rule, v, ranks.last - ranks.first);
+    } else {
+      detail::order_prescreen p;
+      p.from.fill(256);
+      return p;
     }
   }
 

@@ -46,8 +46,9 @@ struct rank_cursor {
       err += lower ? std::abs(sum) : 0.0;
     }
   }
-  /// Moves back onto the level holding `rank` (a few steps for a sliding window).
-  void settle(const level_counts& count, const std::array<double, 256>& v) noexcept {
+  /// Moves down until `level` is a lower bound of the level holding `rank` again
+  /// (below <= rank); the cheap half of settle(), enough for the OS/TM pre-screen.
+  void settle_down(const level_counts& count, const std::array<double, 256>& v) noexcept {
     while (rank < below) {
       --level;
       below -= count[level];
@@ -56,6 +57,10 @@ struct rank_cursor {
         err += 2.0 * std::abs(sum);
       }
     }
+  }
+  /// Moves back onto the level holding `rank` (a few steps for a sliding window).
+  void settle(const level_counts& count, const std::array<double, 256>& v) noexcept {
+    settle_down(count, v);
     while (rank >= below + count[level]) {
       below += count[level];
       if constexpr (Sums) {
