@@ -201,6 +201,7 @@ struct detector {
     const std::size_t g = w.guard;
     const std::size_t n = w.cells;
     const rank_range rr = estimator.ranks(2 * n, mode);
+    const bool single = rr.last == rr.first + 1;
     const auto& v = Law::table();
     const std::uint8_t* b = scan.row(a).data();
     const double* p = ws.power.data() + row_in_block * bins;
@@ -212,6 +213,7 @@ struct detector {
     detail::rank_cursor<false> lo;
     lo.reset(rr.first);
     lo.settle_down(c, v);
+    const double denom = static_cast<double>(rr.last - rr.first);
     for (std::size_t j = cuts.first; j < cuts.last; ++j) {
       const std::uint8_t out = b[j - g - n - 1];
       const std::uint8_t in = b[j + g + n];
@@ -221,45 +223,27 @@ struct detector {
       lo.on_add(in, v);
       lo.settle_down(c, v);
       const std::uint8_t cut_level = b[j];
-      if (lo.level >= screen.from[cut_level]) [[likely]] {
+      if (lo.level >= screen.from[cut_level]) {
         st[j - cuts.first] = screen.state[cut_level];
-      } else {
-        lo = ranked_exact(c, lo, b, p, j, w, rr, rule, st[j - cuts.first]);
+        continue;
       }
-    }
-  }
-
-  /// The exact decision of CUT j for ranked_row, into `out` (kept out of line and the cursor
-  /// passed by value, so that the hot loop keeps it in registers): takes the guard cells and
-  /// the CUT out of the span histogram, settles the cursor exactly, computes Z, restores the
-  /// span and returns the cursor (again a lower bound for the span).
-  template <class Rule>
-  [[gnu::noinline]] detail::rank_cursor<false> ranked_exact(
-      detail::level_counts& c, detail::rank_cursor<false> lo, const std::uint8_t* b,
-      const double* p, std::size_t j, const reference_window& w, rank_range rr, const Rule& rule,
-      cell_state& out) const {
-    const auto& v = Law::table();
-    const std::size_t g = w.guard;
-    for (std::size_t i = j - g; i <= j + g; ++i) {  // the window alone
-      --c[b[i]];
-      lo.on_remove(b[i], v);
-    }
-    lo.settle(c, v);
-    if (rr.last == rr.first + 1) {
-      out = rule.decide(p[j], v[lo.level]);
-    } else {
+      for (std::size_t i = j - g; i <= j + g; ++i) {  // the window alone
+        --c[b[i]];
+        lo.on_remove(b[i], v);
+      }
+      lo.settle(c, v);
       // Ranks [first, last) walked level by level from the cursor: positive terms only,
       // so no residue from values that left the window.
-      const double z = detail::ranked_sum(c, v, lo.level, lo.below, rr.first, rr.last) /
-                       static_cast<double>(rr.last - rr.first);
-      out = decide_checked(rule, p, j, z, w);
+      const double z =
+          single ? v[lo.level]
+                 : detail::ranked_sum(c, v, lo.level, lo.below, rr.first, rr.last) / denom;
+      st[j - cuts.first] = single ? rule.decide(p[j], z) : decide_checked(rule, p, j, z, w);
+      for (std::size_t i = j - g; i <= j + g; ++i) {
+        ++c[b[i]];
+        lo.on_add(b[i], v);
+      }
+      lo.settle_down(c, v);
     }
-    for (std::size_t i = j - g; i <= j + g; ++i) {
-      ++c[b[i]];
-      lo.on_add(b[i], v);
-    }
-    lo.settle_down(c, v);
-    return lo;
   }
 
   /// The pre-screen for the ranked path; rules not known to be monotone in Z get none.
