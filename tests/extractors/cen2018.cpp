@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "extractors/reference/cen2018.hpp"
 
+#include <random>
+
 #include <doctest/doctest.h>
 
 #include <radar_extract/extractors/cen2018.hpp>
@@ -23,6 +25,47 @@ TEST_CASE("cen2018 equals the reference port on random scans, both fidelities") 
       }
     }
   }
+}
+
+TEST_CASE("cen2018 equals the reference on adversarial rows (extremes, spikes, steps)") {
+  // Rows that stress the pre-screen's bound and the float blur's margin.
+  rx::polar_scan<std::uint8_t> scan(9, 700, 0.1);
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> byte(0, 255);
+  for (std::size_t j = 0; j < 700; ++j) {
+    scan.at(0, j) = j % 2 == 0 ? 0 : 255;
+    scan.at(1, j) = j % 41 == 0 ? 255 : 0;
+    scan.at(2, j) = j % 59 == 0 ? 0 : 255;
+    scan.at(3, j) = j < 350 ? 5 : 250;
+    scan.at(4, j) = static_cast<std::uint8_t>((j * 255) / 700);
+    scan.at(5, j) = 90;
+    scan.at(6, j) = (j / 23) % 2 == 0 ? 255 : 30;
+    scan.at(7, j) = static_cast<std::uint8_t>(byte(rng));
+    scan.at(8, j) = static_cast<std::uint8_t>(j % 200 < 6 ? 240 : 40 + byte(rng) % 8);
+  }
+  for (const auto mode : {fidelity::as_coded, fidelity::paper}) {
+    for (const double sigma : {2.5, 6.0, 10.0}) {
+      for (const double zq : {0.5, 2.0, 3.5}) {
+        const cen2018 c{sigma, zq, 1.0, 65.0, mode};
+        const auto fast = rx::extract(c, scan.view());
+        CHECK(fast.size() > 0);
+        rx::test::check_same_points(fast, rx::test::reference::cen2018(scan.view(), c));
+      }
+    }
+  }
+}
+
+TEST_CASE("cen2018 reuses its per-thread workspace: other scans in between change nothing") {
+  const auto big = rx::test::random_scan(30, 1600, 31, 0.0432);
+  const auto small = rx::test::random_scan(5, 150, 32, 0.5);
+  const cen2018 c{10.0, 2.75};
+  const auto first = rx::extract(c, big.view());
+  CHECK(first.size() > 0);
+  const cen2018 wide{3.0, 1.5, 0.0, 1000.0};
+  rx::test::check_same_points(rx::extract(wide, small.view()),
+                              rx::test::reference::cen2018(small.view(), wide));
+  const auto again = rx::extract(c, big.view());
+  rx::test::check_same_points(again, first, 0.0);
 }
 
 TEST_CASE("cen2018 on float scans equals the reference") {

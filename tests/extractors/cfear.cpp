@@ -69,10 +69,35 @@ TEST_CASE("cfear timestamp interpolation guards the last azimuth") {
 TEST_CASE("cfear equals the reference on real Oxford scans (Table I parameters)") {
   const auto scans = rx::test::oxford_scans(rx::test::heavy_count() > 1 ? 2 : 1);
   for (const auto& scan : scans) {
-    const cfear c{20, 0.35, 0.5};
-    const auto fast = rx::extract(c, scan.view());
-    CHECK(fast.size() > 100);
-    rx::test::check_same_points(fast, rx::test::reference::cfear(scan.view(), c), 1e-6);
+    for (const double z_min : {0.35, 0.25}) {  // F2 and F1
+      const cfear c{20, z_min, 0.5};
+      const auto fast = rx::extract(c, scan.view());
+      CHECK(fast.size() > 100);
+      rx::test::check_same_points(fast, rx::test::reference::cfear(scan.view(), c), 1e-6);
+    }
+  }
+}
+
+TEST_CASE("cfear reuses its per-thread workspace: scans of other sizes in between change nothing") {
+  const auto big = rx::test::random_scan(80, 900, 21, 0.0596, -0.31);
+  const auto small = rx::test::random_scan(7, 200, 22, 0.2);
+  const cfear c{12, 0.3, 0.8, 24.0, 2.0, 50.0};
+  const auto first = rx::extract(c, big.view());
+  CHECK(first.size() > 0);
+  rx::test::check_same_points(rx::extract(c, small.view()),
+                              rx::test::reference::cfear(small.view(), c), 1e-6);
+  const auto again = rx::extract(c, big.view());
+  rx::test::check_same_points(again, first, 0.0);
+  rx::test::check_same_points(again, rx::test::reference::cfear(big.view(), c), 1e-6);
+}
+
+TEST_CASE("cfear with a radius far below the extent (buckets grown to bound the grid)") {
+  // 1e-4 m buckets over ~100 m would be 1e12 cells: the bucket side grows, results do not change.
+  const auto scan = rx::test::random_scan(30, 1500, 23, 0.0596);
+  for (const double r : {1e-4, 0.05}) {
+    const cfear c{25, 0.3, r};
+    rx::test::check_same_points(rx::extract(c, scan.view()),
+                                rx::test::reference::cfear(scan.view(), c), 1e-6);
   }
 }
 

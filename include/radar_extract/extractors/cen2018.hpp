@@ -11,6 +11,7 @@
 
 #include <radar_extract/concepts.hpp>
 #include <radar_extract/error.hpp>
+#include <radar_extract/extractors/detail/cen2018_screen.hpp>
 #include <radar_extract/extractors/detail/columns.hpp>
 #include <radar_extract/extractors/detail/gaussian_kernel.hpp>
 #include <radar_extract/extractors/detail/simd.hpp>
@@ -68,6 +69,26 @@ struct cen2018 {
                         std::size_t first, std::size_t last) const;
 };
 
+namespace detail {
+/// Per-thread scratch of Cen 2018, reused from scan to scan.
+template <class Sample>
+struct cen2018_workspace {
+  std::vector<float> qf;                  ///< float q over the reflected, extended row
+  std::vector<float> pf;                  ///< float blur of one block of candidates
+  std::vector<std::uint32_t> candidates;  ///< cells the band screen cannot exclude
+  std::vector<std::uint32_t> detected;    ///< cells with y > zq sigma_q
+  std::vector<double> p_exact;            ///< exact blur of the window (multipath only)
+  cen2018_screen_scratch<Sample> screen;
+};
+
+/// This thread's Cen 2018 workspace.
+template <class Sample>
+[[nodiscard]] cen2018_workspace<Sample>& cen2018_scratch() {
+  thread_local cen2018_workspace<Sample> w;
+  return w;
+}
+}  // namespace detail
+
 template <ScanSample Sample>
 void cen2018::extract(const polar_scan_view<Sample>& scan, point_cloud& out) const {
   validate();
@@ -88,128 +109,160 @@ void cen2018::extract(const polar_scan_view<Sample>& scan, point_cloud& out) con
   const std::vector<double> w = detail::gaussian_kernel(sigma_bins);
   const std::size_t mu = w.size() / 2;
   const std::size_t n = win.size();
+  const detail::cen2018_bands bands(w);
   // Symmetric float copy of the kernel for the fast approximate blur.
   std::vector<float> wf(mu + 1);
   for (std::size_t k = 0; k <= mu; ++k) wf[k] = static_cast<float>(w[mu + k]);
+  constexpr std::size_t block = 16;  // cells blurred at once around a candidate
 
-  std::vector<double> q(n + 2 * mu);  // q[t] is bin first - mu + t (reflected)
-  std::vector<float> qf(n + 2 * mu);
-  std::vector<float> pf(n);
-  std::vector<double> p_exact(remove_multipath ? n : 0);
+  auto& ws = detail::cen2018_scratch<Sample>();
+  // A block may run past the window's end: zero padding there (those cells are not read).
+  ws.qf.assign(n + 2 * mu + block, 0.0F);
+  ws.pf.resize(block);
+  if (remove_multipath) ws.p_exact.resize(n);
   std::vector<peak> peaks;
   const auto first = static_cast<std::ptrdiff_t>(win.first);
 
   for (std::size_t a = 0; a < scan.azimuth_count; ++a) {
     const Sample* row = scan.row(a).data();
     // 1. mean over the window; sums of half-integers are exact, so order does not matter.
-    double sum = 0.0;
     double mean = 0.0;
-    std::array<std::uint32_t, 256> hist{};
-    if constexpr (std::is_same_v<Sample, std::uint8_t>) {
-      // Two histograms halve the store-to-load chains of runs of equal bytes; the sum
-      // comes from the histogram.
-      std::array<std::uint32_t, 256> hist2{};
-      std::size_t j = win.first;
-      for (; j + 1 < win.last; j += 2) {
-        ++hist[row[j]];
-        ++hist2[row[j + 1]];
-      }
-      if (j < win.last) ++hist[row[j]];
-      std::uint64_t isum = 0;
-      for (std::size_t v = 0; v < 256; ++v) {
-        hist[v] += hist2[v];
-        isum += v * hist[v];
-      }
-      sum = static_cast<double>(isum) / 2.0;
-    } else {
-      for (std::size_t j = win.first; j < win.last; ++j) sum += static_cast<double>(row[j]) / 2.0;
-    }
-    mean = sum / n_mean;
-    double max_abs_q = 0.0;
-    for (std::size_t t = 0; t < q.size(); ++t) {
-      // reflect_101 (a division) only off the row's ends.
-      const std::ptrdiff_t jj =
-          first - static_cast<std::ptrdiff_t>(mu) + static_cast<std::ptrdiff_t>(t);
-      const std::size_t j = jj >= 0 && jj < static_cast<std::ptrdiff_t>(cols)
-                                ? static_cast<std::size_t>(jj)
-                                : detail::reflect_101(jj, cols);
-      const double s = static_cast<double>(row[j]) / 2.0;
-      q[t] = (j >= win.first && j < win.last) ? s - mean : s;
-      qf[t] = static_cast<float>(q[t]);
-      max_abs_q = std::max(max_abs_q, std::abs(q[t]));
-    }
-    // 3. sigma_q from the negative residuals of the window.
-    double sq = 0.0;
+    double sample_max = 255.0;  // bound on |sample| over the row
+    double sq = 0.0;            // 3. sum of 2 q^2 over the negative q of the window
     std::size_t neg = 0;
     if constexpr (std::is_same_v<Sample, std::uint8_t>) {
-      for (int v = 0; v < 256; ++v) {
-        const double d = v / 2.0 - mean;
-        if (d < 0 && hist[static_cast<std::size_t>(v)] > 0) {
-          sq += static_cast<double>(hist[static_cast<std::size_t>(v)]) * (2 * (d * d));
-          neg += hist[static_cast<std::size_t>(v)];
-        }
+      mean = static_cast<double>(detail::byte_sum(row + win.first, n)) / 2.0 / n_mean;
+      // q = b/2 - mean < 0 exactly when b < t; with c = t - 1, d = c - b and delta = c/2 - mean,
+      // 2 q^2 = 2 (delta - d/2)^2 summed from exact integer moments (no cancellation).
+      int t = std::clamp(static_cast<int>(std::ceil(2.0 * mean)), 0, 256);
+      while (t > 0 && !((t - 1) / 2.0 < mean)) --t;
+      while (t < 256 && t / 2.0 < mean) ++t;
+      if (t > 0) {
+        const auto c = static_cast<std::uint8_t>(t - 1);
+        const auto m = detail::moments_at_or_below(row + win.first, n, c);
+        const double delta = c / 2.0 - mean;
+        neg = m.count;
+        sq = 2.0 * (static_cast<double>(m.count) * (delta * delta) -
+                    delta * static_cast<double>(m.sum) + static_cast<double>(m.sum_sq) / 4.0);
       }
     } else {
-      for (std::size_t i = 0; i < n; ++i) {
-        const double v = q[i + mu];
+      double sum = 0.0;
+      for (std::size_t j = win.first; j < win.last; ++j) sum += static_cast<double>(row[j]) / 2.0;
+      mean = sum / n_mean;
+      sample_max = 0.0;
+      for (std::size_t j = 0; j < cols; ++j)
+        sample_max = std::max(sample_max, std::abs(static_cast<double>(row[j])));
+      for (std::size_t j = win.first; j < win.last; ++j) {
+        const double v = static_cast<double>(row[j]) / 2.0 - mean;
         if (v < 0) {
           sq += 2 * (v * v);
           ++neg;
         }
       }
     }
+    // q as the reference computes it: raw dB outside the window, minus the mean inside.
+    const auto q_at = [&](std::ptrdiff_t jj) {
+      const std::size_t j = jj >= 0 && jj < static_cast<std::ptrdiff_t>(cols)
+                                ? static_cast<std::size_t>(jj)
+                                : detail::reflect_101(jj, cols);
+      const double sv = static_cast<double>(row[j]) / 2.0;
+      return (j >= win.first && j < win.last) ? sv - mean : sv;
+    };
     const double sigma_q = neg > 0 ? std::sqrt(sq / static_cast<double>(neg)) : 0.034;
     const double thres = zq * sigma_q;
-    // 2. approximate blur in float (vectorises); exact double only where y could pass.
-    detail::symmetric_blur(qf.data() + mu, n, wf.data(), mu, pf.data());
-    // |pf - p| is below ~1e-5 max|q| (float rounding over <= 2001 taps); keep 10x headroom.
+    const double half_inv_var = 0.5 / (sigma_q * sigma_q);
+    // 2a. band screen (sample units): most cells are excluded without any blur. The float
+    // sums of the screen are off by < 2^-22 K scale; the margin is 100x that.
+    const double scale = 1.0 + sample_max + 2.0 * std::abs(mean) + 2.0 * thres;
+    const double screen_margin = 1e-5 * static_cast<double>(bands.radius.size() + 2) * scale;
+    ws.candidates.clear();
+    detail::cen2018_screen_row(row + win.first, n, bands, 2.0 * (thres + mean) - screen_margin,
+                               2.0 * thres - screen_margin, ws.screen, ws.candidates);
+    // 2b. float q over the reflected extended row, for the blur of the candidates' blocks.
+    float* qf = ws.qf.data();
+    for (std::size_t t = 0; t < mu; ++t) {
+      qf[t] = static_cast<float>(q_at(first - static_cast<std::ptrdiff_t>(mu - t)));
+      qf[mu + n + t] = static_cast<float>(q_at(first + static_cast<std::ptrdiff_t>(n + t)));
+    }
+    if constexpr (std::is_same_v<Sample, std::uint8_t>) {
+      detail::bytes_affine(row + win.first, n, 0.5F, -static_cast<float>(mean), qf + mu);
+    } else {
+      for (std::size_t i = 0; i < n; ++i)
+        qf[mu + i] = static_cast<float>(static_cast<double>(row[win.first + i]) / 2.0 - mean);
+    }
+    // |pf - p| is below ~1e-5 max|q| (float rounding over <= 2001 taps, and of q itself, whose
+    // float copy is off by < 2^-23 (|q| + |mean|)); keep 10x headroom.
+    const double max_abs_q = sample_max / 2.0 + std::abs(mean);
     const double margin = 1e-4 * (1.0 + max_abs_q) * (1.0 + static_cast<double>(w.size()) / 61.0);
+    // |dy/dp| <= 1 + 2 exp(-3/2) < 1.45, so y(p) is within 1.45 margin of y(pf).
+    const double y_margin = 1.45 * margin;
     const auto exact_p = [&](std::size_t i) {
       double p = 0.0;
-      for (std::size_t t = 0; t < w.size(); ++t) p += w[t] * q[i + t];
+      const std::ptrdiff_t base =
+          first - static_cast<std::ptrdiff_t>(mu) + static_cast<std::ptrdiff_t>(i);
+      for (std::size_t t = 0; t < w.size(); ++t)
+        p += w[t] * q_at(base + static_cast<std::ptrdiff_t>(t));
       return p;
     };
-    // 4-5. detection and mean-bin grouping.
-    peaks.clear();
-    double run_sum = 0.0;
-    std::size_t run_count = 0;
-    Sample run_max{};
-    std::size_t run_best = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double qv = q[i + mu];
-      const double pa = static_cast<double>(pf[i]);
-      const double bound = std::max(pa + margin, 0.0) + std::max(qv - pa + margin, 0.0);
-      bool detected = false;
-      if (bound > thres - 1e-9 * (1.0 + std::abs(qv))) {
-        const double p = exact_p(i);
-        const double zqp = (qv - p) / sigma_q;
-        const double zp = p / sigma_q;
-        const double nqp = std::exp(-0.5 * (zqp * zqp));
-        const double npp = std::exp(-0.5 * (zp * zp));
-        const double y = qv * (1 - nqp) + p * (nqp - npp);
-        detected = y > thres;
+    const auto attenuated = [&](double qv, double p) {
+      const double zqp = (qv - p) / sigma_q;
+      const double zp = p / sigma_q;
+      const double nqp = std::exp(-0.5 * (zqp * zqp));
+      const double npp = std::exp(-0.5 * (zp * zp));
+      return qv * (1 - nqp) + p * (nqp - npp);
+    };
+    // 2c-4. float blur per block of candidates, the cheap bound, y at the float blur, and the
+    // exact double blur in the reference's tap order only where that cannot decide.
+    ws.detected.clear();
+    std::size_t block_first = 0;
+    std::size_t block_end = 0;
+    for (const std::uint32_t c : ws.candidates) {
+      const std::size_t i = c;
+      if (i >= block_end) {
+        block_first = i;
+        block_end = i + block;
+        detail::symmetric_blur(qf + mu + i, block, wf.data(), mu, ws.pf.data());
       }
-      const std::size_t j = win.first + i;
-      if (detected) {
-        if (run_count == 0 || row[j] > run_max) {
+      const double qv = static_cast<double>(row[win.first + i]) / 2.0 - mean;  // inside
+      const double pa = static_cast<double>(ws.pf[i - block_first]);
+      // f(x) = x (1 - exp(-x^2 / 2 sigma_q^2)) <= max(x, 0) min(1, x^2 / 2 sigma_q^2), increasing:
+      // y = f(q-p) + f(p) is bounded at the ends of p in [pa - margin, pa + margin].
+      const double eps = 1e-9 * (1.0 + std::abs(qv) + std::abs(pa));
+      const double x1 = std::max(qv - pa + margin, 0.0);
+      const double x2 = std::max(pa + margin, 0.0);
+      const double bound =
+          x1 * std::min(1.0, x1 * x1 * half_inv_var) + x2 * std::min(1.0, x2 * x2 * half_inv_var);
+      if (!(bound > thres - eps)) continue;
+      const double ya = attenuated(qv, pa);
+      bool detected = ya > thres + y_margin + eps;
+      if (!detected && ya > thres - y_margin - eps) detected = attenuated(qv, exact_p(i)) > thres;
+      if (detected) ws.detected.push_back(c);
+    }
+    // 5. mean-bin grouping of consecutive detections.
+    peaks.clear();
+    for (std::size_t d = 0; d < ws.detected.size();) {
+      std::size_t e = d + 1;
+      while (e < ws.detected.size() && ws.detected[e] == ws.detected[e - 1] + 1) ++e;
+      const std::size_t i_last = ws.detected[e - 1];
+      if (i_last + 1 == n && mode == fidelity::as_coded) break;  // open at the window end
+      double run_sum = 0.0;
+      Sample run_max{};
+      std::size_t run_best = 0;
+      for (std::size_t t = d; t < e; ++t) {
+        const std::size_t j = win.first + ws.detected[t];
+        if (t == d || row[j] > run_max) {
           run_max = row[j];
           run_best = j;
         }
         run_sum += static_cast<double>(j);
-        ++run_count;
-      } else if (run_count > 0) {
-        peaks.push_back(
-            {run_sum / static_cast<double>(run_count), run_best, static_cast<float>(run_max)});
-        run_sum = 0.0;
-        run_count = 0;
       }
-    }
-    if (run_count > 0 && mode == fidelity::paper)
       peaks.push_back(
-          {run_sum / static_cast<double>(run_count), run_best, static_cast<float>(run_max)});
+          {run_sum / static_cast<double>(e - d), run_best, static_cast<float>(run_max)});
+      d = e;
+    }
     if (remove_multipath && peaks.size() > 1) {
-      for (std::size_t i = 0; i < n; ++i) p_exact[i] = exact_p(i);
-      multipath_filter(peaks, p_exact, win.first, win.last);
+      for (std::size_t i = 0; i < n; ++i) ws.p_exact[i] = exact_p(i);
+      multipath_filter(peaks, ws.p_exact, win.first, win.last);
     }
     for (const peak& pk : peaks) {
       out.push_back(make_point(scan.range_of_bin(pk.mean_bin), scan.azimuths_rad[a],

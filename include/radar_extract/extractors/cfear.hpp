@@ -112,6 +112,44 @@ std::pair<std::int64_t, std::size_t> cfear::interpolate_time(const polar_scan_vi
   return {static_cast<std::int64_t>(t), static_cast<std::size_t>(index)};
 }
 
+namespace detail {
+
+/// Per-thread scratch of CFEAR, reused from scan to scan (no allocation once warmed up).
+struct cfear_workspace {
+  struct point {
+    double x;
+    double y;
+    float intensity;
+    std::uint32_t azimuth;
+  };
+  std::vector<point> pf;                        ///< K-strongest points, in the authors' P_f order
+  std::vector<std::pair<long, long>> cells;     ///< occupied grid cells, unique
+  std::vector<std::pair<long, long>> slot_key;  ///< open-addressing set of cells
+  std::vector<std::uint32_t> slot_stamp;        ///< slot in use when equal to `stamp`
+  std::uint32_t stamp = 0;
+  std::vector<std::uint32_t> bucket_of;  ///< dense bucket index of each point
+  std::vector<std::uint32_t> start;      ///< CSR: first point of each bucket (+1 end)
+  std::vector<std::uint32_t> order;      ///< P_f indices grouped by bucket, P_f order within
+  std::vector<std::uint32_t> members;
+  std::vector<ranked_bin<std::uint8_t>> top8;
+  std::vector<ranked_bin<float>> topf;
+};
+
+/// This thread's CFEAR workspace.
+[[nodiscard]] inline cfear_workspace& cfear_scratch() {
+  thread_local cfear_workspace w;
+  return w;
+}
+
+/// Mixes a cell's coordinates into a table index.
+[[nodiscard]] inline std::size_t cell_hash(long gx, long gy) noexcept {
+  const auto h = (static_cast<std::uint64_t>(gx) * 0x9E3779B97F4A7C15ULL) ^
+                 (static_cast<std::uint64_t>(gy) * 0xC2B2AE3D27D4EB4FULL);
+  return static_cast<std::size_t>(h ^ (h >> 29));
+}
+
+}  // namespace detail
+
 template <ScanSample Sample>
 void cfear::extract(const polar_scan_view<Sample>& scan, point_cloud& out) const {
   validate();
@@ -120,20 +158,22 @@ void cfear::extract(const polar_scan_view<Sample>& scan, point_cloud& out) const
                                           scan.range_offset, scan.bin_count);
   if (cols.empty()) return;
   const bool coded = mode == fidelity::as_coded;
+  auto& ws = detail::cfear_scratch();
   // 1. K-strongest, best first per row (the order the authors' sort leaves, ties aside).
-  struct fpoint {
-    double x;
-    double y;
-    float intensity;
-    std::uint32_t azimuth;
-  };
-  std::vector<fpoint> pf;
-  pf.reserve(scan.azimuth_count * k);
+  auto& pf = ws.pf;
+  pf.clear();
   {
     const int floor_byte = detail::smallest_passing_byte([this](double v) { return passes(v); });
     if (std::is_same_v<Sample, std::uint8_t> && floor_byte > 255) return;
     const auto byte_floor = static_cast<std::uint8_t>(floor_byte > 255 ? 255 : floor_byte);
-    std::vector<detail::ranked_bin<Sample>> top;
+    auto& top = [&]() -> auto& {
+      if constexpr (std::is_same_v<Sample, std::uint8_t>) {
+        return ws.top8;
+      } else {
+        return ws.topf;
+      }
+    }
+    ();
     top.reserve(k + 1);
     const auto res_f = static_cast<float>(scan.range_resolution);
     for (std::size_t a = 0; a < scan.azimuth_count; ++a) {
@@ -160,32 +200,92 @@ void cfear::extract(const polar_scan_view<Sample>& scan, point_cloud& out) const
     }
   }
   if (pf.empty()) return;
-  // 2. occupied cells, unique, in first-occurrence order does not matter (output is sorted).
+  const std::size_t np = pf.size();
+  // 2. occupied cells, unique (an open-addressing set; the order does not matter, the output
+  // is sorted).
   const double grid = coded ? static_cast<double>(as_coded_grid_m) : r / f;
-  std::vector<std::pair<long, long>> cells(pf.size());
-  for (std::size_t i = 0; i < pf.size(); ++i) {
-    if (coded) {
-      cells[i] = {static_cast<long>(static_cast<float>(pf[i].x) / as_coded_grid_m),
-                  static_cast<long>(static_cast<float>(pf[i].y) / as_coded_grid_m)};
-    } else {
-      cells[i] = {static_cast<long>(std::floor(pf[i].x / grid)),
-                  static_cast<long>(std::floor(pf[i].y / grid))};
+  {
+    std::size_t cap = 16;
+    while (cap < 2 * np) cap *= 2;
+    if (ws.slot_key.size() < cap) {
+      ws.slot_key.assign(cap, {});
+      ws.slot_stamp.assign(cap, 0);
+      ws.stamp = 0;
+    }
+    cap = ws.slot_key.size();
+    if (++ws.stamp == 0) {  // wrapped: clear once every 2^32 scans
+      std::fill(ws.slot_stamp.begin(), ws.slot_stamp.end(), 0U);
+      ws.stamp = 1;
+    }
+    ws.cells.clear();
+    for (const auto& p : pf) {
+      long gx = 0;
+      long gy = 0;
+      if (coded) {
+        gx = static_cast<long>(static_cast<float>(p.x) / as_coded_grid_m);
+        gy = static_cast<long>(static_cast<float>(p.y) / as_coded_grid_m);
+      } else {
+        gx = static_cast<long>(std::floor(p.x / grid));
+        gy = static_cast<long>(std::floor(p.y / grid));
+      }
+      for (std::size_t h = detail::cell_hash(gx, gy) & (cap - 1);; h = (h + 1) & (cap - 1)) {
+        if (ws.slot_stamp[h] != ws.stamp) {
+          ws.slot_stamp[h] = ws.stamp;
+          ws.slot_key[h] = {gx, gy};
+          ws.cells.emplace_back(gx, gy);
+          break;
+        }
+        if (ws.slot_key[h] == std::make_pair(gx, gy)) break;
+      }
     }
   }
-  std::sort(cells.begin(), cells.end());
-  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-  // Bucket P_f by cells a little larger than r, so every neighbour is in the 3x3 block.
-  const double bucket = r * 1.0001;
-  std::vector<std::pair<std::pair<long, long>, std::uint32_t>> buckets(pf.size());
-  for (std::size_t i = 0; i < pf.size(); ++i) {
-    buckets[i] = {{static_cast<long>(std::floor(pf[i].x / bucket)),
-                   static_cast<long>(std::floor(pf[i].y / bucket))},
-                  static_cast<std::uint32_t>(i)};
+  // Dense buckets of side >= 1.0001 r (grown if the extent would need too many), so every
+  // neighbour within r of a centre is in the 3x3 buckets around it; CSR by counting sort, which
+  // keeps P_f order within a bucket.
+  double min_x = pf[0].x;
+  double max_x = pf[0].x;
+  double min_y = pf[0].y;
+  double max_y = pf[0].y;
+  for (const auto& p : pf) {
+    min_x = std::min(min_x, p.x);
+    max_x = std::max(max_x, p.x);
+    min_y = std::min(min_y, p.y);
+    max_y = std::max(max_y, p.y);
   }
-  std::sort(buckets.begin(), buckets.end());
-  std::vector<std::uint32_t> members;
+  constexpr double max_buckets = 1 << 20;
+  double bucket = r * 1.0001;
+  const double span_x = max_x - min_x + bucket;
+  const double span_y = max_y - min_y + bucket;
+  if (span_x / bucket * (span_y / bucket) > max_buckets)
+    bucket = std::sqrt(span_x * span_y / max_buckets) * 1.01;
+  const auto bx0 = static_cast<long>(std::floor(min_x / bucket));
+  const auto by0 = static_cast<long>(std::floor(min_y / bucket));
+  const auto nbx =
+      static_cast<std::size_t>(static_cast<long>(std::floor(max_x / bucket)) - bx0 + 1);
+  const auto nby =
+      static_cast<std::size_t>(static_cast<long>(std::floor(max_y / bucket)) - by0 + 1);
+  const auto bucket_x = [&](double x) { return static_cast<long>(std::floor(x / bucket)) - bx0; };
+  const auto bucket_y = [&](double y) { return static_cast<long>(std::floor(y / bucket)) - by0; };
+  ws.start.assign(nbx * nby + 1, 0U);
+  ws.bucket_of.resize(np);
+  for (std::size_t i = 0; i < np; ++i) {
+    const auto b = static_cast<std::uint32_t>(static_cast<std::size_t>(bucket_x(pf[i].x)) * nby +
+                                              static_cast<std::size_t>(bucket_y(pf[i].y)));
+    ws.bucket_of[i] = b;
+    ++ws.start[b + 1];
+  }
+  for (std::size_t b = 1; b < ws.start.size(); ++b) ws.start[b] += ws.start[b - 1];
+  ws.order.resize(np);
+  {
+    // start[b] serves as the fill cursor of bucket b, then is shifted back.
+    for (std::size_t i = 0; i < np; ++i)
+      ws.order[ws.start[ws.bucket_of[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t b = ws.start.size() - 1; b > 0; --b) ws.start[b] = ws.start[b - 1];
+    ws.start[0] = 0;
+  }
+  auto& members = ws.members;
   const std::size_t first_out = out.size();
-  for (const auto& [gx, gy] : cells) {
+  for (const auto& [gx, gy] : ws.cells) {
     double cx = 0.0;
     double cy = 0.0;
     if (coded) {
@@ -197,24 +297,28 @@ void cfear::extract(const polar_scan_view<Sample>& scan, point_cloud& out) const
     }
     // 3. neighbours within r, in P_f order (the authors' brute-force order).
     members.clear();
-    const auto bx = static_cast<long>(std::floor(cx / bucket));
-    const auto by = static_cast<long>(std::floor(cy / bucket));
-    for (long ix = bx - 1; ix <= bx + 1; ++ix) {
-      for (long iy = by - 1; iy <= by + 1; ++iy) {
-        auto it = std::lower_bound(buckets.begin(), buckets.end(),
-                                   std::make_pair(std::make_pair(ix, iy), std::uint32_t{0}));
-        for (; it != buckets.end() && it->first == std::make_pair(ix, iy); ++it) {
-          const fpoint& p = pf[it->second];
-          bool inside = false;
-          if (coded) {
-            const float dx = static_cast<float>(cx) - static_cast<float>(p.x);
-            const float dy = static_cast<float>(cy) - static_cast<float>(p.y);
-            inside = static_cast<double>(std::sqrt(dx * dx + dy * dy)) < r;
-          } else {
-            inside = std::hypot(cx - p.x, cy - p.y) < r;
-          }
-          if (inside) members.push_back(it->second);
+    const long bx = bucket_x(cx);
+    const long by = bucket_y(cy);
+    const long y_lo = std::max(by - 1, 0L);
+    const long y_hi = std::min(by + 1, static_cast<long>(nby) - 1);
+    const float fcx = static_cast<float>(cx);
+    const float fcy = static_cast<float>(cy);
+    for (long ix = std::max(bx - 1, 0L);
+         ix <= std::min(bx + 1, static_cast<long>(nbx) - 1) && y_lo <= y_hi; ++ix) {
+      const std::size_t row0 = static_cast<std::size_t>(ix) * nby;
+      const std::uint32_t o_end = ws.start[row0 + static_cast<std::size_t>(y_hi) + 1];
+      for (std::uint32_t o = ws.start[row0 + static_cast<std::size_t>(y_lo)]; o < o_end; ++o) {
+        const std::uint32_t m = ws.order[o];
+        const auto& p = pf[m];
+        bool inside = false;
+        if (coded) {
+          const float dx = fcx - static_cast<float>(p.x);
+          const float dy = fcy - static_cast<float>(p.y);
+          inside = static_cast<double>(std::sqrt(dx * dx + dy * dy)) < r;
+        } else {
+          inside = std::hypot(cx - p.x, cy - p.y) < r;
         }
+        if (inside) members.push_back(m);
       }
     }
     if (members.size() < min_points) continue;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
@@ -37,11 +38,17 @@ void top_k_row(const Sample* row, cfar::bin_span cols, std::size_t k, std::uint8
   };
   if constexpr (std::is_same_v<Sample, std::uint8_t>) {
     std::size_t j = cols.first;
+    std::uint8_t skip_below = byte_floor;
     while (j < cols.last) {
-      j += first_at_least(row + j, cols.last - j, byte_floor);
+      j += first_at_least(row + j, cols.last - j, skip_below);
       if (j >= cols.last) break;
       offer(j);
       ++j;
+      // Once full, only a strictly stronger bin can enter: skip everything else.
+      if (top.size() == k) {
+        if (top.back().value == 255) break;
+        skip_below = std::max(byte_floor, static_cast<std::uint8_t>(top.back().value + 1));
+      }
     }
   } else {
     for (std::size_t j = cols.first; j < cols.last; ++j) {

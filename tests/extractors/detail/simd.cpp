@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include <radar_extract/extractors/detail/simd.hpp>
+
+namespace ex = radar_extract::extractors;
+
+namespace {
+
+std::vector<std::uint8_t> random_bytes(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::vector<std::uint8_t> v(n);
+  for (auto& b : v) b = static_cast<std::uint8_t>(byte(rng));
+  for (std::size_t j = 0; j + 10 < n; j += 97)
+    std::fill_n(v.begin() + static_cast<long>(j), 10, 255);
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("first_at_least finds the first byte at or above the floor") {
+  const auto v = random_bytes(300, 1);
+  for (const int t : {0, 1, 100, 254, 255}) {
+    for (const std::size_t start : {0UL, 5UL, 33UL}) {
+      std::size_t ref = v.size() - start;
+      for (std::size_t i = start; i < v.size(); ++i)
+        if (v[i] >= t) {
+          ref = i - start;
+          break;
+        }
+      CHECK(ex::detail::first_at_least(v.data() + start, v.size() - start,
+                                       static_cast<std::uint8_t>(t)) == ref);
+    }
+  }
+}
+
+TEST_CASE("symmetric_blur equals the plain float sum in the same tap order") {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<float> u(-50.0F, 80.0F);
+  const std::size_t mu = 9;
+  std::vector<float> c(100 + 2 * mu);
+  for (auto& x : c) x = u(rng);
+  std::vector<float> w(mu + 1);
+  for (std::size_t k = 0; k <= mu; ++k) w[k] = 1.0F / static_cast<float>(k + 2);
+  for (const std::size_t n : {1UL, 15UL, 16UL, 17UL, 100UL}) {
+    std::vector<float> out(n);
+    ex::detail::symmetric_blur(c.data() + mu, n, w.data(), mu, out.data());
+    for (std::size_t i = 0; i < n; ++i) {
+      const float* p = c.data() + mu + i;
+      float ref = w[0] * p[0];
+      for (std::size_t k = 1; k <= mu; ++k) ref += w[k] * (*(p - k) + p[k]);
+      CHECK(out[i] == doctest::Approx(ref).epsilon(1e-5));
+    }
+  }
+}
+
+TEST_CASE("byte_sum and moments_at_or_below are exact") {
+  for (const std::size_t n : {0UL, 7UL, 16UL, 31UL, 1000UL, 5003UL}) {
+    const auto v = random_bytes(n, static_cast<unsigned>(n) + 3);
+    std::uint64_t sum = 0;
+    for (const auto b : v) sum += b;
+    CHECK(ex::detail::byte_sum(v.data(), n) == sum);
+    for (const int c : {0, 1, 60, 128, 254, 255}) {
+      ex::detail::byte_moments ref;
+      for (const auto b : v) {
+        if (b > c) continue;
+        const auto d = static_cast<std::uint64_t>(c - b);
+        ++ref.count;
+        ref.sum += d;
+        ref.sum_sq += d * d;
+      }
+      const auto m = ex::detail::moments_at_or_below(v.data(), n, static_cast<std::uint8_t>(c));
+      CHECK(m.count == ref.count);
+      CHECK(m.sum == ref.sum);
+      CHECK(m.sum_sq == ref.sum_sq);
+    }
+  }
+  // Long rows flush the 32-bit square sums before they overflow.
+  const std::vector<std::uint8_t> zeros(200000, 0);
+  const auto m = ex::detail::moments_at_or_below(zeros.data(), zeros.size(), 255);
+  CHECK(m.sum_sq == 200000ULL * 255 * 255);
+}
+
+TEST_CASE("bytes_affine converts every byte") {
+  const auto v = random_bytes(70, 4);
+  std::vector<float> out(v.size());
+  ex::detail::bytes_affine(v.data(), v.size(), 0.5F, -31.25F, out.data());
+  for (std::size_t i = 0; i < v.size(); ++i)
+    CHECK(out[i] == static_cast<float>(v[i]) * 0.5F - 31.25F);
+}
+
+TEST_CASE("extrema_step is the max/min of pairs half apart") {
+  const auto v = random_bytes(200, 5);
+  for (const std::size_t half : {1UL, 2UL, 8UL, 16UL}) {
+    const std::size_t count = v.size() - half;
+    std::vector<std::uint8_t> h(count), l(count);
+    ex::detail::extrema_step(v.data(), v.data(), half, count, h.data(), l.data());
+    for (std::size_t x = 0; x < count; ++x) {
+      CHECK(h[x] == std::max(v[x], v[x + half]));
+      CHECK(l[x] == std::min(v[x], v[x + half]));
+    }
+  }
+}
+
+TEST_CASE("fixed_band_screen (SIMD) flags exactly the cells the scalar sums flag") {
+  const auto v = random_bytes(300, 6);
+  // Level-2 ladder (windows of 4) by brute force; one box of radius 2 (5 = 4 + shift 1) and one
+  // of radius 3 (7 = 4 + shift 3).
+  std::vector<std::uint8_t> h(v.size() - 3), l(v.size() - 3);
+  for (std::size_t x = 0; x < h.size(); ++x) {
+    h[x] =
+        *std::max_element(v.begin() + static_cast<long>(x), v.begin() + static_cast<long>(x + 4));
+    l[x] =
+        *std::min_element(v.begin() + static_cast<long>(x), v.begin() + static_cast<long>(x + 4));
+  }
+  const std::vector<ex::detail::fixed_band> bands{{v.data(), v.data(), 0, 0, 20000},
+                                                  {h.data(), l.data(), 2, 1, 25000},
+                                                  {h.data(), l.data(), 3, 3, 20537}};
+  for (const std::uint32_t lu : {0U, 20000U, 30000U, 65535U}) {
+    for (const std::uint32_t ls : {0U, 5000U, 20000U}) {
+      std::vector<std::uint32_t> got;
+      ex::detail::fixed_band_screen(v.data(), 3, v.size() - 3, bands, lu, ls, got);
+      std::vector<std::uint32_t> ref;
+      for (std::size_t i = 3; i + 3 < v.size(); ++i) {
+        std::uint32_t up = 0;
+        std::uint32_t sp = 0;
+        ex::detail::fixed_band_sums(v.data(), i, bands, up, sp);
+        // The sums really are floor(256 w max) etc. over the brute-force boxes.
+        std::uint32_t up_ref = ((std::uint32_t{v[i]} << 8) * 20000U) >> 16;
+        std::uint32_t sp_ref = 0;
+        for (std::size_t k = 1; k < 3; ++k) {
+          const std::size_t r = bands[k].radius;
+          const auto first = v.begin() + static_cast<long>(i - r);
+          const auto last = v.begin() + static_cast<long>(i + r + 1);
+          const std::uint32_t mx = *std::max_element(first, last);
+          const std::uint32_t mn = *std::min_element(first, last);
+          up_ref += ((mx << 8) * bands[k].weight) >> 16;
+          sp_ref += (((std::uint32_t{v[i]} - mn) << 8) * bands[k].weight) >> 16;
+        }
+        CHECK(up == up_ref);
+        CHECK(sp == sp_ref);
+        if (up > lu || sp > ls) ref.push_back(static_cast<std::uint32_t>(i));
+      }
+      CHECK(got == ref);
+    }
+  }
+}
