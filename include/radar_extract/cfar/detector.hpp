@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -214,35 +215,46 @@ struct detector {
     lo.reset(rr.first);
     lo.settle_down(c, v);
     const double denom = static_cast<double>(rr.last - rr.first);
-    for (std::size_t j = cuts.first; j < cuts.last; ++j) {
-      const std::uint8_t out = b[j - g - n - 1];
-      const std::uint8_t in = b[j + g + n];
-      --c[out];
-      ++c[in];
-      lo.on_remove(out, v);
-      lo.on_add(in, v);
-      lo.settle_down(c, v);
-      const std::uint8_t cut_level = b[j];
-      if (lo.level >= screen.from[cut_level]) {
-        st[j - cuts.first] = screen.state[cut_level];
-        continue;
+    // With one early state for all (the usual case: `clear`), the row is filled with it
+    // first and the common case stores nothing.
+    const auto scan_row = [&](auto uniform_tag) {
+      constexpr bool uniform = decltype(uniform_tag)::value;
+      if constexpr (uniform) std::memset(st, static_cast<int>(screen.uniform_state), cuts.size());
+      for (std::size_t j = cuts.first; j < cuts.last; ++j) {
+        const std::uint8_t out = b[j - g - n - 1];
+        const std::uint8_t in = b[j + g + n];
+        --c[out];
+        ++c[in];
+        lo.on_remove(out, v);
+        lo.on_add(in, v);
+        lo.settle_down(c, v);
+        const std::uint8_t cut_level = b[j];
+        if (lo.level >= screen.from[cut_level]) {
+          if constexpr (!uniform) st[j - cuts.first] = screen.state[cut_level];
+          continue;
+        }
+        for (std::size_t i = j - g; i <= j + g; ++i) {  // the window alone
+          --c[b[i]];
+          lo.on_remove(b[i], v);
+        }
+        lo.settle(c, v);
+        // Ranks [first, last) walked level by level from the cursor: positive terms only,
+        // so no residue from values that left the window.
+        const double z =
+            single ? v[lo.level]
+                   : detail::ranked_sum(c, v, lo.level, lo.below, rr.first, rr.last) / denom;
+        st[j - cuts.first] = single ? rule.decide(p[j], z) : decide_checked(rule, p, j, z, w);
+        for (std::size_t i = j - g; i <= j + g; ++i) {
+          ++c[b[i]];
+          lo.on_add(b[i], v);
+        }
+        lo.settle_down(c, v);
       }
-      for (std::size_t i = j - g; i <= j + g; ++i) {  // the window alone
-        --c[b[i]];
-        lo.on_remove(b[i], v);
-      }
-      lo.settle(c, v);
-      // Ranks [first, last) walked level by level from the cursor: positive terms only,
-      // so no residue from values that left the window.
-      const double z =
-          single ? v[lo.level]
-                 : detail::ranked_sum(c, v, lo.level, lo.below, rr.first, rr.last) / denom;
-      st[j - cuts.first] = single ? rule.decide(p[j], z) : decide_checked(rule, p, j, z, w);
-      for (std::size_t i = j - g; i <= j + g; ++i) {
-        ++c[b[i]];
-        lo.on_add(b[i], v);
-      }
-      lo.settle_down(c, v);
+    };
+    if (screen.uniform) {
+      scan_row(std::true_type{});
+    } else {
+      scan_row(std::false_type{});
     }
   }
 

@@ -29,8 +29,10 @@ inline constexpr bool monotone_rule<affine_threshold::bound> = true;
 /// whatever the exact Z, so neither the exact rank nor the trimmed sum is needed.
 /// `from[b] == 256` means "never decide early".
 struct order_prescreen {
-  std::array<std::uint16_t, 256> from{};  ///< smallest sufficient lower-bound level
-  std::array<cell_state, 256> state{};    ///< the decision it implies
+  std::array<std::uint16_t, 256> from{};         ///< smallest sufficient lower-bound level
+  std::array<cell_state, 256> state{};           ///< the decision it implies
+  bool uniform = false;                          ///< every early decision is `uniform_state`
+  cell_state uniform_state = cell_state::clear;  ///< (when `uniform`)
 };
 
 /// Builds the pre-screen for a monotone `rule` and level powers `v` (non-decreasing), for a
@@ -75,6 +77,14 @@ template <class Rule>
       }
     }
     p.from[b] = static_cast<std::uint16_t>(lo);
+  }
+  bool seen = false;
+  p.uniform = true;
+  for (std::size_t b = 0; b < 256; ++b) {
+    if (p.from[b] > 255) continue;
+    if (!seen) p.uniform_state = p.state[b];
+    seen = true;
+    p.uniform = p.uniform && p.state[b] == p.uniform_state;
   }
   return p;
 }
