@@ -86,10 +86,12 @@ struct interference_switching {
     return (ia > interferers ? detail::sum(c.lag) : detail::sum(c.lead)) / w;
   }
 
-  /// Fast path for 8-bit rows in as-coded fidelity: "more than n_ti cells below alpha*CUT"
-  /// is "the n_ti-th smallest level is below the CUT's cut level", an order statistic kept
-  /// by a sliding histogram per half; sums come from block sums; the rare both-sides case
-  /// (strong CUTs) is summed directly. Other cases use `estimate` per cell.
+  /// Fast path for 8-bit rows in as-coded fidelity: every CUT first gets the level of the
+  /// common case (neither half over n_ti) from cancellation-free block sums; a byte-domain
+  /// pre-screen (a lower bound of each half's (w - n_ti)-th largest byte against the CUT's
+  /// "below alpha*CUT" byte level, detail/is_comb_bound.hpp) proves that case for almost
+  /// every CUT, and only the rest count their cells exactly. Other cases (paper fidelity,
+  /// float scans) use `estimate` per cell.
   void estimate_row(const row_context& r, std::span<double> z) const;
 };
 

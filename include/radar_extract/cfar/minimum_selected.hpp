@@ -34,7 +34,8 @@ struct minimum_selected {
     for (std::size_t i = 0; i < terms; ++i) right += std::min(c.lead[i], c.lead[i + m]);
     return (left + right) / static_cast<double>(2 * terms);
   }
-  /// Fast path: minima once per bin, then running sums over them.
+  /// Fast path: the minima once per bin (vectorised), then cancellation-free block sums of
+  /// them (detail/switching_split_sums.hpp), O(1) per CUT.
   void estimate_row(const row_context& r, std::span<double> z) const;
 };
 

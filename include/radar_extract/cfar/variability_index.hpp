@@ -2,10 +2,12 @@
 #pragma once
 
 #include <algorithm>
+#include <span>
 
 #include <radar_extract/cfar/detail/sum.hpp>
 #include <radar_extract/cfar/reference_cells.hpp>
 #include <radar_extract/cfar/reference_window.hpp>
+#include <radar_extract/cfar/row_context.hpp>
 #include <radar_extract/error.hpp>
 
 namespace radar_extract::cfar {
@@ -25,13 +27,24 @@ struct variability_index {
   void validate(const reference_window& /*w*/, fidelity /*mode*/) const {
     if (!(k_mr > 0.0)) throw input_error("cfar::variability_index::k_mr", "must be positive");
   }
+  /// Z from the half sums, with the tests written as the references write them (divisions
+  /// included), so that a tie is decided the same way.
   [[nodiscard]] double from_sums(const window_sums& s) const noexcept {
     const auto w = static_cast<double>(s.cells);
-    const double n = s.mode == fidelity::as_coded ? 2.0 * w : w;
-    // VI > k_vi and the mean-ratio tests without divisions (all sums are positive)
-    const bool var_lead = n * s.lead_sq > k_vi * (s.lead * s.lead);
-    const bool var_lag = n * s.lag_sq > k_vi * (s.lag * s.lag);
-    const bool different = s.lag * k_mr < s.lead || s.lag > k_mr * s.lead;
+    bool var_lead = false;
+    bool var_lag = false;
+    bool different = false;
+    if (s.mode == fidelity::as_coded) {  // the authors' expressions
+      var_lead = 2.0 * w * s.lead_sq / (s.lead * s.lead) > k_vi;
+      var_lag = 2.0 * w * s.lag_sq / (s.lag * s.lag) > k_vi;
+      const double mr = s.lag / s.lead;
+      different = mr < 1.0 / k_mr || mr > k_mr;
+    } else {  // the textbook reference's: VI = n Σx²/(Σx)², MR of the means
+      var_lead = w * s.lead_sq / (s.lead * s.lead) > k_vi;
+      var_lag = w * s.lag_sq / (s.lag * s.lag) > k_vi;
+      const double mr = (s.lag / w) / (s.lead / w);
+      different = mr < 1.0 / k_mr || mr > k_mr;
+    }
     if (!var_lead && !var_lag) {
       return different ? std::max(s.lag, s.lead) / w : (s.lag + s.lead) / (2.0 * w);
     }
@@ -43,6 +56,12 @@ struct variability_index {
     return from_sums({detail::sum(c.lag), detail::sum(c.lead), detail::sum_sq(c.lag),
                       detail::sum_sq(c.lead), c.lag.size(), c.cut, c.mode});
   }
+  /// Fast path: window sums and sums of squares from cancellation-free block sums kept as
+  /// (sum, square) pairs, the tests without divisions; a test within 1e-12 (relative) of
+  /// its tie is re-decided by `estimate` on the cells, in the references' order.
+  void estimate_row(const row_context& r, std::span<double> z) const;
 };
 
 }  // namespace radar_extract::cfar
+
+#include <radar_extract/cfar/detail/vi_row.hpp>

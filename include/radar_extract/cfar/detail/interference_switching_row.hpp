@@ -1,11 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
-#include <radar_extract/cfar/detail/block_sums.hpp>
-#include <radar_extract/cfar/detail/level_histogram.hpp>
+#include <radar_extract/cfar/detail/is_comb_bound.hpp>
+#include <radar_extract/cfar/detail/is_level_table.hpp>
+#include <radar_extract/cfar/detail/switching_simd.hpp>
+#include <radar_extract/cfar/detail/switching_split_sums.hpp>
 #include <radar_extract/cfar/interference_switching.hpp>
 
 namespace radar_extract::cfar {
@@ -20,76 +26,87 @@ inline void interference_switching::estimate_row(const row_context& r, std::span
       z[j - r.cuts.first] = estimate(c);
     }
   };
-  if (r.mode != fidelity::as_coded || r.levels.empty() || r.table == nullptr || n_ti >= w) {
+  if (r.mode != fidelity::as_coded || r.levels.empty() || r.table == nullptr) {
     generic();
     return;
   }
-  const auto& v = *r.table;
+  const detail::is_level_table& levels = detail::is_levels(*r.table, alpha);
   const std::uint8_t* b = r.levels.data();
-  // below[c] = number of levels whose power is < alpha * power(c) (a prefix: v is monotone)
-  std::array<std::uint16_t, 256> below{};
-  std::size_t t = 0;
-  for (std::size_t c = 0; c < 256; ++c) {
-    const double x = alpha * v[c];
-    if (c > 0 && !(alpha * v[c - 1] <= x)) {  // not monotone in c: recount from scratch
-      t = 0;
-    }
-    while (t < 256 && v[t] < x) ++t;
-    while (t > 0 && !(v[t - 1] < x)) --t;
-    below[c] = static_cast<std::uint16_t>(t);
-  }
-  thread_local std::vector<double> pre;
-  thread_local std::vector<double> suf;
-  if (pre.size() < r.power.size()) {
-    pre.resize(r.power.size());
-    suf.resize(r.power.size());
-  }
-  const std::size_t lo = r.cuts.first - g - w;
+  const double* p = r.power.data();
+  const std::size_t count = r.cuts.size();
+  const std::size_t first = r.cuts.first;
+  const std::size_t lo = first - g - w;  // first bin any window touches
   const std::size_t hi = r.cuts.last + g + w;
-  const detail::block_sums sums(r.power, lo, hi, w, pre, suf);
-  detail::level_counts lag{};
-  detail::level_counts lead{};
-  detail::rank_cursor<false> lag_k;
-  detail::rank_cursor<false> lead_k;
-  const std::size_t j0 = r.cuts.first - 1;
-  for (std::size_t i = j0 - g - w; i < j0 - g; ++i) ++lag[b[i]];
-  for (std::size_t i = j0 + g + 1; i <= j0 + g + w; ++i) ++lead[b[i]];
-  lag_k.reset(n_ti);
-  lead_k.reset(n_ti);
-  lag_k.settle(lag, v);
-  lead_k.settle(lead, v);
-  const double wd = static_cast<double>(w);
-  for (std::size_t j = r.cuts.first; j < r.cuts.last; ++j) {
-    const std::uint8_t lag_out = b[j - g - w - 1];
-    const std::uint8_t lag_in = b[j - g - 1];
-    const std::uint8_t lead_out = b[j + g];
-    const std::uint8_t lead_in = b[j + g + w];
-    --lag[lag_out];
-    ++lag[lag_in];
-    --lead[lead_out];
-    ++lead[lead_in];
-    lag_k.on_remove(lag_out, v);
-    lag_k.on_add(lag_in, v);
-    lead_k.on_remove(lead_out, v);
-    lead_k.on_add(lead_in, v);
-    lag_k.settle(lag, v);
-    lead_k.settle(lead, v);
-    const std::size_t cut_level = below[b[j]];
-    const bool many_lag = lag_k.level < cut_level;    // n_a > n_ti
-    const bool many_lead = lead_k.level < cut_level;  // n_b > n_ti
-    double zj = 0.0;
-    if (!many_lag && !many_lead) {
-      zj = sums.window(j - g - w) + sums.window(j + g + 1) / (2.0 * wd);
-    } else if (many_lag && many_lead) {
-      const reference_cells c{r.power.subspan(j - g - w, w), r.power.subspan(j + g + 1, w),
-                              r.power[j], r.mode};
-      zj = estimate(c);
-    } else if (!many_lag) {
-      zj = sums.window(j - g - w) / wd;
-    } else {
-      zj = sums.window(j + g + 1) / wd;
+  const std::size_t starts = hi - w + 1 - lo;  // window starts lo .. hi-w
+
+  // Per-thread scratch, grown to the longest row and reused (no allocation per azimuth).
+  thread_local std::vector<double> sums;
+  thread_local std::vector<std::uint8_t> bytes;
+  const std::size_t size = r.power.size() + 1;
+  if (sums.size() < 2 * size) sums.resize(2 * size);
+  if (bytes.size() < 4 * size) bytes.resize(4 * size);
+  double* const suf = sums.data();
+  double* const pre = suf + size;
+  std::uint8_t* const bound = bytes.data();
+  std::uint8_t* const t1 = bound + size;
+  std::uint8_t* const t2 = t1 + size;
+  std::uint8_t* const ok = t2 + size;
+
+  // Window sums of the power, cancellation-free: window at a = suf[a] + pre[a + w].
+  detail::split_sums(p, lo, hi, w, suf, pre, [](double x) { return x; });
+  const double* const sl = suf + (first - g - w);
+  const double* const pl = pre + first - g;
+  const double* const sr = suf + (first + g + 1);
+  const double* const pr = pre + (first + g + 1 + w);
+  // Every CUT first gets the level of "neither side has more than n_ti cells below", the
+  // common case; the pre-screen below finds the CUTs that may be otherwise.
+  detail::lag_plus_scaled_lead(sl, pl, sr, pr, 1.0 / (2.0 * static_cast<double>(w)), z.data(),
+                               count);
+  if (n_ti >= w) return;  // a half never holds more than n_ti cells: always that case
+
+  // "n_a <= n_ti" is "at least k = w - n_ti lag cells are not below alpha*CUT", i.e. at
+  // least k bytes >= below[c]: true whenever a lower bound of the k-th largest byte of the
+  // half is >= below[c] (see is_comb_bound).
+  detail::is_comb_bound(b + lo, starts, w, w - n_ti, bound + lo, t1 + lo, t2 + lo);
+  bool all = false;
+  if (levels.affine) {
+    all = detail::both_at_least(bound + (first - g - w), bound + (first + g + 1), b + first,
+                                levels.shift, ok, count);
+  } else {
+    all = true;
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::size_t level = levels.below[b[first + i]];
+      const bool fine = bound[first - g - w + i] >= level && bound[first + g + 1 + i] >= level;
+      ok[i] = fine ? 0 : 1;
+      all = all && fine;
     }
-    z[j - r.cuts.first] = zj;
+  }
+  if (all) return;
+
+  // The few CUTs the bound does not clear (strong CUTs, edges): exact counts. Found eight
+  // flags at a time; the work per CUT is branch-light (its cases are data-dependent).
+  const double inv_w = 1.0 / static_cast<double>(w);
+  for (std::size_t i0 = 0; i0 < count; i0 += 8) {
+    std::uint64_t word = 0;
+    std::memcpy(&word, ok + i0, std::min<std::size_t>(8, count - i0));
+    while (word != 0) {
+      const std::size_t i = i0 + static_cast<std::size_t>(std::countr_zero(word)) / 8;
+      word &= ~(std::uint64_t{0xFF} << (8 * (i - i0)));
+      const std::size_t j = first + i;
+      const std::size_t level = levels.below[b[j]];
+      const std::size_t na = detail::count_below(b + (j - g - w), w, level);
+      const std::size_t nb = detail::count_below(b + (j + g + 1), w, level);
+      const bool many_lag = na > n_ti;
+      const bool many_lead = nb > n_ti;
+      if (many_lag && many_lead) {
+        // the cells below alpha*CUT (exactly the bytes below `level`), as coded
+        const double thr = alpha * p[j];
+        z[i] = detail::sum_below(p + (j - g - w), w, thr) +
+               detail::sum_below(p + (j + g + 1), w, thr) / static_cast<double>(na + nb);
+      } else if (many_lag != many_lead) {
+        z[i] = (many_lead ? sl[i] + pl[i] : sr[i] + pr[i]) * inv_w;
+      }
+    }
   }
 }
 

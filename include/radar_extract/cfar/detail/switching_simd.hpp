@@ -1,0 +1,425 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+// The only place the IS / VI / MSCA fast paths touch xsimd (Debian's 8.1 API). Every kernel
+// has a scalar tail doing the same operations in the same order, so results do not depend
+// on the batch width.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include <xsimd/xsimd.hpp>
+
+namespace radar_extract::cfar::detail {
+
+/// out[i] = min(a[i], b[i]) for i in [0, n).
+inline void pairwise_min(const double* a, const double* b, double* out, std::size_t n) noexcept {
+  using batch = xsimd::batch<double>;
+  constexpr std::size_t bw = batch::size;
+  std::size_t i = 0;
+  for (; i + bw <= n; i += bw)
+    xsimd::min(batch::load_unaligned(a + i), batch::load_unaligned(b + i)).store_unaligned(out + i);
+  for (; i < n; ++i) out[i] = std::min(a[i], b[i]);
+}
+
+/// out[i] = ((s1[i] + p1[i]) + (s2[i] + p2[i])) * scale: two split window sums -> a mean
+/// (a multiply: the division's throughput bound the loop; one extra rounding is far inside
+/// the detector's near-tie tolerance).
+inline void mean_of_two_windows(const double* s1, const double* p1, const double* s2,
+                                const double* p2, double scale, double* out,
+                                std::size_t n) noexcept {
+  using batch = xsimd::batch<double>;
+  constexpr std::size_t bw = batch::size;
+  const batch k(scale);
+  std::size_t i = 0;
+  for (; i + bw <= n; i += bw) {
+    const batch left = batch::load_unaligned(s1 + i) + batch::load_unaligned(p1 + i);
+    const batch right = batch::load_unaligned(s2 + i) + batch::load_unaligned(p2 + i);
+    ((left + right) * k).store_unaligned(out + i);
+  }
+  for (; i < n; ++i) out[i] = ((s1[i] + p1[i]) + (s2[i] + p2[i])) * scale;
+}
+
+/// out[i] = (s1[i] + p1[i]) + (s2[i] + p2[i]) * scale: IS's "neither side switched" level as
+/// coded, `sum_lag + sum_lead / (2w)` (the authors' precedence).
+inline void lag_plus_scaled_lead(const double* s1, const double* p1, const double* s2,
+                                 const double* p2, double scale, double* out,
+                                 std::size_t n) noexcept {
+  using batch = xsimd::batch<double>;
+  constexpr std::size_t bw = batch::size;
+  const batch k(scale);
+  std::size_t i = 0;
+  for (; i + bw <= n; i += bw) {
+    const batch left = batch::load_unaligned(s1 + i) + batch::load_unaligned(p1 + i);
+    const batch right = batch::load_unaligned(s2 + i) + batch::load_unaligned(p2 + i);
+    (left + right * k).store_unaligned(out + i);
+  }
+  for (; i < n; ++i) out[i] = (s1[i] + p1[i]) + (s2[i] + p2[i]) * scale;
+}
+
+/// Window sums of x and of x*x, cancellation-free, as interleaved pairs: for every window
+/// start a in [lo, hi - n], out[2a] = sum of x[a .. a+n) and out[2a+1] = sum of their
+/// squares. The range is cut into blocks of n; a window is the suffix of one block plus the
+/// prefix of the next (positive terms only; a running sum of squares spanning 50 decades
+/// would keep the residue of a strong return). `suf` (pairs, indices [lo, hi)) is scratch.
+/// The (x, x^2) pair lives in one register, so each pass stores one pair per bin: the
+/// passes are bound by stores, and separate arrays would take two.
+inline void window_sum_pairs(const double* x, std::size_t lo, std::size_t hi, std::size_t n,
+                             double* suf, double* out) noexcept {
+  using batch = xsimd::batch<double>;
+  if constexpr (batch::size == 2) {
+    // (x, x^2) = x * (1, x), built in registers (a two-value constructor goes through
+    // memory and stalls on store forwarding)
+    const batch c0{0.0, 1.0};
+    const batch c1{1.0, 0.0};
+    const auto pair = [&](double v) {
+      const batch xx(v);
+      return xx * (c1 + xx * c0);
+    };
+    // Block suffixes, then each window = its block's suffix + the next block's prefix. The
+    // add chains are latency-bound, so four blocks advance together.
+    std::size_t b0 = lo;
+    for (; b0 + 4 * n <= hi; b0 += 4 * n) {
+      batch r0(0.0);
+      batch r1(0.0);
+      batch r2(0.0);
+      batch r3(0.0);
+      const double* x0 = x + b0;
+      double* s0 = suf + 2 * b0;
+      for (std::size_t i = n; i-- > 0;) {
+        r0 += pair(x0[i]);
+        r1 += pair(x0[n + i]);
+        r2 += pair(x0[2 * n + i]);
+        r3 += pair(x0[3 * n + i]);
+        r0.store_unaligned(s0 + 2 * i);
+        r1.store_unaligned(s0 + 2 * (n + i));
+        r2.store_unaligned(s0 + 2 * (2 * n + i));
+        r3.store_unaligned(s0 + 2 * (3 * n + i));
+      }
+    }
+    for (std::size_t b = b0; b < hi; b += n) {
+      const std::size_t e = b + n < hi ? b + n : hi;
+      batch run(0.0);
+      for (std::size_t i = e; i-- > b;) {
+        run += pair(x[i]);
+        run.store_unaligned(suf + 2 * i);
+      }
+    }
+    // windows b + t (t < n) of four full blocks whose next block is full too
+    b0 = lo;
+    for (; b0 + 5 * n <= hi; b0 += 4 * n) {
+      batch r0(0.0);
+      batch r1(0.0);
+      batch r2(0.0);
+      batch r3(0.0);
+      const double* x0 = x + b0 + n - 1;  // the prefix of window a's next block ends at a+n-1
+      const double* s0 = suf + 2 * b0;
+      double* o0 = out + 2 * b0;
+      for (std::size_t t = 0; t < n; ++t) {
+        if (t > 0) {
+          r0 += pair(x0[t]);
+          r1 += pair(x0[n + t]);
+          r2 += pair(x0[2 * n + t]);
+          r3 += pair(x0[3 * n + t]);
+        }
+        (batch::load_unaligned(s0 + 2 * t) + r0).store_unaligned(o0 + 2 * t);
+        (batch::load_unaligned(s0 + 2 * (n + t)) + r1).store_unaligned(o0 + 2 * (n + t));
+        (batch::load_unaligned(s0 + 2 * (2 * n + t)) + r2).store_unaligned(o0 + 2 * (2 * n + t));
+        (batch::load_unaligned(s0 + 2 * (3 * n + t)) + r3).store_unaligned(o0 + 2 * (3 * n + t));
+      }
+    }
+    for (std::size_t b = b0; b + n <= hi; b += n) {
+      // windows b + t, t < m, end by hi; their prefixes read x[b + n .. b + n + m - 1)
+      const std::size_t m = b + 2 * n <= hi ? n : hi - (b + n) + 1;
+      batch run(0.0);
+      batch::load_unaligned(suf + 2 * b).store_unaligned(out + 2 * b);
+      for (std::size_t t = 1; t < m; ++t) {
+        run += pair(x[b + n + t - 1]);
+        (batch::load_unaligned(suf + 2 * (b + t)) + run).store_unaligned(out + 2 * (b + t));
+      }
+    }
+  } else {
+    for (std::size_t b = lo; b < hi; b += n) {
+      const std::size_t e = b + n < hi ? b + n : hi;
+      double s = 0.0;
+      double q = 0.0;
+      for (std::size_t i = e; i-- > b;) {
+        s += x[i];
+        q += x[i] * x[i];
+        suf[2 * i] = s;
+        suf[2 * i + 1] = q;
+      }
+    }
+    for (std::size_t b = lo; b + n <= hi; b += n) {
+      double s = 0.0;
+      double q = 0.0;
+      for (std::size_t t = 0; t < n && b + t + n <= hi; ++t) {
+        out[2 * (b + t)] = suf[2 * (b + t)] + s;
+        out[2 * (b + t) + 1] = suf[2 * (b + t) + 1] + q;
+        if (b + n + t < hi) {
+          s += x[b + n + t];
+          q += x[b + n + t] * x[b + n + t];
+        }
+      }
+    }
+  }
+}
+
+/// @brief VI-CFAR's tests on block-sum pairs (sum, sum of squares), split so that the
+/// per-window test (variable or not) runs once per window start rather than twice per CUT.
+/// Each test `a > b` is trusted when |a - b| > tol * (|a| + |b|); closer ones are flagged
+/// for the exact per-cell path.
+struct vi_switch {
+  double n;            ///< the VI's cell count factor (2w as coded, w in the paper)
+  double k_vi;         ///< variability threshold
+  double k_mr;         ///< mean-ratio threshold
+  double inv_w;        ///< 1 / w
+  double inv_2w;       ///< 1 / (2w)
+  bool use_variable;   ///< one variable half: use it (as coded) or the other one (paper)
+  double tol = 1e-12;  ///< relative margin below which a test counts as a near tie
+
+  /// Per window a in [0, count): sum[a] = pairs[2a], var[a] = 1.0 if n Σx² > k_vi (Σx)²
+  /// else 0.0, tie[a] = 1 if that test is within tol of its tie. Returns whether any tie.
+  bool windows(const double* pairs, std::size_t count, double* sum, double* var,
+               std::uint8_t* tie) const noexcept {
+    using batch = xsimd::batch<double>;
+    bool any = false;
+    std::size_t i = 0;
+    if constexpr (batch::size == 2) {
+      const batch vn(n);
+      const batch vk(k_vi);
+      const batch vt(tol);
+      const batch one(1.0);
+      const batch zero(0.0);
+      for (; i + 2 <= count; i += 2) {
+        const batch p0 = batch::load_unaligned(pairs + 2 * i);
+        const batch p1 = batch::load_unaligned(pairs + 2 * i + 2);
+        const batch s = xsimd::zip_lo(p0, p1);
+        const batch q = xsimd::zip_hi(p0, p1);
+        const batch a = vn * q;
+        const batch b = vk * (s * s);
+        s.store_unaligned(sum + i);
+        xsimd::select(a > b, one, zero).store_unaligned(var + i);
+        const auto close = xsimd::abs(a - b) <= vt * (a + b);
+        const bool t = xsimd::any(close);
+        tie[i] = 0;
+        tie[i + 1] = 0;
+        if (t) {
+          any = true;
+          alignas(16) double f[2];
+          xsimd::select(close, one, zero).store_aligned(f);
+          tie[i] = f[0] != 0.0 ? 1 : 0;
+          tie[i + 1] = f[1] != 0.0 ? 1 : 0;
+        }
+      }
+    }
+    for (; i < count; ++i) {
+      const double s = pairs[2 * i];
+      const double a = n * pairs[2 * i + 1];
+      const double b = k_vi * (s * s);
+      sum[i] = s;
+      var[i] = a > b ? 1.0 : 0.0;
+      const bool t = std::abs(a - b) <= tol * (a + b);
+      tie[i] = t ? 1 : 0;
+      any = any || t;
+    }
+    return any;
+  }
+
+  /// Z of one CUT from its half sums and variability (scalar form of `levels`); sets
+  /// `tie` when the mean-ratio test is too close to call.
+  [[nodiscard]] double level(double sl, bool var_lag, double sr, bool var_lead,
+                             bool& tie) const noexcept {
+    const double d1 = sl * k_mr - sr;
+    const double d2 = sl - k_mr * sr;
+    const bool different = d1 < 0.0 || d2 > 0.0;
+    tie = std::min(std::abs(d1), std::abs(d2)) <= tol * std::max(k_mr, 1.0) * (sl + sr);
+    if (var_lag && var_lead) return std::min(sl, sr) * inv_w;
+    if (var_lag || var_lead) return ((use_variable ? var_lead : var_lag) ? sr : sl) * inv_w;
+    return different ? std::max(sl, sr) * inv_w : (sl + sr) * inv_2w;
+  }
+
+  /// z[i] for i in [0, count) from half sums sl[i], sr[i] and variabilities vl[i], vr[i]
+  /// (1.0 or 0.0, from `windows`); tie[i] |= 1 where the mean-ratio test was too close.
+  /// Returns whether any.
+  bool levels(const double* sl, const double* vl, const double* sr, const double* vr,
+              std::size_t count, double* z, std::uint8_t* tie) const noexcept {
+    using batch = xsimd::batch<double>;
+    bool any = false;
+    std::size_t i = 0;
+    if constexpr (batch::size == 2) {
+      const batch vm(k_mr);
+      const batch vtk(tol * std::max(k_mr, 1.0));
+      const batch iw(inv_w);
+      const batch i2w(inv_2w);
+      const batch zero(0.0);
+      for (; i + 2 <= count; i += 2) {
+        const batch l = batch::load_unaligned(sl + i);
+        const batch r = batch::load_unaligned(sr + i);
+        const auto var_lag = batch::load_unaligned(vl + i) != zero;
+        const auto var_lead = batch::load_unaligned(vr + i) != zero;
+        // MR < 1/k_mr as l k_mr - r < 0, MR > k_mr as l - k_mr r > 0; both margins are
+        // compared with tol * max(k_mr, 1) * (l + r), which bounds each test's own scale
+        const batch d1 = l * vm - r;
+        const batch d2 = l - vm * r;
+        const auto different = (d1 < zero) || (d2 > zero);
+        const batch sum = l + r;
+        const auto close = xsimd::min(xsimd::abs(d1), xsimd::abs(d2)) <= vtk * sum;
+        const auto use_lead = use_variable ? var_lead : var_lag;
+        const batch one = xsimd::select(use_lead, r, l) * iw;
+        const batch both = xsimd::min(l, r) * iw;
+        const batch none = xsimd::select(different, xsimd::max(l, r) * iw, sum * i2w);
+        xsimd::select(var_lag && var_lead, both, xsimd::select(var_lag || var_lead, one, none))
+            .store_unaligned(z + i);
+        if (xsimd::any(close)) {
+          any = true;
+          tie[i] = 1;  // both lanes re-decided: rare, and cheaper than finding the lane
+          tie[i + 1] = 1;
+        }
+      }
+    }
+    for (; i < count; ++i) {
+      bool t = false;
+      z[i] = level(sl[i], vl[i] != 0.0, sr[i], vr[i] != 0.0, t);
+      if (t) {
+        tie[i] = 1;
+        any = true;
+      }
+    }
+    return any;
+  }
+};
+
+// Unsigned byte max/min/compare in xsimd 8.1 on SSE2 go through emulated signed compares
+// and selects (~7 instructions); the saturating subtraction is native, so the byte kernels
+// use max(a, b) = (a -sat b) + b, min(a, b) = a - (a -sat b) and a >= b <=> (b -sat a) == 0.
+
+/// out[i] = max(a[i], b[i]) (Max) or min(a[i], b[i]) on bytes, i in [0, n).
+template <bool Max>
+inline void pairwise_extreme(const std::uint8_t* a, const std::uint8_t* b, std::uint8_t* out,
+                             std::size_t n) noexcept {
+  using batch = xsimd::batch<std::uint8_t>;
+  constexpr std::size_t bw = batch::size;
+  std::size_t i = 0;
+  for (; i + bw <= n; i += bw) {
+    const batch x = batch::load_unaligned(a + i);
+    const batch y = batch::load_unaligned(b + i);
+    const batch d = xsimd::ssub(x, y);
+    (Max ? d + y : x - d).store_unaligned(out + i);
+  }
+  for (; i < n; ++i) out[i] = Max ? std::max(a[i], b[i]) : std::min(a[i], b[i]);
+}
+
+/// out[i] = max (Max) or min of in[i + t*step] over t in [0, count), i in [0, n), by
+/// doubling (log2(count) + 1 vector passes). Reads in[0, n + (count-1)*step); `t1` and `t2`
+/// are scratch of the same extent; `out` may not alias `in`, `t2` may (only the first pass
+/// reads `in`, and it writes `t1`).
+template <bool Max>
+inline void strided_extreme(const std::uint8_t* in, std::size_t n, std::size_t step,
+                            std::size_t count, std::uint8_t* out, std::uint8_t* t1,
+                            std::uint8_t* t2) noexcept {
+  if (count <= 1) {
+    std::copy(in, in + n, out);
+    return;
+  }
+  const std::uint8_t* cur = in;
+  std::uint8_t* next = t1;
+  std::size_t covered = 1;
+  while (2 * covered < count) {
+    const std::size_t m = n + (count - 2 * covered) * step;  // extent later levels still read
+    pairwise_extreme<Max>(cur, cur + covered * step, next, m);
+    cur = next;
+    next = next == t1 ? t2 : t1;
+    covered *= 2;
+  }
+  pairwise_extreme<Max>(cur, cur + (count - covered) * step, out, n);
+}
+
+/// flags[i] = 0 where both lb1[i] and lb2[i] are >= sat(c[i] - shift), else nonzero;
+/// returns whether every flag is 0. IS's pre-screen: lb is a lower bound of the byte
+/// holding the (w - n_ti)-th largest cell of a half, and c - shift the CUT's "below
+/// alpha*CUT" level.
+inline bool both_at_least(const std::uint8_t* lb1, const std::uint8_t* lb2, const std::uint8_t* c,
+                          std::uint8_t shift, std::uint8_t* flags, std::size_t n) noexcept {
+  using batch = xsimd::batch<std::uint8_t>;
+  constexpr std::size_t bw = batch::size;
+  const batch d(shift);
+  const batch zero(std::uint8_t{0});
+  batch any(std::uint8_t{0});
+  std::size_t i = 0;
+  for (; i + bw <= n; i += bw) {
+    const batch level = xsimd::ssub(batch::load_unaligned(c + i), d);
+    const batch f = xsimd::ssub(level, batch::load_unaligned(lb1 + i)) |
+                    xsimd::ssub(level, batch::load_unaligned(lb2 + i));
+    any = any | f;
+    f.store_unaligned(flags + i);
+  }
+  bool all = xsimd::all(any == zero);
+  for (; i < n; ++i) {
+    const std::uint8_t level = c[i] > shift ? static_cast<std::uint8_t>(c[i] - shift) : 0;
+    const bool ok = lb1[i] >= level && lb2[i] >= level;
+    all = all && ok;
+    flags[i] = ok ? 0 : 1;
+  }
+  return all;
+}
+
+/// Sum of the x[i] < limit, i in [0, n) (IS's L0 and R0: the cells below alpha*CUT).
+[[nodiscard]] inline double sum_below(const double* x, std::size_t n, double limit) noexcept {
+  using batch = xsimd::batch<double>;
+  constexpr std::size_t bw = batch::size;
+  const batch l(limit);
+  const batch zero(0.0);
+  batch acc(0.0);
+  std::size_t i = 0;
+  for (; i + bw <= n; i += bw) {
+    const batch v = batch::load_unaligned(x + i);
+    acc += xsimd::select(v < l, v, zero);
+  }
+  double s = xsimd::hadd(acc);
+  for (; i < n; ++i) s += x[i] < limit ? x[i] : 0.0;
+  return s;
+}
+
+/// Number of x[i] < level for i in [0, n), level in [0, 256].
+[[nodiscard]] inline std::size_t count_below(const std::uint8_t* x, std::size_t n,
+                                             std::size_t level) noexcept {
+  if (level == 0) return 0;
+  if (level > 255) return n;
+  using batch = xsimd::batch<std::uint8_t>;
+  using wide = xsimd::batch<std::uint64_t>;
+  constexpr std::size_t bw = batch::size;
+  if (n < bw || n > 127 * bw) {
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < n; ++i) total += x[i] < level ? 1U : 0U;
+    return total;
+  }
+  // Counts the cells above top = level - 1 (the saturated difference is > 0 there) in byte
+  // lanes (each lane <= 127 here); the last batch overlaps the previous ones and its
+  // already-counted lanes are masked off.
+  const batch top(static_cast<std::uint8_t>(level - 1));
+  const batch one(std::uint8_t{1});
+  batch acc(std::uint8_t{0});
+  std::size_t i = 0;
+  for (; i + bw <= n; i += bw) {
+    const batch e = xsimd::ssub(batch::load_unaligned(x + i), top);
+    acc += e - xsimd::ssub(e, one);  // min(e, 1)
+  }
+  if (i < n) {
+    alignas(16) static constexpr std::uint8_t keep[2 * bw] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+                                                              0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1,
+                                                              1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+    const batch e = xsimd::ssub(batch::load_unaligned(x + n - bw), top);
+    const batch mask = batch::load_unaligned(keep + (n - i));  // 1 on the n - i new lanes
+    acc += (e - xsimd::ssub(e, one)) & mask;
+  }
+  // fold: the two 64-bit halves add bytewise without carries, then 16-bit pairs, then one
+  // multiply sums the four 16-bit lanes into the top one
+  std::uint64_t h = xsimd::hadd(xsimd::bitwise_cast<wide>(acc));
+  h = (h & 0x00FF00FF00FF00FFULL) + ((h >> 8) & 0x00FF00FF00FF00FFULL);
+  const auto above = static_cast<std::size_t>((h * 0x0001000100010001ULL) >> 48);
+  return n - above;
+}
+
+}  // namespace radar_extract::cfar::detail
