@@ -228,21 +228,25 @@ struct vi_switch {
   }
 
   /// Z of one CUT from its half sums and variability (scalar form of `levels`); sets
-  /// `tie` when the mean-ratio test is too close to call.
+  /// `tie` when the mean-ratio test is too close to call. For k_mr >= 1 the means differ
+  /// (MR < 1/k_mr or MR > k_mr) exactly when max > k_mr * min; for k_mr < 1 always.
   [[nodiscard]] double level(double sl, bool var_lag, double sr, bool var_lead,
                              bool& tie) const noexcept {
-    const double d1 = sl * k_mr - sr;
-    const double d2 = sl - k_mr * sr;
-    const bool different = d1 < 0.0 || d2 > 0.0;
-    tie = std::min(std::abs(d1), std::abs(d2)) <= tol * std::max(k_mr, 1.0) * (sl + sr);
-    if (var_lag && var_lead) return std::min(sl, sr) * inv_w;
-    if (var_lag || var_lead) return ((use_variable ? var_lead : var_lag) ? sr : sl) * inv_w;
-    return different ? std::max(sl, sr) * inv_w : (sl + sr) * inv_2w;
+    const double mx = std::max(sl, sr);
+    const double mn = std::min(sl, sr);
+    const double sum = sl + sr;
+    const double d = mx - k_mr * mn;
+    const bool different = k_mr < 1.0 || d > 0.0;
+    tie = k_mr >= 1.0 && std::abs(d) <= tol * k_mr * sum;
+    double pick = different ? mx : 0.5 * sum;
+    if (var_lag || var_lead) pick = (use_variable ? var_lead : var_lag) ? sr : sl;
+    if (var_lag && var_lead) pick = mn;
+    return pick * inv_w;
   }
 
   /// z[i] for i in [0, count) from half sums sl[i], sr[i] and variabilities vl[i], vr[i]
-  /// (1.0 or 0.0, from `windows`); tie[i] |= 1 where the mean-ratio test was too close.
-  /// Returns whether any.
+  /// (1.0 or 0.0, from `windows`); tie[i] = 1 where the mean-ratio test was too close
+  /// (the two CUTs of a batch together). Returns whether any.
   bool levels(const double* sl, const double* vl, const double* sr, const double* vr,
               std::size_t count, double* z, std::uint8_t* tie) const noexcept {
     using batch = xsimd::batch<double>;
@@ -250,29 +254,26 @@ struct vi_switch {
     std::size_t i = 0;
     if constexpr (batch::size == 2) {
       const batch vm(k_mr);
-      const batch vtk(tol * std::max(k_mr, 1.0));
+      const batch vtk(k_mr >= 1.0 ? tol * k_mr : -1.0);  // no tie possible for k_mr < 1
+      const batch floor(k_mr < 1.0 ? -1.0 : 0.0);        // k_mr < 1: always "different"
       const batch iw(inv_w);
-      const batch i2w(inv_2w);
+      const batch half(0.5);
       const batch zero(0.0);
       for (; i + 2 <= count; i += 2) {
         const batch l = batch::load_unaligned(sl + i);
         const batch r = batch::load_unaligned(sr + i);
         const auto var_lag = batch::load_unaligned(vl + i) != zero;
         const auto var_lead = batch::load_unaligned(vr + i) != zero;
-        // MR < 1/k_mr as l k_mr - r < 0, MR > k_mr as l - k_mr r > 0; both margins are
-        // compared with tol * max(k_mr, 1) * (l + r), which bounds each test's own scale
-        const batch d1 = l * vm - r;
-        const batch d2 = l - vm * r;
-        const auto different = (d1 < zero) || (d2 > zero);
+        const batch mx = xsimd::max(l, r);
+        const batch mn = xsimd::min(l, r);
         const batch sum = l + r;
-        const auto close = xsimd::min(xsimd::abs(d1), xsimd::abs(d2)) <= vtk * sum;
+        const batch d = mx - vm * mn;
         const auto use_lead = use_variable ? var_lead : var_lag;
-        const batch one = xsimd::select(use_lead, r, l) * iw;
-        const batch both = xsimd::min(l, r) * iw;
-        const batch none = xsimd::select(different, xsimd::max(l, r) * iw, sum * i2w);
-        xsimd::select(var_lag && var_lead, both, xsimd::select(var_lag || var_lead, one, none))
-            .store_unaligned(z + i);
-        if (xsimd::any(close)) {
+        batch pick = xsimd::select(d > floor, mx, half * sum);
+        pick = xsimd::select(var_lag || var_lead, xsimd::select(use_lead, r, l), pick);
+        pick = xsimd::select(var_lag && var_lead, mn, pick);
+        (pick * iw).store_unaligned(z + i);
+        if (xsimd::any(xsimd::abs(d) <= vtk * sum)) {
           any = true;
           tie[i] = 1;  // both lanes re-decided: rare, and cheaper than finding the lane
           tie[i + 1] = 1;
