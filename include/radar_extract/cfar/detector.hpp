@@ -227,7 +227,7 @@ struct detector {
         ++c[in];
         lo.on_remove(out, v);
         lo.on_add(in, v);
-        lo.settle_down(c, v);
+        lo.settle_down_with_room(c, v);
         const std::uint8_t cut_level = b[j];
         if (lo.level >= screen.from[cut_level]) {
           if constexpr (!uniform) st[j - cuts.first] = screen.state[cut_level];

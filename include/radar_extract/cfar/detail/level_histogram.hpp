@@ -58,6 +58,22 @@ struct rank_cursor {
       }
     }
   }
+  /// settle_down() with one level of room: a bound that sits exactly on the boundary is
+  /// pushed over by the next cell entering below it, so after a move it goes one level
+  /// further (still a lower bound; fewer, less predictable moves).
+  void settle_down_with_room(const level_counts& count, const std::array<double, 256>& v) noexcept {
+    if (rank < below) {
+      settle_down(count, v);
+      if (level > 0) {
+        --level;
+        below -= count[level];
+        if constexpr (Sums) {
+          sum -= static_cast<double>(count[level]) * v[level];
+          err += 2.0 * std::abs(sum);
+        }
+      }
+    }
+  }
   /// Moves back onto the level holding `rank` (a few steps for a sliding window).
   void settle(const level_counts& count, const std::array<double, 256>& v) noexcept {
     settle_down(count, v);
