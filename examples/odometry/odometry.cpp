@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
     std::optional<re::stamped_pose> gt_pose;
     re::trajectory gt, est_with_gt;
     std::size_t k = 0, flagged = 0;
-    double total_ms = 0.0, extract_ms = 0.0, assoc_ms = 0.0, solve_ms = 0.0;
+    double total_ms = 0.0, extract_ms = 0.0, assoc_ms = 0.0, solve_ms = 0.0, search_ms = 0.0;
     while (src.next(scan, gt_pose)) {
       const auto r = odometry.process(scan.view());
       ++k;
@@ -180,6 +180,7 @@ int main(int argc, char** argv) {
       extract_ms += r.times.extract_ms;
       assoc_ms += r.times.association_ms;
       solve_ms += r.times.solve_ms;
+      search_ms += r.times.search_ms;
       if (gt_pose) {
         gt.push_back(*gt_pose);
         est_with_gt.push_back({r.timestamp_us, r.pose3});
@@ -215,11 +216,11 @@ int main(int argc, char** argv) {
     fmt::print("wrote {} ({} poses, {})\n", out, results.size(), format);
     fmt::print(
         "time per scan: {:.1f} ms (extract {:.1f}, association {:.1f}, solve {:.1f}); {} of {} "
-        "scans flagged\n",
+        "scans flagged; second-scan overlap search {:.1f} ms once\n",
         total_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
         extract_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
         assoc_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
-        solve_ms / static_cast<double>(std::max<std::size_t>(k, 1)), flagged, k);
+        solve_ms / static_cast<double>(std::max<std::size_t>(k, 1)), flagged, k, search_ms);
 
     int rc = 0;
     if (gt.size() >= 2) {

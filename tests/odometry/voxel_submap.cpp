@@ -76,3 +76,46 @@ TEST_CASE("voxel_submap: local normal of a line") {
   CHECK(std::abs(n->y()) == doctest::Approx(1.0));
   CHECK_FALSE(map.local_normal({30.0, 30.0}).has_value());
 }
+
+TEST_CASE("voxel_submap: several points per voxel, spacing, per-point life times") {
+  voxel_submap map(1.0, 2, 3, 0.3);
+  CHECK(map.max_points_per_voxel() == 3);
+  // Four points in one voxel: the second is too close to the first, the fifth finds it full.
+  map.insert({{0.1, 0.1}, {0.2, 0.1}, {0.9, 0.1}, {0.1, 0.9}, {0.9, 0.9}});
+  CHECK(map.size() == 3);
+  CHECK(map.voxel_count() == 1);
+  const auto pts = map.points();
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j = i + 1; j < pts.size(); ++j) CHECK((pts[i] - pts[j]).norm() >= 0.3);
+  map.age();                   // every point: life 1
+  map.insert({{0.85, 0.15}});  // refreshes (0.9, 0.1) only
+  map.age();
+  REQUIRE(map.size() == 1);
+  CHECK(map.points()[0].x() == doctest::Approx(0.9));
+  map.age();
+  CHECK(map.empty());
+  CHECK(map.voxel_count() == 0);
+  CHECK_THROWS_AS(voxel_submap(1.0, 3, 0), radar_extract::input_error);
+  CHECK_THROWS_AS(voxel_submap(1.0, 3, 2, -0.1), radar_extract::input_error);
+}
+
+TEST_CASE("voxel_submap: ring search equals brute force with several points per voxel") {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-30.0, 30.0);
+  voxel_submap map(1.0, 3, 5, 0.2);
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 3000; ++i) pts.emplace_back(u(rng), u(rng));
+  map.insert(pts);
+  const auto stored = map.points();
+  CHECK(stored.size() == map.size());
+  CHECK(stored.size() > map.voxel_count());
+  for (int i = 0; i < 300; ++i) {
+    const Eigen::Vector2d q(u(rng), u(rng));
+    for (double gate : {0.3, 2.0}) {
+      const auto got = map.nearest(q, gate);
+      const auto ref = brute_nearest_sq(stored, q, gate);
+      REQUIRE(got.has_value() == ref.has_value());
+      if (got) CHECK(got->distance_sq == doctest::Approx(*ref));
+    }
+  }
+}

@@ -20,6 +20,7 @@
 
 #include <radar_extract/error.hpp>
 #include <radar_extract/odometry/gp_interpolation.hpp>
+#include <radar_extract/odometry/knot_prior.hpp>
 #include <radar_extract/odometry/point_to_point_cost.hpp>
 #include <radar_extract/odometry/pose_prior.hpp>
 #include <radar_extract/odometry/scan_result.hpp>
@@ -42,8 +43,12 @@ class ct_icp {
  public:
   /// Every tunable; the defaults follow the reference pipelines (docs/odometry.md).
   struct settings {
-    double voxel_size_m = 1.0;         ///< sub-map voxel edge
-    int map_lifetime_scans = 3;        ///< scans a voxel lives without new points
+    double voxel_size_m = 1.0;   ///< sub-map voxel edge
+    int map_lifetime_scans = 3;  ///< scans a map point lives without being refreshed
+    /// Points kept per voxel. 1 (vtr3): the first point only, so the point-to-point residual
+    /// is quantised by the voxel; more (CT-ICP / KISS-ICP style) keeps the map dense.
+    std::size_t max_points_per_voxel = 1;
+    double min_point_spacing_m = 0.0;  ///< a new map point must be this far from kept ones
     double max_pair_distance_m = 5.0;  ///< association gate
     robust_loss loss = robust_loss::cauchy;
     double loss_scale_m = 1.0;  ///< Cauchy / Huber k
@@ -60,7 +65,14 @@ class ct_icp {
     /// still refine it (matters when the scan stamp is the first azimuth, as on Oxford).
     bool lock_previous_pose = true;
     std::array<double, 3> previous_pose_sigma = {0.05, 0.05, 0.002};  ///< x, y [m], heading [rad]
-    double min_range_m = 2.0;                                         ///< points nearer are dropped
+    /// true: a sliding-window filter. After each solve knot k is marginalised out and knot k1's
+    /// pose and twist keep the resulting 6x6 information; in the next window that knot is free
+    /// under this joint prior, so the new scan's first azimuths can still correct it (the
+    /// pose at an Oxford stamp, the first azimuth, is that knot). After a flagged scan the
+    /// next window falls back to `lock_previous_pose`.
+    bool marginalize_previous = false;
+    double marginal_scale = 1.0;  ///< multiplies the carried information (points are correlated)
+    double min_range_m = 2.0;     ///< points nearer are dropped
     double max_range_m = 200.0;   ///< points farther are dropped
     std::size_t min_points = 20;  ///< fewer usable points: prior only
     /// Fewer usable points than this fraction of the previous scan's: prior only (a sudden
@@ -85,6 +97,11 @@ class ct_icp {
     /// the odometry in fallback for good. 0: always gate.
     int gate_reset_after = 2;
     bool bootstrap = true;  ///< re-solve the second scan after undistorting the first
+    /// true: in those re-solves the end of the first scan (knot k) is free under
+    /// `bootstrap_pose_sigma`, and the first scan's twist is read off where the second scan's
+    /// first azimuths put it (else it is the solved twist at knot k, which averages both scans).
+    bool bootstrap_free_start = false;
+    std::array<double, 3> bootstrap_pose_sigma = {0.5, 0.5, 0.02};  ///< x, y [m], heading [rad]
     /// The second scan has no velocity to extrapolate: search translations within this radius
     /// (and headings within `initial_search_rad`) for the best overlap first; 0 turns it off.
     double initial_search_m = 8.0;
@@ -97,8 +114,15 @@ class ct_icp {
       };
       if (!(voxel_size_m > 0.0)) bad("voxel_size_m", "must be positive");
       if (map_lifetime_scans < 1) bad("map_lifetime_scans", "must be >= 1");
+      if (max_points_per_voxel < 1) bad("max_points_per_voxel", "must be >= 1");
+      if (!(min_point_spacing_m >= 0.0) || !std::isfinite(min_point_spacing_m))
+        bad("min_point_spacing_m", "must be >= 0 and finite");
       if (!(max_pair_distance_m > 0.0)) bad("max_pair_distance_m", "must be positive");
       if (!(loss_scale_m > 0.0)) bad("loss_scale_m", "must be positive");
+      if (!(marginal_scale > 0.0) || !std::isfinite(marginal_scale))
+        bad("marginal_scale", "must be positive and finite");
+      for (double s : previous_pose_sigma)
+        if (!(s > 0.0) || !std::isfinite(s)) bad("previous_pose_sigma", "entries must be positive");
       if (!std::isfinite(doppler_beta)) bad("doppler_beta", "must be finite");
       for (double q : qc)
         if (!(q > 0.0) || !std::isfinite(q)) bad("qc", "entries must be positive");
@@ -123,8 +147,9 @@ class ct_icp {
   /// A fresh odometry with default settings.
   ct_icp() : ct_icp(settings{}) {}
   /// A fresh odometry; throws input_error on bad settings.
-  explicit ct_icp(const settings& s) : s_(s), map_(s.voxel_size_m, s.map_lifetime_scans) {
-    s_.validate();
+  explicit ct_icp(const settings& s)
+      : s_(checked(s)),
+        map_(s.voxel_size_m, s.map_lifetime_scans, s.max_points_per_voxel, s.min_point_spacing_m) {
     switch (s_.loss) {
       case robust_loss::cauchy:
         loss_ = std::make_unique<ceres::CauchyLoss>(s_.loss_scale_m);
@@ -188,9 +213,17 @@ class ct_icp {
       if (s_.initial_search_m > 0.0) {
         const auto ta = clock::now();
         prev_->vel = se2_log<double>(coarse_search(rigid, *prev_)) / period;
-        out.times.association_ms += ms_since(ta);
+        out.times.search_ms += ms_since(ta);
       }
-      w = solve_window(rigid, *prev_, t_end, out.times);
+      w = solve_window(rigid, *prev_, t_end, out.times, start_prior{});
+      // Time from the first stamp (pose = identity) to the end of the first scan.
+      const double lead = 1e-6 * static_cast<double>(prev_->t_us - first_t_scan_);
+      const bool free_start = s_.bootstrap_free_start && lead > 0.25 * period;
+      start_prior boot;
+      if (free_start) {
+        boot.pose_free = true;
+        boot.pose_sigma = s_.bootstrap_pose_sigma;
+      }
       // Each pass re-places the first scan with the better twist; two or three suffice.
       vec3<double> twist = se2_log<double>(se2_between<double>(prev_->pose, w.pose1)) / period;
       for (int pass = 0; pass < 3 && !w.fallback; ++pass) {
@@ -199,19 +232,28 @@ class ct_icp {
         k0.pose = cv_extrapolate_pose<double>(vec3<double>::Zero(), k0.vel,
                                               1e-6 * static_cast<double>(k0.t_us - first_t_scan_));
         map_.clear();
-        update_map(first_, k0, window{k0.t_us, k0.t_us, k0.pose, k0.vel, k0.pose, k0.vel}, false);
+        window placed;  // constant velocity through the first scan
+        placed.t0 = placed.t1 = k0.t_us;
+        placed.pose0 = placed.pose1 = k0.pose;
+        placed.vel0 = placed.vel1 = k0.vel;
+        update_map(first_, k0, placed, false);
         *prev_ = k0;
-        w = solve_window(prep, *prev_, t_end, out.times);
-        const bool settled =
-            (w.vel0 - twist).head<2>().norm() * period < s_.converge_translation_m &&
-            std::abs(w.vel0[2] - twist[2]) * period < s_.converge_rotation_rad;
-        twist = w.vel0;
+        w = solve_window(prep, *prev_, t_end, out.times, boot);
+        const vec3<double> next =
+            free_start && !w.fallback ? vec3<double>(se2_log<double>(w.pose0) / lead) : w.vel0;
+        const bool settled = (next - twist).head<2>().norm() * period < s_.converge_translation_m &&
+                             std::abs(next[2] - twist[2]) * period < s_.converge_rotation_rad;
+        twist = next;
         if (settled) break;
       }
     } else {
-      w = solve_window(prep, *prev_, t_end, out.times);
+      w = solve_window(prep, *prev_, t_end, out.times, next_start());
     }
     first_ = prepared{};
+    // A flagged scan's state is partly the prediction: the next window starts as without
+    // a marginal.
+    marginal_.reset();
+    if (w.marginal && w.status == scan_status::ok) marginal_ = w.marginal;
 
     // The pose and twist at the scan's own timestamp.
     const double dt = 1e-6 * static_cast<double>(t_end - prev_->t_us);
@@ -253,6 +295,7 @@ class ct_icp {
     prev_.reset();
     map_.clear();
     first_ = prepared{};
+    marginal_.reset();
     scans_ = 0;
     fallbacks_in_row_ = 0;
     last_points_ = 0;
@@ -261,6 +304,7 @@ class ct_icp {
  private:
   using clock = std::chrono::steady_clock;
   static constexpr std::int64_t max_overlap_us = 1'000'000;
+  static constexpr double locked_information = 1e12;  ///< a locked pose, as information
 
   struct knot {
     std::int64_t t_us = 0;
@@ -277,6 +321,14 @@ class ct_icp {
     bool converged = false;
     bool fallback = false;
     scan_status status = scan_status::ok;
+    std::optional<knot_matrix> marginal;  ///< information of knot k1 (marginalize_previous)
+  };
+  /// How knot k enters a window: locked, free under a diagonal pose prior, or free under a
+  /// joint pose-and-twist prior (square-root information).
+  struct start_prior {
+    bool pose_free = false;
+    std::array<double, 3> pose_sigma{};
+    std::optional<knot_matrix> sqrt_info;
   };
   /// Range-filtered points grouped by azimuth time.
   struct prepared {
@@ -286,6 +338,11 @@ class ct_icp {
     std::vector<std::size_t> group_begin;  ///< per group: first point; size groups+1
     std::int64_t t_max = 0;
   };
+
+  static const settings& checked(const settings& s) {
+    s.validate();
+    return s;
+  }
 
   static double ms_since(clock::time_point t) {
     return std::chrono::duration<double, std::milli>(clock::now() - t).count();
@@ -404,7 +461,22 @@ class ct_icp {
            std::abs(vel[2] - ref[2]) > s_.max_yaw_rate_change_rps;
   }
 
-  window solve_window(const prepared& prep, const knot& k0, std::int64_t t1, stage_times& times) {
+  /// Knot k's prior for a regular window.
+  [[nodiscard]] start_prior next_start() const {
+    start_prior sp;
+    if (marginal_) {
+      sp.sqrt_info = knot_prior::sqrt_information(s_.marginal_scale * *marginal_);
+      if (sp.sqrt_info) return sp;
+    }
+    if (!s_.lock_previous_pose) {
+      sp.pose_free = true;
+      sp.pose_sigma = s_.previous_pose_sigma;
+    }
+    return sp;
+  }
+
+  window solve_window(const prepared& prep, const knot& k0, std::int64_t t1, stage_times& times,
+                      const start_prior& start) {
     window w;
     w.t0 = k0.t_us;
     w.t1 = t1;
@@ -485,11 +557,14 @@ class ct_icp {
       {
         ceres::Problem problem;
         problem.AddResidualBlock(wnoa_prior::make_cost(dt, s_.qc), nullptr, p0, v0, p1, v1);
-        if (s_.lock_previous_pose)
-          problem.SetParameterBlockConstant(p0);
+        const bool p0_locked = !start.sqrt_info && !start.pose_free;
+        if (start.sqrt_info)
+          problem.AddResidualBlock(knot_prior::make_cost(k0.pose, k0.vel, *start.sqrt_info),
+                                   nullptr, p0, v0);
+        else if (start.pose_free)
+          problem.AddResidualBlock(pose_prior::make_cost(k0.pose, start.pose_sigma), nullptr, p0);
         else
-          problem.AddResidualBlock(pose_prior::make_cost(k0.pose, s_.previous_pose_sigma), nullptr,
-                                   p0);
+          problem.SetParameterBlockConstant(p0);
         problem.AddResidualBlock(
             velocity_prior::make_cost({k0.vel[0], k0.vel[1], k0.vel[2]}, s_.velocity_prior_sigma),
             nullptr, v0);
@@ -514,8 +589,15 @@ class ct_icp {
         w.pose1 = np1;
         w.vel0 = nv0;
         w.vel1 = nv1;
-        if (it >= s_.min_iterations && step.head<2>().norm() < s_.converge_translation_m &&
-            std::abs(wrap(step[2])) < s_.converge_rotation_rad) {
+        const bool done = it >= s_.min_iterations &&
+                          step.head<2>().norm() < s_.converge_translation_m &&
+                          std::abs(wrap(step[2])) < s_.converge_rotation_rad;
+        if (s_.marginalize_previous && (done || it == s_.max_iterations)) {
+          const auto tm = clock::now();
+          w.marginal = marginalize(problem, p0, v0, p1, v1, p0_locked);
+          times.solve_ms += ms_since(tm);
+        }
+        if (done) {
           w.converged = true;
           break;
         }
@@ -529,6 +611,32 @@ class ct_icp {
     if (!w.converged) w.status = w.status | scan_status::not_converged;
     check_degeneracy(matched_map, pred_pose, k0.vel, w);
     return w;
+  }
+
+  /// The information of knot k1 = (p1, v1) with knot k = (p0, v0) marginalised out, from the
+  /// Gauss-Newton Hessian J^T J of `problem` at its current values (IRLS weights included).
+  /// A locked p0 counts as known.
+  [[nodiscard]] static std::optional<knot_matrix> marginalize(ceres::Problem& problem, double* p0,
+                                                              double* v0, double* p1, double* v1,
+                                                              bool p0_locked) {
+    if (p0_locked) problem.SetParameterBlockVariable(p0);
+    ceres::Problem::EvaluateOptions eo;
+    eo.parameter_blocks = {p0, v0, p1, v1};
+    ceres::CRSMatrix jac;
+    const bool ok = problem.Evaluate(eo, nullptr, nullptr, nullptr, &jac);
+    if (p0_locked) problem.SetParameterBlockConstant(p0);
+    if (!ok || jac.num_cols != 12) return std::nullopt;
+    Eigen::Matrix<double, 12, 12> h = Eigen::Matrix<double, 12, 12>::Zero();
+    Eigen::Matrix<double, 12, 1> row;
+    for (std::size_t r = 0; r + 1 < jac.rows.size(); ++r) {
+      row.setZero();
+      for (auto k = static_cast<std::size_t>(jac.rows[r]);
+           k < static_cast<std::size_t>(jac.rows[r + 1]); ++k)
+        row[jac.cols[k]] = jac.values[k];
+      h.noalias() += row * row.transpose();
+    }
+    if (p0_locked) h.topLeftCorner<3, 3>().diagonal().array() += locked_information;
+    return knot_prior::marginal_information(h);
   }
 
   /// Point-to-point ICP slides along a corridor; the structure's normals show it. The
@@ -598,6 +706,7 @@ class ct_icp {
   voxel_submap map_;
   std::unique_ptr<ceres::LossFunction> loss_;
   std::optional<knot> prev_;
+  std::optional<knot_matrix> marginal_;  ///< information of prev_ (marginalize_previous)
   prepared first_;
   std::int64_t first_t_scan_ = 0;
   std::size_t scans_ = 0;

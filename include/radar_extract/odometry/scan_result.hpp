@@ -49,6 +49,7 @@ enum class scan_status : std::uint32_t {
 struct stage_times {
   double extract_ms = 0.0;      ///< the extractor (pipeline only)
   double association_ms = 0.0;  ///< undistortion + nearest-neighbour search, all ICP steps
+  double search_ms = 0.0;       ///< the coarse overlap search (second scan only)
   double solve_ms = 0.0;        ///< building and solving the Ceres problems
   double map_ms = 0.0;          ///< sub-map insertion and ageing
   double total_ms = 0.0;        ///< the whole scan

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,7 +40,18 @@ namespace radar_extract::odometry {
           "min_points_ratio",
           "velocity_prior_sigma_linear",
           "velocity_prior_sigma_yaw",
-          "max_velocity_change_mps"};
+          "max_velocity_change_mps",
+          "marginalize_previous",
+          "marginal_scale",
+          "lock_previous_pose",
+          "previous_pose_sigma_xy",
+          "previous_pose_sigma_yaw",
+          "bootstrap_free_start",
+          "min_iterations",
+          "converge_translation_m",
+          "converge_rotation_deg",
+          "max_points_per_voxel",
+          "min_point_spacing_m"};
 }
 
 /// @brief Sets one `ct_icp::settings` field from text (`loss`: l2|cauchy|huber,
@@ -129,6 +141,28 @@ inline void apply_parameter(ct_icp::settings& s, std::string_view key, std::stri
     s.velocity_prior_sigma[2] = real();
   else if (key == "max_velocity_change_mps")
     s.max_velocity_change_mps = real();
+  else if (key == "marginalize_previous")
+    s.marginalize_previous = boolean();
+  else if (key == "marginal_scale")
+    s.marginal_scale = real();
+  else if (key == "lock_previous_pose")
+    s.lock_previous_pose = boolean();
+  else if (key == "previous_pose_sigma_xy")
+    s.previous_pose_sigma[0] = s.previous_pose_sigma[1] = real();
+  else if (key == "previous_pose_sigma_yaw")
+    s.previous_pose_sigma[2] = real();
+  else if (key == "bootstrap_free_start")
+    s.bootstrap_free_start = boolean();
+  else if (key == "min_iterations")
+    s.min_iterations = static_cast<int>(whole());
+  else if (key == "converge_translation_m")
+    s.converge_translation_m = real();
+  else if (key == "max_points_per_voxel")
+    s.max_points_per_voxel = static_cast<std::size_t>(whole());
+  else if (key == "min_point_spacing_m")
+    s.min_point_spacing_m = real();
+  else if (key == "converge_rotation_deg")
+    s.converge_rotation_rad = real() * std::numbers::pi / 180.0;
   else {
     std::string names;
     for (const auto& n : settings_parameter_names()) names += (names.empty() ? "" : ", ") + n;

@@ -23,34 +23,72 @@ struct neighbor {
   double distance_sq = 0.0;
 };
 
-/// @brief The sub-map: a 2D voxel hash (one point per voxel, the first one kept, as in vtr3)
-/// with point life times counted in scans, so it holds about the last `lifetime` scans.
-/// Nearest-neighbour search walks rings of voxels outward and stops as soon as no farther
-/// ring can hold a closer point, so it is exact within the gate.
+/// @brief The sub-map: a 2D voxel hash holding up to `max_points_per_voxel` points per voxel
+/// (1 by default: the first point kept, as in vtr3; more, at least `min_spacing_m` apart, as
+/// in CT-ICP / KISS-ICP), with point life times counted in scans, so it holds about the last
+/// `lifetime` scans. Nearest-neighbour search walks rings of voxels outward and stops as soon
+/// as no farther ring can hold a closer point, so it is exact within the gate.
 class voxel_submap {
  public:
   /// @param voxel_size_m voxel edge (> 0), 1 m by default
-  /// @param lifetime_scans scans a voxel survives without new points (>= 1), 3 by default
-  explicit voxel_submap(double voxel_size_m = 1.0, int lifetime_scans = 3)
-      : voxel_(voxel_size_m), inv_voxel_(1.0 / voxel_size_m), lifetime_(lifetime_scans) {
+  /// @param lifetime_scans scans a point survives without being refreshed (>= 1), 3 by default
+  /// @param max_points_per_voxel points kept per voxel (>= 1)
+  /// @param min_spacing_m a new point nearer than this to a kept one only refreshes it (>= 0)
+  explicit voxel_submap(double voxel_size_m = 1.0, int lifetime_scans = 3,
+                        std::size_t max_points_per_voxel = 1, double min_spacing_m = 0.0)
+      : voxel_(voxel_size_m),
+        inv_voxel_(1.0 / voxel_size_m),
+        lifetime_(lifetime_scans),
+        max_points_(max_points_per_voxel),
+        min_spacing_sq_(min_spacing_m * min_spacing_m) {
     if (!(voxel_size_m > 0.0) || !std::isfinite(voxel_size_m))
       throw input_error("voxel_submap: voxel_size_m", "must be positive and finite");
     if (lifetime_scans < 1) throw input_error("voxel_submap: lifetime_scans", "must be >= 1");
+    if (max_points_per_voxel < 1)
+      throw input_error("voxel_submap: max_points_per_voxel", "must be >= 1");
+    if (!(min_spacing_m >= 0.0) || !std::isfinite(min_spacing_m))
+      throw input_error("voxel_submap: min_spacing_m", "must be >= 0 and finite");
   }
 
-  /// Adds world-frame points; a voxel that receives a point gets a full life time.
+  /// Adds world-frame points. A point is kept if its voxel has room and no kept point lies
+  /// within the minimum spacing; otherwise the nearest kept point of the voxel gets a full
+  /// life time instead (so with one point per voxel, a voxel hit again lives on).
   void insert(const std::vector<Eigen::Vector2d>& points) {
     for (const auto& p : points) {
       if (!p.allFinite()) continue;
-      auto [it, fresh] = cells_.try_emplace(key_of(p), cell{p, lifetime_});
-      if (!fresh) it->second.life = lifetime_;
+      auto& pts = cells_[key_of(p)].points;
+      entry* nearest_kept = nullptr;
+      double best = std::numeric_limits<double>::infinity();
+      for (auto& e : pts) {
+        const double d = (e.point - p).squaredNorm();
+        if (d < best) {
+          best = d;
+          nearest_kept = &e;
+        }
+      }
+      if (nearest_kept == nullptr || (pts.size() < max_points_ && best >= min_spacing_sq_)) {
+        pts.push_back({p, lifetime_});
+        ++count_;
+      } else {
+        nearest_kept->life = lifetime_;
+      }
     }
   }
 
-  /// Ends a scan: every voxel loses one life; voxels at zero are removed.
+  /// Ends a scan: every point loses one life; points at zero and empty voxels are removed.
   void age() {
     for (auto it = cells_.begin(); it != cells_.end();) {
-      if (--it->second.life <= 0)
+      auto& pts = it->second.points;
+      for (std::size_t i = 0; i < pts.size();) {
+        if (--pts[i].life <= 0) {
+          pts[i] = pts.back();
+          pts.pop_back();
+          --count_;
+        } else {
+          ++i;
+        }
+      }
+      if (pts.empty())
         it = cells_.erase(it);
       else
         ++it;
@@ -68,10 +106,12 @@ class voxel_submap {
     auto visit = [&](std::int64_t ix, std::int64_t iy) {
       const auto it = cells_.find(pack(ix, iy));
       if (it == cells_.end()) return;
-      const double d = (it->second.point - q).squaredNorm();
-      if (d <= best) {
-        best = d;
-        best_p = &it->second.point;
+      for (const auto& e : it->second.points) {
+        const double d = (e.point - q).squaredNorm();
+        if (d <= best) {
+          best = d;
+          best_p = &e.point;
+        }
       }
     };
     for (std::int64_t r = 0; r <= rings; ++r) {
@@ -107,9 +147,11 @@ class voxel_submap {
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
         const auto it = cells_.find(pack(cx + dx, cy + dy));
         if (it == cells_.end()) continue;
-        sum += it->second.point;
-        outer += it->second.point * it->second.point.transpose();
-        ++n;
+        for (const auto& e : it->second.points) {
+          sum += e.point;
+          outer += e.point * e.point.transpose();
+          ++n;
+        }
       }
     if (n < 3) return std::nullopt;
     const Eigen::Vector2d mean = sum / n;
@@ -123,26 +165,37 @@ class voxel_submap {
   /// Every point in the map (unordered).
   [[nodiscard]] std::vector<Eigen::Vector2d> points() const {
     std::vector<Eigen::Vector2d> out;
-    out.reserve(cells_.size());
-    for (const auto& [k, c] : cells_) out.push_back(c.point);
+    out.reserve(count_);
+    for (const auto& [k, c] : cells_)
+      for (const auto& e : c.points) out.push_back(e.point);
     return out;
   }
 
-  /// Number of occupied voxels (= points).
-  [[nodiscard]] std::size_t size() const noexcept { return cells_.size(); }
+  /// Number of points.
+  [[nodiscard]] std::size_t size() const noexcept { return count_; }
+  /// Number of occupied voxels.
+  [[nodiscard]] std::size_t voxel_count() const noexcept { return cells_.size(); }
   /// True if the map holds no point.
   [[nodiscard]] bool empty() const noexcept { return cells_.empty(); }
   /// Removes every point.
-  void clear() noexcept { cells_.clear(); }
+  void clear() noexcept {
+    cells_.clear();
+    count_ = 0;
+  }
   /// The voxel edge in metres.
   [[nodiscard]] double voxel_size() const noexcept { return voxel_; }
-  /// Life time of a voxel in scans.
+  /// Life time of a point in scans.
   [[nodiscard]] int lifetime() const noexcept { return lifetime_; }
+  /// Points kept per voxel at most.
+  [[nodiscard]] std::size_t max_points_per_voxel() const noexcept { return max_points_; }
 
  private:
-  struct cell {
+  struct entry {
     Eigen::Vector2d point;
     int life;
+  };
+  struct cell {
+    std::vector<entry> points;
   };
   struct key_hash {
     std::size_t operator()(std::uint64_t k) const noexcept {
@@ -168,6 +221,9 @@ class voxel_submap {
   double voxel_;
   double inv_voxel_;
   int lifetime_;
+  std::size_t max_points_;
+  double min_spacing_sq_;
+  std::size_t count_ = 0;
   std::unordered_map<std::uint64_t, cell, key_hash> cells_;
 };
 
