@@ -94,8 +94,11 @@ inline void interference_switching::estimate_row(const row_context& r, std::span
       word &= ~(std::uint64_t{0xFF} << (8 * (i - i0)));
       const std::size_t j = first + i;
       const std::size_t level = levels.below[b[j]];
-      const std::size_t na = detail::count_below(b + (j - g - w), w, level);
-      const std::size_t nb = detail::count_below(b + (j + g + 1), w, level);
+      // a half whose bound holds has at most n_ti cells below: not counted
+      const std::size_t na =
+          bound[j - g - w] >= level ? 0 : detail::count_below(b + (j - g - w), w, level);
+      const std::size_t nb =
+          bound[j + g + 1] >= level ? 0 : detail::count_below(b + (j + g + 1), w, level);
       const bool many_lag = na > n_ti;
       const bool many_lead = nb > n_ti;
       if (many_lag && many_lead) {
