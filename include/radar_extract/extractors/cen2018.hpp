@@ -214,25 +214,30 @@ void cen2018::extract(const polar_scan_view<Sample>& scan, point_cloud& out) con
     // 2c-4. float blur per block of candidates, the cheap bound, y at the float blur, and the
     // exact double blur in the reference's tap order only where that cannot decide.
     ws.detected.clear();
+    // f(x) = x (1 - exp(-x^2 / 2 sigma_q^2)) <= max(x, 0) min(1, x^2 / 2 sigma_q^2), increasing:
+    // y = f(q-p) + f(p) is bounded at the ends of p in [pa - margin, pa + margin]. The float
+    // bound (bound_mask16) rounds q, p and its own arithmetic: |error| < 40 2^-24
+    // (1 + max|q|) + 4 2^-24 bound, so it compares against a limit lowered by far more.
+    const double eps_row = 1e-9 * (1.0 + 3.0 * max_abs_q);
+    const auto bound_limit =
+        static_cast<float>((thres - eps_row) * (1.0 - 1e-5) - 1e-4 * (1.0 + max_abs_q));
+    const auto margin_f = static_cast<float>(margin + 1e-6 * (1.0 + max_abs_q));
+    const auto h_f = static_cast<float>(half_inv_var);
     std::size_t block_first = 0;
     std::size_t block_end = 0;
+    std::uint32_t pass = 0;
     for (const std::uint32_t c : ws.candidates) {
       const std::size_t i = c;
       if (i >= block_end) {
         block_first = i;
         block_end = i + block;
-        detail::symmetric_blur(qf + mu + i, block, wf.data(), mu, ws.pf.data());
+        detail::blur16(qf + mu + i, wf.data(), mu, ws.pf.data());
+        pass = detail::bound_mask16(qf + mu + i, ws.pf.data(), margin_f, h_f, bound_limit);
       }
+      if ((pass >> (i - block_first) & 1U) == 0) continue;
       const double qv = static_cast<double>(row[win.first + i]) / 2.0 - mean;  // inside
       const double pa = static_cast<double>(ws.pf[i - block_first]);
-      // f(x) = x (1 - exp(-x^2 / 2 sigma_q^2)) <= max(x, 0) min(1, x^2 / 2 sigma_q^2), increasing:
-      // y = f(q-p) + f(p) is bounded at the ends of p in [pa - margin, pa + margin].
       const double eps = 1e-9 * (1.0 + std::abs(qv) + std::abs(pa));
-      const double x1 = std::max(qv - pa + margin, 0.0);
-      const double x2 = std::max(pa + margin, 0.0);
-      const double bound =
-          x1 * std::min(1.0, x1 * x1 * half_inv_var) + x2 * std::min(1.0, x2 * x2 * half_inv_var);
-      if (!(bound > thres - eps)) continue;
       const double ya = attenuated(qv, pa);
       bool detected = ya > thres + y_margin + eps;
       if (!detected && ya > thres - y_margin - eps) detected = attenuated(qv, exact_p(i)) > thres;

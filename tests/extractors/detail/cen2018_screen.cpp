@@ -102,9 +102,11 @@ TEST_CASE("cen2018 screen is conservative: every excluded cell has y <= thres") 
             REQUIRE(std::is_sorted(cand.begin(), cand.end()));
             std::vector<bool> is_cand(v.size(), false);
             for (const auto c : cand) is_cand[c] = true;
+            std::size_t edge_excluded = 0;
+            std::size_t violations = 0;
             for (std::size_t i = 0; i < v.size(); ++i) {
               if (i < mu || i + mu >= v.size()) {
-                CHECK(is_cand[i]);  // taps leave the row: never excluded
+                edge_excluded += is_cand[i] ? 0U : 1U;  // taps leave the row: never excluded
                 continue;
               }
               ++cells_total;
@@ -113,13 +115,15 @@ TEST_CASE("cen2018 screen is conservative: every excluded cell has y <= thres") 
               const double q = v[i] / 2.0 - m;
               const double p = exact_p(v, i, w, m);
               // The screen's claim, and the Cen 2018 attenuation for any sigma_q it implies.
-              CHECK(std::max(p, 0.0) + std::max(q - p, 0.0) <= thres + 1e-9);
+              if (std::max(p, 0.0) + std::max(q - p, 0.0) > thres + 1e-9) ++violations;
               for (const double sq : {0.3, 2.0, 8.0}) {
                 const double nqp = std::exp(-0.5 * ((q - p) / sq) * ((q - p) / sq));
                 const double npp = std::exp(-0.5 * (p / sq) * (p / sq));
-                CHECK(q * (1 - nqp) + p * (nqp - npp) <= thres + 1e-9);
+                if (q * (1 - nqp) + p * (nqp - npp) > thres + 1e-9) ++violations;
               }
             }
+            CHECK(edge_excluded == 0);
+            CHECK(violations == 0);
           }
         }
       }
@@ -149,6 +153,7 @@ TEST_CASE("cen2018 screen: the float path is conservative too") {
     const auto cand = screen(v, bands, 2.0 * (thres + mean) - margin, 2.0 * thres - margin);
     std::vector<bool> is_cand(v.size(), false);
     for (const auto c : cand) is_cand[c] = true;
+    std::size_t violations = 0;
     for (std::size_t i = mu; i + mu < v.size(); ++i) {
       if (is_cand[i]) continue;
       ++excluded;
@@ -156,8 +161,9 @@ TEST_CASE("cen2018 screen: the float path is conservative too") {
       for (std::size_t t = 0; t < w.size(); ++t)
         p += w[t] * (static_cast<double>(v[i + t - mu]) / 2.0 - mean);
       const double q = static_cast<double>(v[i]) / 2.0 - mean;
-      CHECK(std::max(p, 0.0) + std::max(q - p, 0.0) <= thres + 1e-9);
+      if (std::max(p, 0.0) + std::max(q - p, 0.0) > thres + 1e-9) ++violations;
     }
+    CHECK(violations == 0);
   }
   CHECK(excluded > 0);
 }

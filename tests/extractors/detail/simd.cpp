@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -9,6 +10,11 @@
 #include <radar_extract/extractors/detail/simd.hpp>
 
 namespace ex = radar_extract::extractors;
+using ex::detail::simd_level;
+
+namespace {
+constexpr simd_level all_levels[] = {simd_level::scalar, simd_level::sse2, simd_level::best};
+}  // namespace
 
 namespace {
 
@@ -55,7 +61,7 @@ TEST_CASE("symmetric_blur equals the plain float sum in the same tap order") {
       const float* p = c.data() + mu + i;
       float ref = w[0] * p[0];
       for (std::size_t k = 1; k <= mu; ++k) ref += w[k] * (*(p - k) + p[k]);
-      CHECK(out[i] == doctest::Approx(ref).epsilon(1e-5));
+      CHECK(static_cast<double>(out[i]) == doctest::Approx(static_cast<double>(ref)).epsilon(1e-5));
     }
   }
 }
@@ -99,11 +105,13 @@ TEST_CASE("extrema_step is the max/min of pairs half apart") {
   const auto v = random_bytes(200, 5);
   for (const std::size_t half : {1UL, 2UL, 8UL, 16UL}) {
     const std::size_t count = v.size() - half;
-    std::vector<std::uint8_t> h(count), l(count);
-    ex::detail::extrema_step(v.data(), v.data(), half, count, h.data(), l.data());
-    for (std::size_t x = 0; x < count; ++x) {
-      CHECK(h[x] == std::max(v[x], v[x + half]));
-      CHECK(l[x] == std::min(v[x], v[x + half]));
+    for (const auto level : all_levels) {
+      std::vector<std::uint8_t> h(count), l(count);
+      ex::detail::extrema_step(v.data(), v.data(), half, count, h.data(), l.data(), level);
+      std::size_t wrong = 0;
+      for (std::size_t x = 0; x < count; ++x)
+        wrong += h[x] != std::max(v[x], v[x + half]) || l[x] != std::min(v[x], v[x + half]);
+      CHECK(wrong == 0);
     }
   }
 }
@@ -126,6 +134,11 @@ TEST_CASE("fixed_band_screen (SIMD) flags exactly the cells the scalar sums flag
     for (const std::uint32_t ls : {0U, 5000U, 20000U}) {
       std::vector<std::uint32_t> got;
       ex::detail::fixed_band_screen(v.data(), 3, v.size() - 3, bands, lu, ls, got);
+      for (const auto level : all_levels) {
+        std::vector<std::uint32_t> at_level;
+        ex::detail::fixed_band_screen(v.data(), 3, v.size() - 3, bands, lu, ls, at_level, level);
+        CHECK(at_level == got);
+      }
       std::vector<std::uint32_t> ref;
       for (std::size_t i = 3; i + 3 < v.size(); ++i) {
         std::uint32_t up = 0;
@@ -148,6 +161,62 @@ TEST_CASE("fixed_band_screen (SIMD) flags exactly the cells the scalar sums flag
         if (up > lu || sp > ls) ref.push_back(static_cast<std::uint32_t>(i));
       }
       CHECK(got == ref);
+    }
+  }
+}
+
+TEST_CASE("blur16 is the symmetric blur of 16 cells on every path") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-60.0F, 90.0F);
+  for (const std::size_t mu : {1UL, 2UL, 9UL, 30UL}) {
+    std::vector<float> c(16 + 2 * mu);
+    for (auto& x : c) x = u(rng);
+    std::vector<float> w(mu + 1);
+    for (std::size_t k = 0; k <= mu; ++k) w[k] = 1.0F / static_cast<float>(2 * k + 3);
+    std::vector<float> ref(16);
+    ex::detail::symmetric_blur(c.data() + mu, 16, w.data(), mu, ref.data());
+    for (const auto level : all_levels) {
+      std::vector<float> out(16);
+      ex::detail::blur16(c.data() + mu, w.data(), mu, out.data(), level);
+      for (std::size_t i = 0; i < 16; ++i)
+        CHECK(static_cast<double>(out[i]) ==
+              doctest::Approx(static_cast<double>(ref[i])).epsilon(1e-5));
+    }
+  }
+}
+
+TEST_CASE("bound_mask16 flags the cells whose attenuation bound exceeds the limit") {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<float> u(-30.0F, 60.0F);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<float> q(16), p(16);
+    for (std::size_t t = 0; t < 16; ++t) {
+      q[t] = u(rng);
+      p[t] = u(rng) / 4.0F;
+    }
+    const float margin = 0.01F;
+    const float h = 1.0F / (2.0F * 9.0F);
+    const float limit = 8.0F;
+    for (const auto level : all_levels) {
+      const std::uint32_t mask =
+          ex::detail::bound_mask16(q.data(), p.data(), margin, h, limit, level);
+      std::size_t wrong = 0;
+      for (std::size_t t = 0; t < 16; ++t) {
+        // The same bound in double; float rounding may only matter right at the limit.
+        const auto qd = static_cast<double>(q[t]);
+        const auto pd = static_cast<double>(p[t]);
+        const auto md = static_cast<double>(margin);
+        const auto hd = static_cast<double>(h);
+        const double x1 = std::max(qd - pd + md, 0.0);
+        const double x2 = std::max(pd + md, 0.0);
+        const double b = x1 * std::min(1.0, x1 * x1 * hd) + x2 * std::min(1.0, x2 * x2 * hd);
+        const bool set = ((mask >> t) & 1U) != 0;
+        if (b > static_cast<double>(limit) * (1 + 1e-5) && !set) ++wrong;
+        if (b < static_cast<double>(limit) * (1 - 1e-5) && set) ++wrong;
+      }
+      CHECK(wrong == 0);
+      CHECK(mask != 0);
+      CHECK(mask != 0xFFFFU);
     }
   }
 }

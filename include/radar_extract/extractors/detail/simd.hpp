@@ -13,8 +13,26 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace radar_extract::extractors::detail {
+
+/// Instruction sets the kernels below may use: `simd_level::best` picks AVX2+FMA at run time
+/// when the CPU has them (the library is built for baseline x86-64), else SSE2; tests pass
+/// lower levels to check each path against the scalar code.
+enum class simd_level { scalar = 0, sse2 = 1, best = 2 };
+
+/// Whether this CPU runs AVX2 and FMA (checked once).
+[[nodiscard]] inline bool cpu_has_avx2_fma() noexcept {
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return yes;
+#else
+  return false;
+#endif
+}
 
 /// Index of the first byte of p[0, n) that is >= t, or n. Skips whole SIMD blocks of weak
 /// bins, which is most of a radar row.
@@ -71,6 +89,122 @@ inline void symmetric_blur(const float* c, std::size_t n, const float* w, std::s
   }
 }
 
+#if defined(__x86_64__) || defined(__i386__)
+/// AVX2+FMA blur of 16 cells (same sum as symmetric_blur up to float rounding: FMA and the
+/// split of the taps into two chains round differently).
+__attribute__((target("avx2,fma"))) inline void blur16_avx2(const float* c, const float* w,
+                                                            std::size_t mu, float* dst) noexcept {
+  const __m256 w0 = _mm256_set1_ps(w[0]);
+  __m256 a0 = _mm256_mul_ps(w0, _mm256_loadu_ps(c));
+  __m256 a1 = _mm256_mul_ps(w0, _mm256_loadu_ps(c + 8));
+  __m256 b0 = _mm256_setzero_ps();
+  __m256 b1 = _mm256_setzero_ps();
+  std::size_t k = 1;
+  for (; k + 1 <= mu; k += 2) {  // two chains per half: FMA latency, not throughput, binds
+    const __m256 wk = _mm256_set1_ps(w[k]);
+    const __m256 wl = _mm256_set1_ps(w[k + 1]);
+    const float* lo = c - k;
+    const float* hi = c + k;
+    a0 = _mm256_fmadd_ps(wk, _mm256_add_ps(_mm256_loadu_ps(lo), _mm256_loadu_ps(hi)), a0);
+    a1 = _mm256_fmadd_ps(wk, _mm256_add_ps(_mm256_loadu_ps(lo + 8), _mm256_loadu_ps(hi + 8)), a1);
+    b0 = _mm256_fmadd_ps(wl, _mm256_add_ps(_mm256_loadu_ps(lo - 1), _mm256_loadu_ps(hi + 1)), b0);
+    b1 = _mm256_fmadd_ps(wl, _mm256_add_ps(_mm256_loadu_ps(lo + 7), _mm256_loadu_ps(hi + 9)), b1);
+  }
+  if (k <= mu) {
+    const __m256 wk = _mm256_set1_ps(w[k]);
+    a0 = _mm256_fmadd_ps(wk, _mm256_add_ps(_mm256_loadu_ps(c - k), _mm256_loadu_ps(c + k)), a0);
+    a1 = _mm256_fmadd_ps(wk, _mm256_add_ps(_mm256_loadu_ps(c + 8 - k), _mm256_loadu_ps(c + 8 + k)),
+                         a1);
+  }
+  _mm256_storeu_ps(dst, _mm256_add_ps(a0, b0));
+  _mm256_storeu_ps(dst + 8, _mm256_add_ps(a1, b1));
+}
+#endif
+
+/// symmetric_blur of exactly 16 cells, on AVX2+FMA when the CPU has it. Only a pre-screen
+/// uses it, so the rounding may differ between machines; the error bound does not.
+inline void blur16(const float* c, const float* w, std::size_t mu, float* dst,
+                   simd_level level = simd_level::best) noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  if (level == simd_level::best && cpu_has_avx2_fma()) {
+    blur16_avx2(c, w, mu, dst);
+    return;
+  }
+#endif
+  symmetric_blur(c, 16, w, mu, dst);
+}
+
+/// Scalar Cen 2018 attenuation bound of one cell, in float: with x1 = max(q - p + margin, 0) and
+/// x2 = max(p + margin, 0), `x1 min(1, x1^2 h) + x2 min(1, x2^2 h)` (h = 1 / (2 sigma_q^2)).
+[[nodiscard]] inline float attenuation_bound(float q, float p, float margin, float h) noexcept {
+  const float x1 = std::max(q - p + margin, 0.0F);
+  const float x2 = std::max(p + margin, 0.0F);
+  return x1 * std::min(1.0F, x1 * x1 * h) + x2 * std::min(1.0F, x2 * x2 * h);
+}
+
+#if defined(__x86_64__) || defined(__i386__)
+/// AVX2 body of bound_mask16.
+__attribute__((target("avx2"))) inline std::uint32_t bound_mask16_avx2(const float* q,
+                                                                       const float* p, float margin,
+                                                                       float h,
+                                                                       float limit) noexcept {
+  const __m256 m = _mm256_set1_ps(margin);
+  const __m256 hh = _mm256_set1_ps(h);
+  const __m256 one = _mm256_set1_ps(1.0F);
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 lim = _mm256_set1_ps(limit);
+  std::uint32_t mask = 0;
+  for (std::size_t t = 0; t < 16; t += 8) {
+    const __m256 qv = _mm256_loadu_ps(q + t);
+    const __m256 pv = _mm256_loadu_ps(p + t);
+    const __m256 x1 = _mm256_max_ps(_mm256_add_ps(_mm256_sub_ps(qv, pv), m), zero);
+    const __m256 x2 = _mm256_max_ps(_mm256_add_ps(pv, m), zero);
+    const __m256 f1 =
+        _mm256_mul_ps(x1, _mm256_min_ps(one, _mm256_mul_ps(_mm256_mul_ps(x1, x1), hh)));
+    const __m256 f2 =
+        _mm256_mul_ps(x2, _mm256_min_ps(one, _mm256_mul_ps(_mm256_mul_ps(x2, x2), hh)));
+    const __m256 gt = _mm256_cmp_ps(_mm256_add_ps(f1, f2), lim, _CMP_GT_OQ);
+    mask |= static_cast<std::uint32_t>(_mm256_movemask_ps(gt)) << t;
+  }
+  return mask;
+}
+#endif
+
+/// Bit t of the result (t < 16) is set when attenuation_bound(q[t], p[t], ...) > limit. The
+/// vector paths evaluate the same float expression in the same order.
+[[nodiscard]] inline std::uint32_t bound_mask16(const float* q, const float* p, float margin,
+                                                float h, float limit,
+                                                simd_level level = simd_level::best) noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  if (level == simd_level::best && cpu_has_avx2_fma())
+    return bound_mask16_avx2(q, p, margin, h, limit);
+#endif
+  std::uint32_t mask = 0;
+#if defined(__SSE2__)
+  if (level != simd_level::scalar) {
+    const __m128 m = _mm_set1_ps(margin);
+    const __m128 hh = _mm_set1_ps(h);
+    const __m128 one = _mm_set1_ps(1.0F);
+    const __m128 zero = _mm_setzero_ps();
+    const __m128 lim = _mm_set1_ps(limit);
+    for (std::size_t t = 0; t < 16; t += 4) {
+      const __m128 qv = _mm_loadu_ps(q + t);
+      const __m128 pv = _mm_loadu_ps(p + t);
+      const __m128 x1 = _mm_max_ps(_mm_add_ps(_mm_sub_ps(qv, pv), m), zero);
+      const __m128 x2 = _mm_max_ps(_mm_add_ps(pv, m), zero);
+      const __m128 f1 = _mm_mul_ps(x1, _mm_min_ps(one, _mm_mul_ps(_mm_mul_ps(x1, x1), hh)));
+      const __m128 f2 = _mm_mul_ps(x2, _mm_min_ps(one, _mm_mul_ps(_mm_mul_ps(x2, x2), hh)));
+      const __m128 gt = _mm_cmpgt_ps(_mm_add_ps(f1, f2), lim);
+      mask |= static_cast<std::uint32_t>(_mm_movemask_ps(gt)) << t;
+    }
+    return mask;
+  }
+#endif
+  for (std::size_t t = 0; t < 16; ++t)
+    if (attenuation_bound(q[t], p[t], margin, h) > limit) mask |= 1U << t;
+  return mask;
+}
+
 /// One box of the Cen 2018 band screen in fixed point: the box `[i - radius, i + radius]` is the
 /// union of two ladder windows of length 2^level, the second `shift` cells after the first.
 struct fixed_band {
@@ -99,6 +233,54 @@ inline void fixed_band_sums(const std::uint8_t* v, std::size_t i,
   }
 }
 
+#if defined(__x86_64__) || defined(__i386__)
+/// AVX2 body of fixed_band_screen: 32 cells per step from `i`; returns where it stopped.
+__attribute__((target("avx2"))) inline std::size_t fixed_band_screen_avx2(
+    const std::uint8_t* v, std::size_t i, std::size_t last, const std::vector<fixed_band>& bands,
+    std::uint16_t upper_limit, std::uint16_t spread_limit, std::vector<std::uint32_t>& out) {
+  const __m256i zero = _mm256_setzero_si256();
+  const __m256i lu = _mm256_set1_epi16(static_cast<short>(upper_limit));
+  const __m256i ls = _mm256_set1_epi16(static_cast<short>(spread_limit));
+  const __m256i w0 = _mm256_set1_epi16(static_cast<short>(bands[0].weight));
+  for (; i + 32 <= last; i += 32) {
+    const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i));
+    // In-lane unpacks: a0 holds cells 0-7 and 16-23, a1 cells 8-15 and 24-31; the in-lane
+    // pack at the end restores cell order.
+    __m256i a0 = _mm256_mulhi_epu16(_mm256_unpacklo_epi8(zero, vi), w0);
+    __m256i a1 = _mm256_mulhi_epu16(_mm256_unpackhi_epi8(zero, vi), w0);
+    __m256i s0 = zero;
+    __m256i s1 = zero;
+    for (std::size_t k = 1; k < bands.size(); ++k) {
+      const fixed_band& b = bands[k];
+      const std::size_t x = i - b.radius;
+      const __m256i mx =
+          _mm256_max_epu8(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.hi + x)),
+                          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.hi + x + b.shift)));
+      const __m256i mn =
+          _mm256_min_epu8(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.lo + x)),
+                          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.lo + x + b.shift)));
+      const __m256i d = _mm256_subs_epu8(vi, mn);
+      const __m256i wk = _mm256_set1_epi16(static_cast<short>(b.weight));
+      a0 = _mm256_add_epi16(a0, _mm256_mulhi_epu16(_mm256_unpacklo_epi8(zero, mx), wk));
+      a1 = _mm256_add_epi16(a1, _mm256_mulhi_epu16(_mm256_unpackhi_epi8(zero, mx), wk));
+      s0 = _mm256_add_epi16(s0, _mm256_mulhi_epu16(_mm256_unpacklo_epi8(zero, d), wk));
+      s1 = _mm256_add_epi16(s1, _mm256_mulhi_epu16(_mm256_unpackhi_epi8(zero, d), wk));
+    }
+    const __m256i x0 = _mm256_or_si256(_mm256_subs_epu16(a0, lu), _mm256_subs_epu16(s0, ls));
+    const __m256i x1 = _mm256_or_si256(_mm256_subs_epu16(a1, lu), _mm256_subs_epu16(s1, ls));
+    const __m256i ok =
+        _mm256_packs_epi16(_mm256_cmpeq_epi16(x0, zero), _mm256_cmpeq_epi16(x1, zero));
+    auto cand = ~static_cast<std::uint32_t>(_mm256_movemask_epi8(ok));
+    while (cand != 0) {
+      out.push_back(
+          static_cast<std::uint32_t>(i + static_cast<std::size_t>(std::countr_zero(cand))));
+      cand &= cand - 1;
+    }
+  }
+  return i;
+}
+#endif
+
 /// Cen 2018 band screen of the 8-bit cells [first, last) of `v`: appends (ascending) each cell i
 /// whose fixed-point sums exceed a limit, `upper(i) > upper_limit` or `spread(i) >
 /// spread_limit`, where upper = sum_k floor(256 w_k max_k) and spread = sum_{k>=1} floor(256 w_k
@@ -106,17 +288,24 @@ inline void fixed_band_sums(const std::uint8_t* v, std::size_t i,
 /// about 1, so 16-bit lanes never overflow.
 inline void fixed_band_screen(const std::uint8_t* v, std::size_t first, std::size_t last,
                               const std::vector<fixed_band>& bands, std::uint32_t upper_limit,
-                              std::uint32_t spread_limit, std::vector<std::uint32_t>& out) {
+                              std::uint32_t spread_limit, std::vector<std::uint32_t>& out,
+                              simd_level level = simd_level::best) {
   std::size_t i = first;
+  const auto lu16 = static_cast<std::uint16_t>(std::min<std::uint32_t>(upper_limit, 65535));
+  const auto ls16 = static_cast<std::uint16_t>(std::min<std::uint32_t>(spread_limit, 65535));
+#if defined(__x86_64__) || defined(__i386__)
+  if (level == simd_level::best && cpu_has_avx2_fma())
+    i = fixed_band_screen_avx2(v, i, last, bands, lu16, ls16, out);
+#endif
 #if defined(__SSE2__)
   const __m128i zero = _mm_setzero_si128();
-  const auto lu = _mm_set1_epi16(static_cast<short>(std::min<std::uint32_t>(upper_limit, 65535)));
-  const auto ls = _mm_set1_epi16(static_cast<short>(std::min<std::uint32_t>(spread_limit, 65535)));
+  const auto lu = _mm_set1_epi16(static_cast<short>(lu16));
+  const auto ls = _mm_set1_epi16(static_cast<short>(ls16));
   const auto load = [](const std::uint8_t* p) {
     return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
   };
   const auto w0 = _mm_set1_epi16(static_cast<short>(bands[0].weight));
-  for (; i + 16 <= last; i += 16) {
+  for (; level != simd_level::scalar && i + 16 <= last; i += 16) {
     const __m128i vi = load(v + i);
     __m128i a0 = _mm_mulhi_epu16(_mm_unpacklo_epi8(zero, vi), w0);
     __m128i a1 = _mm_mulhi_epu16(_mm_unpackhi_epi8(zero, vi), w0);
@@ -153,16 +342,39 @@ inline void fixed_band_screen(const std::uint8_t* v, std::size_t first, std::siz
   }
 }
 
+#if defined(__x86_64__) || defined(__i386__)
+/// AVX2 body of extrema_step from `x`; returns where it stopped.
+__attribute__((target("avx2"))) inline std::size_t extrema_step_avx2(
+    const std::uint8_t* ph, const std::uint8_t* pl, std::size_t half, std::size_t x,
+    std::size_t count, std::uint8_t* h, std::uint8_t* l) noexcept {
+  // No lambdas here: they would not inherit the target attribute.
+  for (; x + 32 <= count; x += 32) {
+    const __m256i h0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ph + x));
+    const __m256i h1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ph + x + half));
+    const __m256i l0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pl + x));
+    const __m256i l1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pl + x + half));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(h + x), _mm256_max_epu8(h0, h1));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(l + x), _mm256_min_epu8(l0, l1));
+  }
+  return x;
+}
+#endif
+
 /// Sliding maxima and minima ladder step over bytes: h[x] = max(ph[x], ph[x + half]),
 /// l[x] = min(pl[x], pl[x + half]) for x < count.
 inline void extrema_step(const std::uint8_t* ph, const std::uint8_t* pl, std::size_t half,
-                         std::size_t count, std::uint8_t* h, std::uint8_t* l) noexcept {
+                         std::size_t count, std::uint8_t* h, std::uint8_t* l,
+                         simd_level level = simd_level::best) noexcept {
   std::size_t x = 0;
+#if defined(__x86_64__) || defined(__i386__)
+  if (level == simd_level::best && cpu_has_avx2_fma())
+    x = extrema_step_avx2(ph, pl, half, x, count, h, l);
+#endif
 #if defined(__SSE2__)
   const auto load = [](const std::uint8_t* p) {
     return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
   };
-  for (; x + 16 <= count; x += 16) {
+  for (; level != simd_level::scalar && x + 16 <= count; x += 16) {
     _mm_storeu_si128(reinterpret_cast<__m128i*>(h + x),
                      _mm_max_epu8(load(ph + x), load(ph + x + half)));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(l + x),
