@@ -1,15 +1,23 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
 #include <doctest/doctest.h>
 
+#include <radar_extract/cfar/affine_threshold.hpp>
 #include <radar_extract/cfar/detector.hpp>
 #include <radar_extract/cfar/every_bin_grouping.hpp>
 #include <radar_extract/cfar/presets.hpp>
 #include <radar_extract/cfar/run_max_grouping.hpp>
 #include <radar_extract/concepts.hpp>
+#include <radar_extract/io/navtech_png.hpp>
 
+#include "cfar/reference/as_coded.hpp"
 #include "cfar/reference/compare.hpp"
 #include "cfar/reference/paper.hpp"
 #include "cfar/reference/scans.hpp"
+#include "support/data.hpp"
 
 namespace cfar = radar_extract::cfar;
 namespace paper = radar_extract::test::paper;
@@ -205,4 +213,191 @@ TEST_CASE("a user estimator with only the generic estimate() works and equals CA
       cfar::ca_cfar{.threshold = {40}, .window = window, .mode = paper_mode}, scan.view());
   CHECK(!ca.empty());
   CHECK(cloud_mismatches(mine, ca) == 0);
+}
+
+namespace {
+
+/// The real Oxford scans (sorted), or none when the data folder is absent.
+std::vector<std::filesystem::path> oxford_scans() {
+  std::vector<std::filesystem::path> files;
+  const auto dir = radar_extract::test::data_dir("oxford_tiny");
+  if (!dir) return files;
+  for (const auto& e : std::filesystem::directory_iterator(*dir / "radar"))
+    if (e.path().extension() == ".png") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// A threshold rule the OS/TM pre-screen does not know (so it takes the exact path for
+/// every CUT); it decides like scaled_threshold.
+struct plain_rule {
+  double scale = 1.0;
+  struct bound {
+    double scale;
+    [[nodiscard]] cfar::cell_state decide(double cut, double z) const noexcept {
+      return cut > scale * z ? cfar::cell_state::detected : cfar::cell_state::clear;
+    }
+  };
+  template <class Law>
+  [[nodiscard]] bound bind(const Law& /*law*/, cfar::fidelity /*mode*/) const noexcept {
+    return {scale};
+  }
+};
+
+}  // namespace
+
+TEST_CASE("OS and TM (as coded, F1 and F2) equal the plain port on all real Oxford scans") {
+  namespace ref = radar_extract::test::as_coded;
+  const auto files = oxford_scans();
+  if (files.empty()) return;
+#ifdef NDEBUG
+  const std::size_t use = files.size();  // all of them (11 in oxford_tiny)
+  const std::size_t rows = 400;          // F2 (the benchmarked preset); F1 on the first 100
+#else
+  const std::size_t use = 1;   // sanitizer builds: one scan, 40 azimuths
+  const std::size_t rows = 40;
+#endif
+  for (std::size_t f = 0; f < use; ++f) {
+    const auto full = radar_extract::io::read_navtech_png(files[f]);
+    for (const auto d : {cfar::dataset::f1, cfar::dataset::f2}) {
+      const bool f1 = d == cfar::dataset::f1;
+      const auto scan =
+          radar_extract::test::first_rows(full, f1 ? std::min<std::size_t>(rows, 100) : rows);
+      ref::params os;
+      os.threshold = f1 ? 120 : 1000;
+      os.kstat = 50;
+      ref::params tm;
+      tm.threshold = f1 ? 100 : 1050;
+      tm.n1 = f1 ? 30 : 44;
+      const point_cloud fast_os = radar_extract::extract(cfar::presets::os(d), scan.view());
+      const point_cloud fast_tm = radar_extract::extract(cfar::presets::tm(d), scan.view());
+      const point_cloud plain_os = ref::run(ref::kind::os, os, scan.view());
+      const point_cloud plain_tm = ref::run(ref::kind::tm, tm, scan.view());
+      INFO(files[f].filename().string()
+           << (f1 ? " F1" : " F2") << ": OS " << fast_os.size() << "/" << plain_os.size() << ", TM "
+           << fast_tm.size() << "/" << plain_tm.size());
+      CHECK(plain_os.size() > 0);
+      CHECK(plain_tm.size() > 0);
+      CHECK(cloud_mismatches(fast_os, plain_os) == 0);
+      CHECK(cloud_mismatches(fast_tm, plain_tm) == 0);
+    }
+  }
+}
+
+TEST_CASE("OS and TM in paper fidelity equal the textbook reference on real Oxford scans") {
+  const auto files = oxford_scans();
+  if (files.empty()) return;
+#ifdef NDEBUG
+  const std::size_t use = std::min<std::size_t>(files.size(), 3);
+  const std::size_t rows = 24;
+#else
+  const std::size_t use = 1;
+  const std::size_t rows = 3;  // the textbook reference copies every window
+#endif
+  for (std::size_t f = 0; f < use; ++f) {
+    const auto scan =
+        radar_extract::test::first_rows(radar_extract::io::read_navtech_png(files[f]), rows);
+    paper::params os;
+    os.t = 1000;
+    os.k = 51;
+    paper::params tm;
+    tm.t = 1050;
+    tm.n1 = 20;
+    tm.n2 = 35;
+    const point_cloud fast_os = radar_extract::extract(
+        cfar::os_cfar{
+            .estimator = {.k = 51}, .threshold = {os.t}, .window = window, .mode = paper_mode},
+        scan.view());
+    const point_cloud fast_tm =
+        radar_extract::extract(cfar::tm_cfar{.estimator = {.n1 = 20, .n2 = 35},
+                                             .threshold = {tm.t},
+                                             .window = window,
+                                             .mode = paper_mode},
+                               scan.view());
+    const point_cloud plain_os = paper::run(paper::kind::os, os, scan.view());
+    const point_cloud plain_tm = paper::run(paper::kind::tm, tm, scan.view());
+    INFO(files[f].filename().string() << ": OS " << fast_os.size() << "/" << plain_os.size()
+                                      << ", TM " << fast_tm.size() << "/" << plain_tm.size());
+    CHECK(plain_os.size() > 0);
+    CHECK(plain_tm.size() > 0);
+    CHECK(cloud_mismatches(fast_os, plain_os) == 0);
+    CHECK(cloud_mismatches(fast_tm, plain_tm) == 0);
+  }
+}
+
+TEST_CASE("OS and TM as coded equal the plain port on uniform bytes, where ties abound") {
+  namespace ref = radar_extract::test::as_coded;
+  // T = 100 and 1000 are exactly 20 and 30 byte steps: ties between S and the CUT.
+  const auto scan = radar_extract::test::uniform_scan(4, 1900, 0.04381, 23U);
+  for (const double t : {100.0, 1000.0, 3.0}) {
+    ref::params p;
+    p.threshold = t;
+    p.n1 = 44;
+    const point_cloud os = radar_extract::extract(
+        cfar::os_cfar{.estimator = {.k = 50}, .threshold = {t}, .gate = {2.0, 80.0}}, scan.view());
+    const point_cloud tm = radar_extract::extract(
+        cfar::tm_cfar{.estimator = {.n1 = 44, .n2 = 44}, .threshold = {t}, .gate = {2.0, 80.0}},
+        scan.view());
+    INFO("T = " << t);
+    CHECK(cloud_mismatches(os, ref::run(ref::kind::os, p, scan.view())) == 0);
+    CHECK(cloud_mismatches(tm, ref::run(ref::kind::tm, p, scan.view())) == 0);
+  }
+}
+
+TEST_CASE("OS and TM on 8-bit scans equal the exact float path for many rules") {
+  // The float path keeps an exact sorted window and decides every CUT from Z; the 8-bit
+  // path decides most CUTs early from the pre-screen. Scales below 1, zero and negative
+  // ones, BFAR's affine rule with its skipped cells and a rule the pre-screen does not know
+  // exercise every branch of the pre-screen in both fidelities.
+  const auto scan = radar_extract::test::radar_like_scan(6, 1900, 0.0438, 0.0, 29U);
+  const auto fscan = radar_extract::test::to_float(scan);
+  const cfar::range_gate gate{2.0, 80.0};
+  std::size_t nonempty = 0;
+  for (const auto mode : {cfar::fidelity::as_coded, cfar::fidelity::paper}) {
+    for (const double t : {1000.0, 30.0, 1.0, 0.5, 0.0, -2.0}) {
+      const cfar::os_cfar os{
+          .estimator = {.k = 60}, .threshold = {t}, .window = window, .gate = gate, .mode = mode};
+      const cfar::tm_cfar tm{.estimator = {.n1 = 10, .n2 = 25},
+                             .threshold = {t},
+                             .window = window,
+                             .gate = gate,
+                             .mode = mode};
+      INFO("T = " << t << (mode == paper_mode ? " paper" : " as coded"));
+      const auto a = radar_extract::extract(os, scan.view());
+      const auto b = radar_extract::extract(tm, scan.view());
+      CHECK(cloud_mismatches(a, radar_extract::extract(os, fscan.view())) == 0);
+      CHECK(cloud_mismatches(b, radar_extract::extract(tm, fscan.view())) == 0);
+      nonempty += (a.empty() ? 0U : 1U) + (b.empty() ? 0U : 1U);
+    }
+    const cfar::detector<cfar::order_statistic, cfar::affine_threshold> os_b{
+        .estimator = {.k = 50},
+        .threshold = {8.0, 30.0},
+        .window = window,
+        .gate = gate,
+        .mode = mode};
+    const cfar::detector<cfar::trimmed_mean, cfar::affine_threshold> tm_b{
+        .estimator = {.n1 = 30, .n2 = 30},
+        .threshold = {8.0, 30.0},
+        .window = window,
+        .gate = gate,
+        .mode = mode};
+    const cfar::detector<cfar::trimmed_mean, plain_rule> tm_p{.estimator = {.n1 = 30, .n2 = 30},
+                                                              .threshold = {100.0},
+                                                              .window = window,
+                                                              .gate = gate,
+                                                              .mode = mode};
+    const cfar::tm_cfar tm_s{.estimator = {.n1 = 30, .n2 = 30},
+                             .threshold = {100.0},
+                             .window = window,
+                             .gate = gate,
+                             .mode = mode};
+    CHECK(cloud_mismatches(radar_extract::extract(os_b, scan.view()),
+                           radar_extract::extract(os_b, fscan.view())) == 0);
+    CHECK(cloud_mismatches(radar_extract::extract(tm_b, scan.view()),
+                           radar_extract::extract(tm_b, fscan.view())) == 0);
+    const auto p8 = radar_extract::extract(tm_p, scan.view());
+    CHECK(!p8.empty());
+    CHECK(cloud_mismatches(p8, radar_extract::extract(tm_s, scan.view())) == 0);
+  }
+  CHECK(nonempty > 6);
 }

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <radar_extract/cfar/detail/level_histogram.hpp>
+
 #include <algorithm>
 #include <random>
 #include <vector>
 
 #include <doctest/doctest.h>
 
-#include <radar_extract/cfar/detail/level_histogram.hpp>
 #include <radar_extract/units.hpp>
 
 namespace d = radar_extract::cfar::detail;
@@ -35,5 +36,51 @@ TEST_CASE("rank cursor and ranked_sum follow a sliding window exactly") {
     double expect = 0.0;
     for (std::size_t i = 37; i < 80; ++i) expect += v[w[i]];
     CHECK(d::ranked_sum(c, v, k.level, k.below, 37, 80) == doctest::Approx(expect));
+  }
+}
+
+TEST_CASE("settle_down keeps a lower bound of the rank's level, with or without room") {
+  const auto& v = radar_extract::units::byte_lookup<radar_extract::units::domain::decibel>();
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(60.0, 6.0);
+  std::vector<std::uint8_t> x(4000);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double drift = 30.0 * static_cast<double>((i / 500) % 2);  // floor steps up and down
+    x[i] = static_cast<std::uint8_t>(std::clamp(noise(rng) + drift, 0.0, 255.0));
+  }
+  const std::size_t n = 101;
+  const std::size_t rank = 50;
+  for (const bool room : {false, true}) {
+    d::level_counts c{};
+    d::rank_cursor<false> k;
+    for (std::size_t i = 0; i < n; ++i) ++c[x[i]];
+    k.reset(rank);
+    k.settle(c, v);
+    std::size_t moved_up = 0;
+    for (std::size_t s = 1; s + n <= x.size(); ++s) {
+      --c[x[s - 1]];
+      k.on_remove(x[s - 1], v);
+      ++c[x[s + n - 1]];
+      k.on_add(x[s + n - 1], v);
+      if (room) {
+        k.settle_down_with_room(c, v);
+      } else {
+        k.settle_down(c, v);
+      }
+      std::vector<std::uint8_t> w(x.begin() + static_cast<std::ptrdiff_t>(s),
+                                  x.begin() + static_cast<std::ptrdiff_t>(s + n));
+      std::sort(w.begin(), w.end());
+      REQUIRE(k.level <= w[rank]);  // a lower bound ...
+      const auto below = static_cast<std::size_t>(
+          std::count_if(w.begin(), w.end(), [&](std::uint8_t b) { return b < k.level; }));
+      REQUIRE(k.below == below);  // ... with its count kept exact
+      if (s % 97 == 0) {          // now and then settle exactly, as the exact path does
+        const std::size_t before = k.level;
+        k.settle(c, v);
+        REQUIRE(k.level == w[rank]);
+        moved_up += k.level > before ? 1U : 0U;
+      }
+    }
+    CHECK(moved_up > 0);  // the bound really lags behind a rising floor
   }
 }
