@@ -12,8 +12,10 @@ namespace ref = radar_extract::test::as_coded;
 TEST_CASE("IS row fast path equals the per-cell estimate for every CUT") {
 #ifdef NDEBUG
   const std::size_t rows = 12;
+  const std::size_t oxford_rows = 60;
 #else
   const std::size_t rows = 2;
+  const std::size_t oxford_rows = 3;
 #endif
   const auto radar = test::radar_like_scan(rows, 700, 0.0438, 0.0, 31U);
   const auto uniform = test::uniform_scan(rows, 700, 0.0438, 32U);
@@ -27,7 +29,7 @@ TEST_CASE("IS row fast path equals the per-cell estimate for every CUT") {
         CHECK(test::switching::worst_row_error(is, uniform, mode) <= 1e-12);
       }
       if (!oxford.empty() && (n_ti == 43 || n_ti == 6))
-        CHECK(test::switching::worst_row_error(is, test::first_rows(oxford.front(), 60),
+        CHECK(test::switching::worst_row_error(is, test::first_rows(oxford.front(), oxford_rows),
                                                cfar::fidelity::as_coded) <= 1e-12);
     }
   }

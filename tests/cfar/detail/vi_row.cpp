@@ -12,8 +12,10 @@ namespace ref = radar_extract::test::as_coded;
 TEST_CASE("VI row fast path equals the per-cell estimate for every CUT") {
 #ifdef NDEBUG
   const std::size_t rows = 12;
+  const std::size_t oxford_rows = 30;
 #else
   const std::size_t rows = 2;
+  const std::size_t oxford_rows = 2;
 #endif
   const auto radar = test::radar_like_scan(rows, 700, 0.0438, 0.0, 41U);
   const auto uniform = test::uniform_scan(rows, 700, 0.0438, 42U);
@@ -26,8 +28,8 @@ TEST_CASE("VI row fast path equals the per-cell estimate for every CUT") {
         CHECK(test::switching::worst_row_error(vi, radar, mode) <= 1e-12);
         CHECK(test::switching::worst_row_error(vi, uniform, mode) <= 1e-12);
         if (!oxford.empty())
-          CHECK(test::switching::worst_row_error(vi, test::first_rows(oxford.front(), 30), mode) <=
-                1e-12);
+          CHECK(test::switching::worst_row_error(vi, test::first_rows(oxford.front(), oxford_rows),
+                                                 mode) <= 1e-12);
       }
     }
   }
