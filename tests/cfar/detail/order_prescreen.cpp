@@ -64,7 +64,9 @@ TEST_CASE("the shipped threshold rules are trusted as monotone, others are not")
 }
 
 TEST_CASE("OS pre-screen: early decisions equal the rule's for every level above the bound") {
-  for (const auto& [name, v] : laws()) {
+  for (const auto& law : laws()) {
+    const char* name = law.first;
+    const table* v = law.second;
     for (const double t : {1000.0, 120.0, 10.0, 1.0, 0.5, 0.0, -3.0}) {
       const auto rule =
           cfar::scaled_threshold{t}.bind(cfar::square_law{}, cfar::fidelity::as_coded);
@@ -98,8 +100,9 @@ TEST_CASE("OS pre-screen: early decisions equal the rule's for every level above
 
 TEST_CASE("TM pre-screen is conservative for means of values above the bound, in any order") {
   std::mt19937 rng(17);
-  for (const auto& [name, vp] : laws()) {
-    const table& v = *vp;
+  for (const auto& law : laws()) {
+    const char* name = law.first;
+    const table& v = *law.second;
     for (const std::size_t m : {2U, 12U, 40U, 45U}) {
       for (const double t : {1050.0, 100.0, 1.0, 0.25}) {
         const auto rule = cfar::scaled_threshold{t}.bind(cfar::square_law{}, cfar::fidelity::paper);
