@@ -54,3 +54,8 @@ TEST_CASE("IS presets equal the plain port of the authors' code on every real Ox
                                              f2, scans[i], "IS F2 scan " + std::to_string(i));
   }
 }
+
+TEST_CASE("fast path and per-cell estimates give the same points for small windows") {
+  test::switching::check_small_windows(
+      cfar::interference_switching{.alpha = 0.05, .n_ti = 2, .interferers = 0}, 3);
+}

@@ -45,3 +45,7 @@ TEST_CASE("MSCA presets equal the plain port of the authors' code on every real 
                                              "MSCA F2 scan " + std::to_string(i));
   }
 }
+
+TEST_CASE("fast path and per-cell estimates give the same points for small windows") {
+  test::switching::check_small_windows(cfar::minimum_selected{.m = 1}, 2);
+}

@@ -54,6 +54,44 @@ double worst_row_error(const E& e, const polar_scan<std::uint8_t>& scan, cfar::f
   return worst;
 }
 
+/// An estimator seen only through its generic per-cell `estimate()` (no fast path): the
+/// detector then computes Z cell by cell.
+template <class E>
+struct per_cell {
+  E inner{};
+  void validate(const cfar::reference_window& w, cfar::fidelity mode) const {
+    inner.validate(w, mode);
+  }
+  [[nodiscard]] double estimate(const cfar::reference_cells& c) const { return inner.estimate(c); }
+};
+
+/// The detector with estimator `e` gives the same points through the fast path as through
+/// per-cell estimates, over small windows and short rows (edge layouts of the block sums,
+/// combs and batches), 8-bit and float samples, both fidelities.
+template <class E>
+void check_small_windows(const E& e, std::size_t min_cells) {
+  const auto scan = radar_like_scan(3, 137, 0.0438, 0.0, 61U);
+  const auto fscan = to_float(scan);
+  for (std::size_t guard = 0; guard <= 2; ++guard) {
+    for (std::size_t cells = min_cells; cells <= 13; cells += 3) {
+      for (const auto mode : {cfar::fidelity::as_coded, cfar::fidelity::paper}) {
+        const cfar::reference_window w{guard, cells};
+        const cfar::range_gate gate{0.0, 100.0};
+        const cfar::detector<E> fast{
+            .estimator = e, .threshold = {3.0}, .window = w, .gate = gate, .mode = mode};
+        const cfar::detector<per_cell<E>> slow{
+            .estimator = {e}, .threshold = {3.0}, .window = w, .gate = gate, .mode = mode};
+        INFO("guard " << guard << " cells " << cells);
+        const point_cloud a = radar_extract::extract(fast, scan.view());
+        CHECK(a.size() > 0);
+        CHECK(cloud_mismatches(a, radar_extract::extract(slow, scan.view())) == 0);
+        CHECK(cloud_mismatches(radar_extract::extract(fast, fscan.view()),
+                               radar_extract::extract(slow, fscan.view())) == 0);
+      }
+    }
+  }
+}
+
 /// The real Oxford scans (all of them in Release, the first 40 azimuths of one otherwise),
 /// decoded once per test binary.
 inline const std::vector<polar_scan<std::uint8_t>>& oxford_scans() {

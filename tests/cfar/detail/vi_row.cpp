@@ -56,3 +56,7 @@ TEST_CASE("VI presets equal the plain port of the authors' code on every real Ox
                                              f2, scans[i], "VI F2 scan " + std::to_string(i));
   }
 }
+
+TEST_CASE("fast path and per-cell estimates give the same points for small windows") {
+  test::switching::check_small_windows(cfar::variability_index{.k_vi = 2.5, .k_mr = 1.5}, 1);
+}
