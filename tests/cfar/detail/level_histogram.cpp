@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include <radar_extract/cfar/detail/level_histogram.hpp>
-
 #include <algorithm>
 #include <random>
 #include <vector>
 
 #include <doctest/doctest.h>
 
+#include <radar_extract/cfar/detail/level_histogram.hpp>
 #include <radar_extract/units.hpp>
 
 namespace d = radar_extract::cfar::detail;
