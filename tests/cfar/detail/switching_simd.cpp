@@ -163,7 +163,9 @@ TEST_CASE("VI switch: vectorised and scalar forms agree and flag near ties") {
     pairs[2 * i + 1] = q[i];
   }
   std::vector<std::uint8_t> wtie(64);
-  CHECK(sw.windows(pairs.data(), 63, sum.data(), var.data(), wtie.data()));
+  bool positive = false;
+  CHECK(sw.windows(pairs.data(), 63, sum.data(), var.data(), wtie.data(), positive));
+  CHECK(positive);
   for (std::size_t i = 0; i < 63; ++i) {
     REQUIRE(sum[i] == s[i]);
     if (wtie[i] == 0) REQUIRE((var[i] != 0.0) == (100.0 * q[i] > 5.0 * (s[i] * s[i])));
@@ -184,4 +186,9 @@ TEST_CASE("VI switch: vectorised and scalar forms agree and flag near ties") {
     if (t) REQUIRE(tie[i] == 1);
   }
   CHECK(tie[10] == 1);
+  // a window sum of zero is reported: the division-free tests need positive sums
+  pairs[2 * 5] = 0.0;
+  pairs[2 * 5 + 1] = 0.0;
+  (void)sw.windows(pairs.data(), 63, sum.data(), var.data(), wtie.data(), positive);
+  CHECK_FALSE(positive);
 }

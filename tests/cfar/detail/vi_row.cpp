@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <radar_extract/cfar/detail/vi_row.hpp>
+#include <radar_extract/cfar/identity_law.hpp>
 
 #include "cfar/detail/switching_support.hpp"
 
@@ -59,4 +60,24 @@ TEST_CASE("VI presets equal the plain port of the authors' code on every real Ox
 
 TEST_CASE("fast path and per-cell estimates give the same points for small windows") {
   test::switching::check_small_windows(cfar::variability_index{.k_vi = 2.5, .k_mr = 1.5}, 1);
+}
+
+TEST_CASE("VI on samples whose powers are not positive falls back to per-cell estimates") {
+  // identity law on negated samples: negative window sums, where "MR < 1/K_MR or
+  // MR > K_MR" is no longer "max > K_MR min"
+  auto scan = test::to_float(test::radar_like_scan(2, 300, 0.0438, 0.0, 71U));
+  for (std::size_t a = 0; a < 2; ++a)
+    for (std::size_t j = 0; j < 300; ++j) scan.at(a, j) = -scan.at(a, j);
+  const cfar::variability_index vi{.k_vi = 2.5, .k_mr = 1.5};
+  const cfar::range_gate gate{0.0, 100.0};
+  for (const auto mode : {cfar::fidelity::as_coded, cfar::fidelity::paper}) {
+    const cfar::detector<cfar::variability_index, cfar::scaled_threshold, cfar::identity_law> fast{
+        .estimator = vi, .threshold = {1.0}, .window = {2, 10}, .gate = gate, .mode = mode};
+    const cfar::detector<test::switching::per_cell<cfar::variability_index>, cfar::scaled_threshold,
+                         cfar::identity_law>
+        slow{.estimator = {vi}, .threshold = {1.0}, .window = {2, 10}, .gate = gate, .mode = mode};
+    const auto a = radar_extract::extract(fast, scan.view());
+    CHECK(a.size() > 0);
+    CHECK(test::cloud_mismatches(a, radar_extract::extract(slow, scan.view())) == 0);
+  }
 }

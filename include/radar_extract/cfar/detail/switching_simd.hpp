@@ -180,9 +180,10 @@ struct vi_switch {
   double tol = 1e-12;  ///< relative margin below which a test counts as a near tie
 
   /// Per window a in [0, count): sum[a] = pairs[2a], var[a] = 1.0 if n Σx² > k_vi (Σx)²
-  /// else 0.0, tie[a] = 1 if that test is within tol of its tie. Returns whether any tie.
-  bool windows(const double* pairs, std::size_t count, double* sum, double* var,
-               std::uint8_t* tie) const noexcept {
+  /// else 0.0, tie[a] = 1 if that test is within tol of its tie. Returns whether any tie;
+  /// `positive` tells whether every window sum is > 0 (the division-free tests assume it).
+  bool windows(const double* pairs, std::size_t count, double* sum, double* var, std::uint8_t* tie,
+               bool& positive) const noexcept {
     using batch = xsimd::batch<double>;
     bool any = false;
     std::size_t i = 0;
@@ -192,11 +193,13 @@ struct vi_switch {
       const batch vt(tol);
       const batch one(1.0);
       const batch zero(0.0);
+      batch low(1.0);  // the smallest window sum, clamped to 1
       for (; i + 2 <= count; i += 2) {
         const batch p0 = batch::load_unaligned(pairs + 2 * i);
         const batch p1 = batch::load_unaligned(pairs + 2 * i + 2);
         const batch s = xsimd::zip_lo(p0, p1);
         const batch q = xsimd::zip_hi(p0, p1);
+        low = xsimd::min(low, s);
         const batch a = vn * q;
         const batch b = vk * (s * s);
         s.store_unaligned(sum + i);
@@ -213,9 +216,15 @@ struct vi_switch {
           tie[i + 1] = f[1] != 0.0 ? 1 : 0;
         }
       }
+      alignas(16) double l[2];
+      low.store_aligned(l);
+      positive = l[0] > 0.0 && l[1] > 0.0;
+    } else {
+      positive = true;
     }
     for (; i < count; ++i) {
       const double s = pairs[2 * i];
+      positive = positive && s > 0.0;
       const double a = n * pairs[2 * i + 1];
       const double b = k_vi * (s * s);
       sum[i] = s;

@@ -39,7 +39,18 @@ inline void variability_index::estimate_row(const row_context& r, std::span<doub
   const detail::vi_switch sw{as_coded ? 2.0 * wd : wd, k_vi,    k_mr, 1.0 / wd,
                              1.0 / (2.0 * wd),         as_coded};
   const std::size_t starts = hi - w + 1 - lo;  // window starts lo .. hi-w
-  const bool window_ties = sw.windows(pairs + 2 * lo, starts, sum + lo, var + lo, window_tie + lo);
+  bool positive = true;
+  const bool window_ties =
+      sw.windows(pairs + 2 * lo, starts, sum + lo, var + lo, window_tie + lo, positive);
+  if (!positive) {  // a window sum <= 0 (identity or log law on odd samples): per cell
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::size_t j = first + i;
+      const reference_cells c{r.power.subspan(j - g - w, w), r.power.subspan(j + g + 1, w), p[j],
+                              r.mode};
+      z[i] = estimate(c);
+    }
+    return;
+  }
   const std::size_t a1 = first - g - w;  // lag window start of the first CUT
   const std::size_t a2 = first + g + 1;  // its lead window start
   std::fill(tie, tie + count, std::uint8_t{0});
