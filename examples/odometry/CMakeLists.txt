@@ -15,3 +15,21 @@ add_test(NAME odometry_sim_short
 set_tests_properties(odometry_sim_short PROPERTIES LABELS "odometry" TIMEOUT 600
                      PASS_REGULAR_EXPRESSION "frame-to-frame error")
 
+
+# Issue 6's simulated target: K-strongest (paper-F2) over the first sim-F2 testing sequence
+# (493 scans, ~1 km) must reach a KITTI translational error of at most 1.0 %. Long (about
+# 15-60 s wall in Release), so labelled "long" (left out of the sanitizer run).
+add_test(NAME odometry_sim_f2_1km
+         COMMAND odometry --dataset sim-F2 --extractor kstrong --preset paper-F2
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/sim_f2.tum" --format tum --quiet
+                 --plot "${CMAKE_CURRENT_BINARY_DIR}/sim_f2.svg" --max-kitti-percent 1.0)
+set_tests_properties(odometry_sim_f2_1km PROPERTIES LABELS "odometry;long" TIMEOUT 1800)
+# The same run without motion compensation must be measurably worse: it has to exceed 3 %
+# (it reaches about 12 %), i.e. the example's own check must report FAILED.
+add_test(NAME odometry_sim_f2_1km_no_compensation
+         COMMAND odometry --dataset sim-F2 --extractor kstrong --preset paper-F2
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/sim_f2_rigid.tum" --format tum --quiet
+                 --param icp.motion_compensation=0 --max-kitti-percent 3.0)
+set_tests_properties(odometry_sim_f2_1km_no_compensation PROPERTIES
+                     LABELS "odometry;long" TIMEOUT 1800
+                     PASS_REGULAR_EXPRESSION "FAILED: [0-9.]+ % > 3.000 %")

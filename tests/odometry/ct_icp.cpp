@@ -133,6 +133,43 @@ TEST_CASE("ct_icp: a sequence from the first scan tracks constant motion; compen
   CHECK(err_off > 2.0 * err_on);
 }
 
+TEST_CASE("ct_icp: the sliding-window and dense-map options track the same motion") {
+  const auto world = scatter(2500, 120.0, 8);
+  const vec3<double> v(12.0, 0.1, 0.1);
+  auto truth = [&](std::int64_t t) {
+    return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t));
+  };
+  for (int variant = 0; variant < 3; ++variant) {
+    ct_icp::settings s;
+    s.marginalize_previous = variant != 1;
+    s.bootstrap_free_start = variant == 2;
+    if (variant == 1) {
+      s.max_points_per_voxel = 5;
+      s.min_point_spacing_m = 0.25;
+    }
+    ct_icp icp(s);
+    double worst = 0.0;
+    for (int k = 0; k < 6; ++k) {
+      const std::int64_t t_start = k * scan_us;
+      const std::int64_t stamp = t_start + scan_us / azimuths;  // first azimuth, as Oxford
+      const scan_result r = icp.register_cloud(observe(world, t_start, stamp, truth));
+      const vec3<double> rel = se2_between<double>(truth(scan_us / azimuths), truth(stamp));
+      worst = std::max(worst, std::hypot(r.pose.x - rel[0], r.pose.y - rel[1]));
+      CHECK(r.velocity.allFinite());
+      if (k > 0) CHECK(r.status == scan_status::ok);
+    }
+    MESSAGE("variant " << variant << ": worst position error " << worst << " m");
+    CHECK(worst < 0.05);
+  }
+  // A map with several points per voxel holds more than one point per voxel.
+  ct_icp::settings dense;
+  dense.max_points_per_voxel = 4;
+  dense.min_point_spacing_m = 0.2;
+  ct_icp icp(dense);
+  (void)icp.register_cloud(observe(jittered_grid(0.3, 30.0, 1), 0, scan_us / azimuths, truth));
+  CHECK(icp.submap().size() > icp.submap().voxel_count());
+}
+
 TEST_CASE("ct_icp: failures are flagged, the prior carries on, nothing is NaN") {
   const auto world = jittered_grid(3.0, 70.0, 2);
   const vec3<double> pose0(0.0, 0.0, 0.0), v(10.0, 0.0, 0.05);
@@ -244,4 +281,48 @@ TEST_CASE("ct_icp: bad settings are input errors") {
   s = {};
   s.velocity_prior_sigma[2] = 0.0;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s = {};
+  s.marginal_scale = 0.0;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s = {};
+  s.max_points_per_voxel = 0;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s = {};
+  s.min_point_spacing_m = -0.1;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s = {};
+  s.points_reference_scans = 0;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s = {};
+  s.previous_pose_sigma[0] = 0.0;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+}
+
+TEST_CASE("ct_icp: the drop-out check compares with the mean of recent scans") {
+  const auto world = jittered_grid(3.0, 70.0, 6);
+  const vec3<double> v(10.0, 0.0, 0.0);
+  auto truth = [&](std::int64_t t) {
+    return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t));
+  };
+  auto thinned = [&](int k, std::size_t keep_every) {
+    const std::int64_t t_start = k * scan_us;
+    point_cloud full = observe(world, t_start, t_start + scan_us / 2, truth);
+    point_cloud out;
+    out.scan_timestamp_us = full.scan_timestamp_us;
+    for (std::size_t i = 0; i < full.size(); i += keep_every) out.push_back(full[i]);
+    return out;
+  };
+  for (std::size_t reference : {std::size_t{1}, std::size_t{4}}) {
+    ct_icp::settings s;
+    s.min_points_ratio = 0.5;
+    s.points_reference_scans = reference;
+    ct_icp icp(s);
+    for (int k = 0; k < 4; ++k)
+      CHECK_FALSE(has(icp.register_cloud(thinned(k, 1)).status, scan_status::too_few_points));
+    // A drop to a third: flagged either way.
+    CHECK(has(icp.register_cloud(thinned(4, 3)).status, scan_status::too_few_points));
+    // Still a third: against the previous scan alone that is no drop any more.
+    const bool flagged = has(icp.register_cloud(thinned(5, 3)).status, scan_status::too_few_points);
+    CHECK(flagged == (reference == 4));
+  }
 }

@@ -42,9 +42,9 @@ TEST_CASE("pipeline: real Oxford scans with K-strongest, frame-to-frame error vs
   const double mean_t = sum_t / 10.0, mean_r_deg = sum_r / 10.0 * 180.0 / std::numbers::pi;
   MESSAGE("Oxford tiny, K-strongest: mean frame-to-frame error " << mean_t * 100.0 << " cm, "
                                                                  << mean_r_deg << " deg");
-  // Issue 6 asks for 3 cm / 0.1 deg; this back end reaches about 5.4 cm / 0.19 deg so far
-  // (docs/odometry.md; 7.5 cm / 0.21 deg before the tight twist prior). These bounds guard
-  // against regressions until the target is met.
+  // Issue 6 asks for 3 cm / 0.1 deg; this back end reaches about 5.9 cm / 0.15 deg so far
+  // (docs/odometry.md; 5.4 cm / 0.19 deg with the yaw qc of 1e-2, 7.5 cm / 0.21 deg before
+  // the tight twist prior). These bounds guard against regressions until the target is met.
   CHECK(mean_t <= 0.065);
-  CHECK(mean_r_deg <= 0.25);
+  CHECK(mean_r_deg <= 0.2);
 }

@@ -55,7 +55,10 @@ class ct_icp {
     interpolation mode = interpolation::gp;
     bool motion_compensation = true;  ///< false: every point uses the pose at the scan time
     double doppler_beta = 0.0;        ///< range += beta * (ray . v): 0 turns the correction off
-    std::array<double, 3> qc = {1.0, 1e-3, 1e-2};  ///< WNOA PSD (forward, lateral, yaw)
+    /// WNOA PSD (forward, lateral, yaw). Yaw 2e-3, not vtr3's 1e-2: turns were overshot and the
+    /// heading wandered on straights (sim-F2 1 km: 0.82 % KITTI instead of 1.09 %,
+    /// docs/odometry.md).
+    std::array<double, 3> qc = {1.0, 1e-3, 2e-3};
     /// Prior on knot k's twist around the previous window's estimate (m/s, m/s, rad/s). Tight
     /// enough to carry the velocity from scan to scan (a loose one, 5 / 5 / 1, let the twist
     /// be re-guessed from each scan alone: 5.9 % KITTI drift on sim-F2 instead of 1.2 %).
@@ -79,6 +82,11 @@ class ct_icp {
     /// drop, e.g. a blocked sensor). Off (0) by default: with the tight twist prior the few
     /// points still help (sim-F2 1 km: 1.09 % KITTI off vs 1.24 % at 0.5).
     double min_points_ratio = 0.0;
+    /// The drop-out check compares with the mean point count of this many recent scans (1:
+    /// the previous scan). More scans keep a drop lasting a few scans (a vehicle passing close
+    /// by, whose points would drag the estimate along) flagged, while a lasting change of
+    /// scenery is accepted after about half as many scans.
+    std::size_t points_reference_scans = 1;
     std::size_t min_matches = 15;    ///< fewer matches: prior only
     double min_matched_ratio = 0.2;  ///< matches / points below this: prior only
     int min_iterations = 2;          ///< ICP steps before convergence may be declared
@@ -134,6 +142,7 @@ class ct_icp {
       if (!(min_points_ratio >= 0.0) || min_points_ratio >= 1.0)
         bad("min_points_ratio", "must be in [0, 1)");
       if (gate_reset_after < 0) bad("gate_reset_after", "must be >= 0");
+      if (points_reference_scans < 1) bad("points_reference_scans", "must be >= 1");
       if (min_iterations < 1 || max_iterations < min_iterations)
         bad("min_iterations/max_iterations", "need 1 <= min <= max");
       if (solver_iterations < 1) bad("solver_iterations", "must be >= 1");
@@ -183,7 +192,7 @@ class ct_icp {
       prev_ = knot{t_end, vec3<double>::Zero(), vec3<double>::Zero()};
       first_ = prep;
       first_t_scan_ = cloud.scan_timestamp_us;
-      last_points_ = prep.q.size();
+      remember_points(prep.q.size());
       const auto tm = clock::now();
       update_map(prep, *prev_, window{}, true);
       out.times.map_ms = ms_since(tm);
@@ -269,7 +278,7 @@ class ct_icp {
     out.converged = w.converged;
     out.status = w.status;
     fallbacks_in_row_ = w.fallback ? fallbacks_in_row_ + 1 : 0;
-    last_points_ = prep.q.size();
+    remember_points(prep.q.size());
 
     const auto tm = clock::now();
     update_map(prep, *prev_, w, true);
@@ -298,7 +307,7 @@ class ct_icp {
     marginal_.reset();
     scans_ = 0;
     fallbacks_in_row_ = 0;
-    last_points_ = 0;
+    recent_points_.clear();
   }
 
  private:
@@ -461,6 +470,20 @@ class ct_icp {
            std::abs(vel[2] - ref[2]) > s_.max_yaw_rate_change_rps;
   }
 
+  /// Remembers a scan's point count for the drop-out check.
+  void remember_points(std::size_t n) {
+    recent_points_.push_back(n);
+    if (recent_points_.size() > s_.points_reference_scans)
+      recent_points_.erase(recent_points_.begin());
+  }
+  /// The drop-out check's reference: the mean count of the remembered scans (0 if none).
+  [[nodiscard]] double reference_points() const {
+    if (recent_points_.empty()) return 0.0;
+    double sum = 0.0;
+    for (std::size_t c : recent_points_) sum += static_cast<double>(c);
+    return sum / static_cast<double>(recent_points_.size());
+  }
+
   /// Knot k's prior for a regular window.
   [[nodiscard]] start_prior next_start() const {
     start_prior sp;
@@ -497,7 +520,7 @@ class ct_icp {
     };
     const std::size_t n = prep.q.size();
     if (n < s_.min_points || map_.empty() ||
-        static_cast<double>(n) < s_.min_points_ratio * static_cast<double>(last_points_)) {
+        static_cast<double>(n) < s_.min_points_ratio * reference_points()) {
       fall_back(scan_status::too_few_points);
       return w;
     }
@@ -711,7 +734,7 @@ class ct_icp {
   std::int64_t first_t_scan_ = 0;
   std::size_t scans_ = 0;
   int fallbacks_in_row_ = 0;
-  std::size_t last_points_ = 0;
+  std::vector<std::size_t> recent_points_;  ///< point counts of the recent scans
 };
 
 }  // namespace radar_extract::odometry

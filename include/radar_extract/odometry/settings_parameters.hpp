@@ -51,7 +51,8 @@ namespace radar_extract::odometry {
           "converge_translation_m",
           "converge_rotation_deg",
           "max_points_per_voxel",
-          "min_point_spacing_m"};
+          "min_point_spacing_m",
+          "points_reference_scans"};
 }
 
 /// @brief Sets one `ct_icp::settings` field from text (`loss`: l2|cauchy|huber,
@@ -159,6 +160,8 @@ inline void apply_parameter(ct_icp::settings& s, std::string_view key, std::stri
     s.converge_translation_m = real();
   else if (key == "max_points_per_voxel")
     s.max_points_per_voxel = static_cast<std::size_t>(whole());
+  else if (key == "points_reference_scans")
+    s.points_reference_scans = static_cast<std::size_t>(whole());
   else if (key == "min_point_spacing_m")
     s.min_point_spacing_m = real();
   else if (key == "converge_rotation_deg")
