@@ -44,7 +44,7 @@ inline void interference_switching::estimate_row(const row_context& r, std::span
   thread_local std::vector<std::uint8_t> bytes;
   const std::size_t size = r.power.size() + 1;
   if (sums.size() < 2 * size) sums.resize(2 * size);
-  if (bytes.size() < 4 * size) bytes.resize(4 * size);
+  if (bytes.size() < 4 * size + 8) bytes.resize(4 * size + 8);  // + 8: whole words of `ok`
   double* const suf = sums.data();
   double* const pre = suf + size;
   std::uint8_t* const bound = bytes.data();
@@ -86,9 +86,10 @@ inline void interference_switching::estimate_row(const row_context& r, std::span
   // The few CUTs the bound does not clear (strong CUTs, edges): exact counts. Found eight
   // flags at a time; the work per CUT is branch-light (its cases are data-dependent).
   const double inv_w = 1.0 / static_cast<double>(w);
+  std::fill(ok + count, ok + count + 8, std::uint8_t{0});  // whole words: a fixed-size load
   for (std::size_t i0 = 0; i0 < count; i0 += 8) {
     std::uint64_t word = 0;
-    std::memcpy(&word, ok + i0, std::min<std::size_t>(8, count - i0));
+    std::memcpy(&word, ok + i0, 8);
     while (word != 0) {
       const std::size_t i = i0 + static_cast<std::size_t>(std::countr_zero(word)) / 8;
       word &= ~(std::uint64_t{0xFF} << (8 * (i - i0)));
