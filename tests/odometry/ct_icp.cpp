@@ -133,14 +133,22 @@ TEST_CASE("ct_icp: a sequence from the first scan tracks constant motion; compen
   CHECK(err_off > 2.0 * err_on);
 }
 
+// Fewer points and scans in Debug (sanitizer runs): the checks stay the same.
+#ifdef NDEBUG
+constexpr int option_points = 2500, option_scans = 6;
+#else
+constexpr int option_points = 1200, option_scans = 4;
+#endif
+
 TEST_CASE("ct_icp: the sliding-window and dense-map options track the same motion") {
-  const auto world = scatter(2500, 120.0, 8);
+  const auto world = scatter(option_points, 120.0, 8);
   const vec3<double> v(12.0, 0.1, 0.1);
   auto truth = [&](std::int64_t t) {
     return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t));
   };
   for (int variant = 0; variant < 3; ++variant) {
     ct_icp::settings s;
+    s.initial_search_m = 4.0;  // enough for 3 m per scan, and a quarter of the default's cost
     s.marginalize_previous = variant != 1;
     s.bootstrap_free_start = variant == 2;
     if (variant == 1) {
@@ -149,7 +157,7 @@ TEST_CASE("ct_icp: the sliding-window and dense-map options track the same motio
     }
     ct_icp icp(s);
     double worst = 0.0;
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < option_scans; ++k) {
       const std::int64_t t_start = k * scan_us;
       const std::int64_t stamp = t_start + scan_us / azimuths;  // first azimuth, as Oxford
       const scan_result r = icp.register_cloud(observe(world, t_start, stamp, truth));
@@ -163,6 +171,7 @@ TEST_CASE("ct_icp: the sliding-window and dense-map options track the same motio
   }
   // A map with several points per voxel holds more than one point per voxel.
   ct_icp::settings dense;
+  dense.initial_search_m = 4.0;
   dense.max_points_per_voxel = 4;
   dense.min_point_spacing_m = 0.2;
   ct_icp icp(dense);
@@ -299,7 +308,7 @@ TEST_CASE("ct_icp: bad settings are input errors") {
 }
 
 TEST_CASE("ct_icp: the drop-out check compares with the mean of recent scans") {
-  const auto world = jittered_grid(3.0, 70.0, 6);
+  const auto world = jittered_grid(option_points > 2000 ? 3.0 : 4.5, 70.0, 6);
   const vec3<double> v(10.0, 0.0, 0.0);
   auto truth = [&](std::int64_t t) {
     return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t));
@@ -314,6 +323,7 @@ TEST_CASE("ct_icp: the drop-out check compares with the mean of recent scans") {
   };
   for (std::size_t reference : {std::size_t{1}, std::size_t{4}}) {
     ct_icp::settings s;
+    s.initial_search_m = 4.0;
     s.min_points_ratio = 0.5;
     s.points_reference_scans = reference;
     ct_icp icp(s);
