@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Summary table of the benchmark JSON files written by scripts/run-benchmarks.sh.
+
+Median CPU time per benchmark; each fast path is divided by the reference measured in the same
+run, and compared with its issue's targets (ms per scan, minimum speed-up, maximum ratio to CA).
+"""
+import json
+import os
+import sys
+
+# (label, file, fast benchmark, reference benchmark, ms target, min speed-up, max x CA)
+ROWS = [
+    ("CFAR CA", "cfar", "fast/ca", "plain/ca", 2.0, 10, None),
+    ("CFAR CAGO", "cfar", "fast/cago", "plain/cago", 2.0, 10, None),
+    ("CFAR CASO", "cfar", "fast/caso", "plain/caso", 2.0, 10, None),
+    ("CFAR IS", "cfar", "fast/is", "plain/is", 2.0, 10, None),
+    ("CFAR VI", "cfar", "fast/vi", "plain/vi", 2.0, 10, None),
+    ("CFAR OS", "cfar", "fast/os", "plain/os", 2.0, 10, 2.0),
+    ("CFAR TM", "cfar", "fast/tm", "plain/tm", 2.0, 10, 2.0),
+    ("CFAR MSCA", "cfar", "fast/msca", "plain/msca", 2.0, 10, None),
+    ("CFAR BFAR", "cfar", "fast/bfar", "plain/bfar", 2.0, 10, None),
+    ("K-strongest", "extractors", "fast_kstrong", "reference_kstrong", 0.3, 5, None),
+    ("Cen 2018", "extractors", "fast_cen2018", "reference_cen2018", 3.0, 5, None),
+    ("Cen 2019", "extractors", "fast_cen2019", "reference_cen2019", 15.0, 5, None),
+    ("CFEAR", "extractors", "fast_cfear", "reference_cfear", 2.0, 5, None),
+    ("simulator, one 400x3360 scan (reference: the plain per-cell stage alone)", "sim", "bm_simulate_scan", "bm_reference_per_cell", 20.0,
+     None, None),
+    ("registration, ~1000 points", "odometry", "registration", None, 10.0, None, None),
+    ("nearest neighbours (voxel vs brute force)", "odometry", "association_voxel",
+     "association_brute_force", None, None, None),
+]
+
+UNIT_TO_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
+
+
+def medians(path):
+    with open(path, encoding="utf-8") as f:
+        data = json.load(f)
+    result = {}
+    for b in data["benchmarks"]:
+        if b.get("aggregate_name", "median") != "median":
+            continue
+        name = b.get("run_name", b["name"]).removesuffix("_median")
+        result[name] = b["cpu_time"] * UNIT_TO_MS[b.get("time_unit", "ns")]
+    return result
+
+
+def fmt_ms(ms):
+    return f"{ms:.3g} ms" if ms >= 0.1 else f"{ms * 1e3:.3g} us"
+
+
+def main(folder):
+    runs = {}
+    for row in ROWS:
+        path = os.path.join(folder, row[1] + ".json")
+        if row[1] not in runs:
+            if not os.path.exists(path):
+                sys.exit(f"{path}: missing; run scripts/run-benchmarks.sh")
+            runs[row[1]] = medians(path)
+    ca = runs["cfar"].get("fast/ca")
+    with open(os.path.join(folder, "cfar.json"), encoding="utf-8") as f:
+        context = json.load(f)["context"]
+    print(f"Measured {context.get('date', '?')} on {context.get('host_name', '?')}, "
+          f"{context.get('num_cpus', '?')} CPUs, load average {context.get('load_avg', '?')}; "
+          "median CPU time of the repetitions.\n")
+    print("| component | fast (median CPU) | reference, same run | speed-up | target | status |")
+    print("|---|---|---|---|---|---|")
+    for label, run, fast, ref, ms_target, min_speedup, max_ca in ROWS:
+        t = runs[run].get(fast)
+        if t is None:
+            print(f"| {label} | missing benchmark `{fast}` | | | | |")
+            continue
+        r = runs[run].get(ref) if ref else None
+        speedup = r / t if r else None
+        targets, ok = [], True
+        if ms_target is not None:
+            targets.append(f"< {ms_target:g} ms")
+            ok &= t < ms_target
+        if min_speedup is not None:
+            targets.append(f">= {min_speedup}x")
+            ok &= speedup is not None and speedup >= min_speedup
+        if max_ca is not None and ca:
+            targets.append(f"<= {max_ca:g}x CA ({t / ca:.2f}x)")
+            ok &= t / ca <= max_ca
+        print(f"| {label} | {fmt_ms(t)} | {fmt_ms(r) if r else '-'} | "
+              f"{f'{speedup:.1f}x' if speedup else '-'} | {', '.join(targets) or '-'} | "
+              f"{('met' if ok else 'not met') if targets else '-'} |")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "out/benchmarks")
