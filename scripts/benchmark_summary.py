@@ -61,7 +61,7 @@ def main(folder):
     with open(os.path.join(folder, "cfar.json"), encoding="utf-8") as f:
         context = json.load(f)["context"]
     print(f"Measured {context.get('date', '?')} on {context.get('host_name', '?')}, "
-          f"{context.get('num_cpus', '?')} CPUs, load average {context.get('load_avg', '?')}; "
+          f"{context.get('num_cpus', '?')} CPUs, load average {' '.join(f'{x:.2f}' for x in context.get('load_avg', []))}; "
           "median CPU time of the repetitions.\n")
     print("| component | fast (median CPU) | reference, same run | speed-up | target | status |")
     print("|---|---|---|---|---|---|")
