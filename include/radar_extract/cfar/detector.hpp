@@ -11,9 +11,11 @@
 #include <string>
 #include <type_traits>
 
+#include <radar_extract/cfar/affine_threshold.hpp>
 #include <radar_extract/cfar/cell_average.hpp>
 #include <radar_extract/cfar/concepts.hpp>
 #include <radar_extract/cfar/detail/block_sums.hpp>
+#include <radar_extract/cfar/detail/decide_linear.hpp>
 #include <radar_extract/cfar/detail/order_prescreen.hpp>
 #include <radar_extract/cfar/detail/workspace.hpp>
 #include <radar_extract/cfar/detector_law.hpp>
@@ -146,8 +148,7 @@ struct detector {
             fused ? std::span<cell_state>(ws.states.data() + r * bins, cuts.size()) : state;
         if constexpr (!fused) {
           estimate_row(row, power, cuts, w, z, ws);
-          for (std::size_t i = 0; i < cuts.size(); ++i)
-            st[i] = decide_checked(rule, power.data(), cuts.first + i, z[i], w);
+          decide_row(rule, power.data(), cuts, z, w, st);
         }
         const auto azimuth_index = static_cast<std::uint32_t>(a);
         grouping.group(std::span<const cell_state>(st), cuts.first, power, mode,
@@ -161,6 +162,28 @@ struct detector {
   }
 
  private:
+  /// Relative distance |CUT - S| below which a fast path's Z is not trusted (decide_checked).
+  static constexpr double near_tie = 1e-10;
+
+  /// Decides the CUTs of one row from their Z (`decide_checked` per cell); the linear rules
+  /// take a vectorised loop with the same decisions (detail/decide_linear.hpp).
+  template <class Rule>
+  void decide_row(const Rule& rule, const double* p, bin_span cuts, std::span<const double> z,
+                  const reference_window& w, std::span<cell_state> st) const {
+    const auto per_cell = [&](std::size_t i) {
+      st[i] = decide_checked(rule, p, cuts.first + i, z[i], w);
+    };
+    if constexpr (std::is_same_v<Rule, scaled_threshold::bound>) {
+      detail::decide_linear<false>({rule.scale, 0.0, false}, p + cuts.first, z.data(), cuts.size(),
+                                   near_tie, st.data(), per_cell);
+    } else if constexpr (std::is_same_v<Rule, affine_threshold::bound>) {
+      detail::decide_linear<true>({rule.scale, rule.offset, rule.skip_below_offset}, p + cuts.first,
+                                  z.data(), cuts.size(), near_tie, st.data(), per_cell);
+    } else {
+      for (std::size_t i = 0; i < cuts.size(); ++i) per_cell(i);
+    }
+  }
+
   /// Decides a cell whose Z came from a fast path whose rounding differs from the plain
   /// per-cell computation: when S is within 1e-10 (relative) of the CUT, the tie is settled
   /// with `estimator.estimate` on the actual cells, in the plain evaluation order (exact
@@ -175,7 +198,7 @@ struct detector {
       const double s = rule.level(z);
       const double scale = std::max(std::abs(cut), std::abs(s));
       const double slack = z_err > 0.0 ? std::abs(rule.level(z + z_err) - s) : 0.0;
-      if (std::abs(cut - s) <= 1e-10 * scale + slack) {
+      if (std::abs(cut - s) <= near_tie * scale + slack) {
         const std::size_t g = w.guard;
         const std::size_t n = w.cells;
         const reference_cells c{std::span<const double>(p + (j - g - n), n),
