@@ -37,7 +37,7 @@ void make_cells(std::size_t n, const detail::linear_rule& r, std::uint32_t seed,
                 std::vector<double>& cut, std::vector<double>& z) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> e(-3.0, 12.0);
-  std::uniform_int_distribution<int> kind(0, 11);
+  std::uniform_int_distribution<int> kind(0, 12);
   constexpr double inf = std::numeric_limits<double>::infinity();
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   cut.assign(n, 0.0);
@@ -46,15 +46,15 @@ void make_cells(std::size_t n, const detail::linear_rule& r, std::uint32_t seed,
     z[i] = std::pow(10.0, e(rng));
     const double s = r.scale * z[i] + r.offset;
     switch (kind(rng)) {
-      case 0:
+      case 0:  // exact tie
         cut[i] = s;
-        break;  // exact tie
-      case 1:
+        break;
+      case 1:  // near tie above
         cut[i] = s * (1.0 + 3e-11);
-        break;  // near tie above
-      case 2:
+        break;
+      case 2:  // near tie below
         cut[i] = s * (1.0 - 3e-11);
-        break;  // near tie below
+        break;
       case 3:
         cut[i] = kind(rng) < 6 ? nan : -nan;
         break;
@@ -68,6 +68,10 @@ void make_cells(std::size_t n, const detail::linear_rule& r, std::uint32_t seed,
         z[i] = kind(rng) < 6 ? inf : 0.0;
         break;
       case 7:
+      case 8:  // S = CUT = inf: not a near tie (inf - inf is NaN), and not detected
+        z[i] = inf;
+        cut[i] = inf;
+        break;
         cut[i] = r.offset * (kind(rng) < 6 ? 0.5 : 1.0);
         break;
       default:
@@ -79,7 +83,7 @@ void make_cells(std::size_t n, const detail::linear_rule& r, std::uint32_t seed,
 
 template <bool Offset>
 void check_rule(const detail::linear_rule& r) {
-  for (const std::size_t n : {0U, 1U, 3U, 4U, 5U, 7U, 8U, 9U, 203U, 1000U}) {
+  for (const std::size_t n : {0U, 1U, 3U, 4U, 5U, 7U, 8U, 9U, 15U, 16U, 17U, 203U, 1000U}) {
     std::vector<double> cut, z;
     make_cells(n, r, static_cast<std::uint32_t>(n + 17U), cut, z);
     std::vector<cfar::cell_state> st(n, cfar::cell_state::clear);
