@@ -217,7 +217,7 @@ struct detector {
   /// cursor kept on the span's rank `first` is a *lower bound* of the window's level there,
   /// which is all the pre-screen needs to clear most CUTs. Only the remaining CUTs take the
   /// guard cells out, settle the cursor exactly on the window and compute Z exactly (a
-  /// trimmed mean walks the levels of its ranks).
+  /// trimmed mean sums its ranks in rank order).
   template <class Sample, class Rule>
   void ranked_row(const polar_scan_view<Sample>& scan, std::size_t a, detail::workspace& ws,
                   std::size_t bins, bin_span cuts, const reference_window& w, const Rule& rule,
@@ -261,12 +261,12 @@ struct detector {
           lo.on_remove(b[i], v);
         }
         lo.settle(c, v);
-        // Ranks [first, last) walked level by level from the cursor: positive terms only,
-        // so no residue from values that left the window.
+        // Ranks [first, last) summed one by one in rank order from the cursor: bit-equal to
+        // the plain estimate over the sorted window (p[j] is v[b[j]]), so decided directly.
         const double z =
             single ? v[lo.level]
                    : detail::ranked_sum(c, v, lo.level, lo.below, rr.first, rr.last) / denom;
-        st[j - cuts.first] = single ? rule.decide(p[j], z) : decide_checked(rule, p, j, z, w);
+        st[j - cuts.first] = rule.decide(p[j], z);
         for (std::size_t i = j - g; i <= j + g; ++i) {
           ++c[b[i]];
           lo.on_add(b[i], v);

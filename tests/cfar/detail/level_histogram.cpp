@@ -34,7 +34,7 @@ TEST_CASE("rank cursor and ranked_sum follow a sliding window exactly") {
     REQUIRE(k.level == w[37]);
     double expect = 0.0;
     for (std::size_t i = 37; i < 80; ++i) expect += v[w[i]];
-    CHECK(d::ranked_sum(c, v, k.level, k.below, 37, 80) == doctest::Approx(expect));
+    CHECK(d::ranked_sum(c, v, k.level, k.below, 37, 80) == expect);  // same bits, rank order
   }
 }
 

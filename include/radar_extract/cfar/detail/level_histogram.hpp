@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -103,18 +104,33 @@ struct rank_cursor {
 };
 
 /// Sum of the values with ranks [first, last), starting from the level holding `first`
-/// with `below` elements under it; one multiply-add per level spanned.
+/// with `below` elements under it. One addition per rank, in rank order from 0.0: the same
+/// operations, so the same bits, as summing the sorted window (what the plain estimator
+/// does), hence no near-tie re-check is needed on the ranked path.
+/// Branch-light: per chunk of ranks, the level walk only marks the rank where each level
+/// starts; a running max turns the marks into each rank's level (levels ascend), so the
+/// only data-dependent branch is the walk's exit.
 [[nodiscard]] inline double ranked_sum(const level_counts& count, const std::array<double, 256>& v,
                                        std::size_t level, std::size_t below, std::size_t first,
                                        std::size_t last) noexcept {
+  constexpr std::size_t chunk = 32;
   double s = 0.0;
-  std::size_t r = first;
-  while (r < last) {
-    const std::size_t top = below + count[level] < last ? below + count[level] : last;
-    s += static_cast<double>(top - r) * v[level];
-    r = top;
-    below += count[level];
-    ++level;
+  std::size_t top = below + count[level];  // ranks [.., top) lie at levels <= level
+  for (std::size_t r0 = first; r0 < last; r0 += chunk) {
+    const std::size_t m = last - r0 < chunk ? last - r0 : chunk;
+    while (top <= r0) top += count[++level];
+    std::array<std::uint8_t, chunk> start{};  // 0: same level as the rank before
+    start[0] = static_cast<std::uint8_t>(level);
+    while (top < r0 + m) {
+      ++level;
+      start[top - r0] = static_cast<std::uint8_t>(level);  // empty levels are overwritten
+      top += count[level];
+    }
+    std::uint8_t at = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      at = std::max(at, start[i]);
+      s += v[at];
+    }
   }
   return s;
 }
