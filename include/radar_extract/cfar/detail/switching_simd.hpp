@@ -23,12 +23,12 @@ inline void pairwise_min(const double* a, const double* b, double* out, std::siz
   for (; i < n; ++i) out[i] = std::min(a[i], b[i]);
 }
 
-/// out[i] = ((s1[i] + p1[i]) + (s2[i] + p2[i])) * scale: two split window sums -> a mean
-/// (a multiply: the division's throughput bound the loop; one extra rounding is far inside
-/// the detector's near-tie tolerance).
-inline void mean_of_two_windows(const double* s1, const double* p1, const double* s2,
-                                const double* p2, double scale, double* out,
-                                std::size_t n) noexcept {
+/// out[i] = combine(s1[i] + p1[i], s2[i] + p2[i], scale) for two split window sums; `combine`
+/// is called with batches and with doubles, so the vector and the tail compute the same thing.
+template <class Combine>
+inline void combine_two_windows(const double* s1, const double* p1, const double* s2,
+                                const double* p2, double scale, double* out, std::size_t n,
+                                Combine combine) noexcept {
   using batch = xsimd::batch<double>;
   constexpr std::size_t bw = batch::size;
   const batch k(scale);
@@ -36,9 +36,19 @@ inline void mean_of_two_windows(const double* s1, const double* p1, const double
   for (; i + bw <= n; i += bw) {
     const batch left = batch::load_unaligned(s1 + i) + batch::load_unaligned(p1 + i);
     const batch right = batch::load_unaligned(s2 + i) + batch::load_unaligned(p2 + i);
-    ((left + right) * k).store_unaligned(out + i);
+    combine(left, right, k).store_unaligned(out + i);
   }
-  for (; i < n; ++i) out[i] = ((s1[i] + p1[i]) + (s2[i] + p2[i])) * scale;
+  for (; i < n; ++i) out[i] = combine(s1[i] + p1[i], s2[i] + p2[i], scale);
+}
+
+/// out[i] = ((s1[i] + p1[i]) + (s2[i] + p2[i])) * scale: two split window sums -> a mean
+/// (a multiply: the division's throughput bound the loop; one extra rounding is far inside
+/// the detector's near-tie tolerance).
+inline void mean_of_two_windows(const double* s1, const double* p1, const double* s2,
+                                const double* p2, double scale, double* out,
+                                std::size_t n) noexcept {
+  combine_two_windows(s1, p1, s2, p2, scale, out, n,
+                      [](auto left, auto right, auto k) { return (left + right) * k; });
 }
 
 /// out[i] = (s1[i] + p1[i]) + (s2[i] + p2[i]) * scale: IS's "neither side switched" level as
@@ -46,16 +56,8 @@ inline void mean_of_two_windows(const double* s1, const double* p1, const double
 inline void lag_plus_scaled_lead(const double* s1, const double* p1, const double* s2,
                                  const double* p2, double scale, double* out,
                                  std::size_t n) noexcept {
-  using batch = xsimd::batch<double>;
-  constexpr std::size_t bw = batch::size;
-  const batch k(scale);
-  std::size_t i = 0;
-  for (; i + bw <= n; i += bw) {
-    const batch left = batch::load_unaligned(s1 + i) + batch::load_unaligned(p1 + i);
-    const batch right = batch::load_unaligned(s2 + i) + batch::load_unaligned(p2 + i);
-    (left + right * k).store_unaligned(out + i);
-  }
-  for (; i < n; ++i) out[i] = (s1[i] + p1[i]) + (s2[i] + p2[i]) * scale;
+  combine_two_windows(s1, p1, s2, p2, scale, out, n,
+                      [](auto left, auto right, auto k) { return left + right * k; });
 }
 
 /// Window sums of x and of x*x, cancellation-free, as interleaved pairs: for every window
