@@ -238,47 +238,79 @@ struct detector {
     lo.reset(rr.first);
     lo.settle_down(c, v);
     const double denom = static_cast<double>(rr.last - rr.first);
-    // With one early state for all (the usual case: `clear`), the row is filled with it
-    // first and the common case stores nothing.
-    const auto scan_row = [&](auto uniform_tag) {
+    const std::size_t reach = g + n;  // the span of CUT j is [j - reach, j + reach]
+    const std::size_t span = 2 * reach + 1;
+    std::size_t at = j0;  // the histogram holds the span of CUT `at`
+    // One CUT: the span slides from j - 1 to j, the bound follows, and the CUT is
+    // decided early or exactly.
+    const auto step = [&](std::size_t j, auto uniform_tag) {
       constexpr bool uniform = decltype(uniform_tag)::value;
-      if constexpr (uniform) std::memset(st, static_cast<int>(screen.uniform_state), cuts.size());
-      for (std::size_t j = cuts.first; j < cuts.last; ++j) {
-        const std::uint8_t out = b[j - g - n - 1];
-        const std::uint8_t in = b[j + g + n];
-        --c[out];
-        ++c[in];
-        lo.on_remove(out, v);
-        lo.on_add(in, v);
-        lo.settle_down_with_room(c, v);
-        const std::uint8_t cut_level = b[j];
-        if (lo.level >= screen.from[cut_level]) {
-          if constexpr (!uniform) st[j - cuts.first] = screen.state[cut_level];
-          continue;
-        }
-        for (std::size_t i = j - g; i <= j + g; ++i) {  // the window alone
-          --c[b[i]];
-          lo.on_remove(b[i], v);
-        }
-        lo.settle(c, v);
-        // Ranks [first, last) summed one by one in rank order from the cursor: bit-equal to
-        // the plain estimate over the sorted window (p[j] is v[b[j]]), so decided directly.
-        const double z =
-            single ? v[lo.level]
-                   : detail::ranked_sum(c, v, lo.level, lo.below, rr.first, rr.last) / denom;
-        st[j - cuts.first] = rule.decide(p[j], z);
-        for (std::size_t i = j - g; i <= j + g; ++i) {
-          ++c[b[i]];
-          lo.on_add(b[i], v);
-        }
-        lo.settle_down(c, v);
+      const std::uint8_t out = b[j - reach - 1];
+      const std::uint8_t in = b[j + reach];
+      --c[out];
+      ++c[in];
+      lo.on_remove(out, v);
+      lo.on_add(in, v);
+      lo.settle_down_with_room(c, v);
+      const std::uint8_t cut_level = b[j];
+      if (lo.level >= screen.from[cut_level]) {
+        if constexpr (!uniform) st[j - cuts.first] = screen.state[cut_level];
+        return;
       }
+      for (std::size_t i = j - g; i <= j + g; ++i) {  // the window alone
+        --c[b[i]];
+        lo.on_remove(b[i], v);
+      }
+      lo.settle(c, v);
+      // Ranks [first, last) summed one by one in rank order from the cursor: bit-equal to
+      // the plain estimate over the sorted window (p[j] is v[b[j]]), so decided directly.
+      const double z =
+          single ? v[lo.level]
+                 : detail::ranked_sum(c, v, lo.level, lo.below, rr.first, rr.last) / denom;
+      st[j - cuts.first] = rule.decide(p[j], z);
+      for (std::size_t i = j - g; i <= j + g; ++i) {
+        ++c[b[i]];
+        lo.on_add(b[i], v);
+      }
+      lo.settle_down(c, v);
     };
-    if (screen.uniform) {
-      scan_row(std::true_type{});
-    } else {
-      scan_row(std::false_type{});
+    if (!screen.uniform) {
+      for (std::size_t j = cuts.first; j < cuts.last; ++j) step(j, std::false_type{});
+      return;
     }
+    // With one early state for all (the usual case: `clear`), the row is filled with it
+    // first and the common case stores nothing. Blocks of 16 CUTs are screened at once
+    // without the histogram: when the union of their spans holds at most `first` cells
+    // below `block_from[strongest CUT]`, every CUT's window has its rank `first` at or
+    // above its own `from` level. The histogram skips such blocks and catches up (slides,
+    // or is rebuilt after a long skip) only where a CUT needs it; the cursor keeps its
+    // level and recounts the cells below it from the bytes.
+    std::memset(st, static_cast<int>(screen.uniform_state), cuts.size());
+    constexpr std::size_t block = detail::prescreen_block;
+    const auto catch_up = [&](std::size_t to) {  // the histogram to the span of CUT `to`
+      if (to == at) return;
+      if (2 * (to - at) > span + 64) {
+        c.fill(0);
+        for (std::size_t i = to - reach; i <= to + reach; ++i) ++c[b[i]];
+      } else {
+        for (std::size_t k = at + 1; k <= to; ++k) {
+          --c[b[k - reach - 1]];
+          ++c[b[k + reach]];
+        }
+      }
+      at = to;
+      lo.below = detail::count_below(b + to - reach, span, static_cast<std::uint8_t>(lo.level));
+      lo.settle_down(c, v);
+    };
+    std::size_t j = cuts.first;
+    for (; j + block <= cuts.last; j += block) {
+      if (detail::block_decided(screen, b, j, reach, rr.first)) continue;
+      catch_up(j - 1);
+      for (std::size_t k = j; k < j + block; ++k) step(k, std::true_type{});
+      at = j + block - 1;
+    }
+    if (j < cuts.last) catch_up(j - 1);
+    for (; j < cuts.last; ++j) step(j, std::true_type{});
   }
 
   /// The pre-screen for the ranked path; rules not known to be monotone in Z get none.
@@ -291,6 +323,7 @@ struct detector {
     } else {
       detail::order_prescreen p;
       p.from.fill(256);
+      p.block_from.fill(256);
       return p;
     }
   }

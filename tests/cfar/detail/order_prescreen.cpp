@@ -148,3 +148,168 @@ TEST_CASE("tables with negative powers give a trimmed mean no early decisions") 
   // an order statistic is exactly a table value: early decisions stay valid
   check_os(rule, v, "negative table, OS");
 }
+
+TEST_CASE("count_below and max_of_16 equal their scalar definitions, reading only the range") {
+  std::mt19937 rng(23);
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::size_t checked = 0;
+  for (std::size_t len = 0; len <= 300; len += len < 40 ? 1U : 13U) {
+    // a buffer of exactly `len` bytes: a read outside the range trips the sanitizer build
+    std::vector<std::uint8_t> x(len);
+    for (int trial = 0; trial < 4; ++trial) {
+      for (auto& xi : x) {
+        xi = static_cast<std::uint8_t>(trial == 0   ? 0
+                                       : trial == 1 ? 255
+                                       : trial == 2 ? 99 + byte(rng) % 3  // around c = 100
+                                                    : byte(rng));
+      }
+      for (const int c : {0, 1, 2, 99, 100, 101, 128, 200, 254, 255}) {
+        const auto expect = static_cast<std::size_t>(
+            std::count_if(x.begin(), x.end(), [c](std::uint8_t xi) { return xi < c; }));
+        REQUIRE(d::count_below(x.data(), len, static_cast<std::uint8_t>(c)) == expect);
+        ++checked;
+      }
+      if (len == 16) REQUIRE(d::max_of_16(x.data()) == *std::max_element(x.begin(), x.end()));
+    }
+  }
+  // more than 255 full steps (the per-lane counters are folded before they wrap)
+  const std::vector<std::uint8_t> zeros(16 * 300 + 5, 0);
+  CHECK(d::count_below(zeros.data(), zeros.size(), 1) == zeros.size());
+  CHECK(checked > 1000);
+}
+
+TEST_CASE("block_from is the running maximum of from (256 stays never)") {
+  const auto& sq = cfar::square_law::table();
+  for (const double t : {1050.0, 100.0, 1.0}) {
+    const auto rule = cfar::scaled_threshold{t}.bind(cfar::square_law{}, cfar::fidelity::as_coded);
+    for (const std::size_t m : {1U, 12U}) {
+      const d::order_prescreen p = d::make_order_prescreen(rule, sq, m);
+      for (std::size_t b = 0; b < 256; ++b)
+        REQUIRE(p.block_from[b] == *std::max_element(p.from.begin(), p.from.begin() + b + 1));
+    }
+  }
+  table neg{};
+  for (std::size_t i = 0; i < 256; ++i) neg[i] = static_cast<double>(i) - 100.0;
+  const auto none = d::make_order_prescreen(
+      cfar::scaled_threshold{2.0}.bind(cfar::identity_law{}, cfar::fidelity::paper), neg, 12);
+  CHECK(std::all_of(none.block_from.begin(), none.block_from.end(),
+                    [](std::uint16_t f) { return f == 256; }));
+}
+
+namespace {
+
+/// Blocks a block predicate decides although one of their CUTs would not be decided early:
+/// its window (lag [j-g-n, j-g), lead (j+g, j+g+n]), sorted, has its rank `first` below
+/// `from` of the CUT's level. Also counts the blocks decided.
+template <class Pred>
+std::pair<std::size_t, std::size_t> wrong_blocks(const d::order_prescreen& p,
+                                                 const std::vector<std::uint8_t>& row,
+                                                 std::size_t g, std::size_t n, std::size_t first,
+                                                 Pred decided) {
+  const std::size_t reach = g + n;
+  std::size_t wrong = 0;
+  std::size_t yes = 0;
+  std::vector<std::uint8_t> w;
+  for (std::size_t j0 = reach; j0 + d::prescreen_block + reach <= row.size(); ++j0) {
+    if (!decided(p, row.data(), j0, reach, first)) continue;
+    ++yes;
+    for (std::size_t j = j0; j < j0 + d::prescreen_block; ++j) {
+      w.assign(row.begin() + static_cast<std::ptrdiff_t>(j - reach),
+               row.begin() + static_cast<std::ptrdiff_t>(j - g));
+      w.insert(w.end(), row.begin() + static_cast<std::ptrdiff_t>(j + g + 1),
+               row.begin() + static_cast<std::ptrdiff_t>(j + reach + 1));
+      std::nth_element(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(first), w.end());
+      if (w[first] < p.from[row[j]]) {
+        ++wrong;
+        break;
+      }
+    }
+  }
+  return {wrong, yes};
+}
+
+/// Rows built to sit on the block test's edge: a high floor, CUT levels whose `from` is
+/// just above zero, and first-2 .. first+2 zero cells in one CUT's window, clustered or
+/// scattered; plus plain random rows.
+std::vector<std::vector<std::uint8_t>> edge_rows(std::size_t g, std::size_t n, std::size_t first,
+                                                 std::mt19937& rng) {
+  const std::size_t reach = g + n;
+  std::vector<std::vector<std::uint8_t>> rows;
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::uniform_int_distribution<int> cut_level(31, 45);  // from = 1 .. 15 for T = 1050
+  const std::size_t len = 2 * reach + 3 * d::prescreen_block;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<std::uint8_t> row(len, 200);
+    if (trial % 6 == 5) {
+      for (auto& x : row) x = static_cast<std::uint8_t>(byte(rng));
+    } else {
+      for (std::size_t j = reach; j < reach + 3 * d::prescreen_block; ++j)
+        row[j] = static_cast<std::uint8_t>(trial % 2 == 0 ? cut_level(rng) : 31);
+      const std::size_t around = first + static_cast<std::size_t>(trial % 5);
+      const std::size_t zeros = std::min(around >= 2 ? around - 2 : 0, 2 * n);
+      if (trial % 3 == 0) {
+        // all inside the window of one CUT (not on it)
+        const std::size_t j = reach + d::prescreen_block + static_cast<std::size_t>(trial) % 16;
+        std::vector<std::size_t> cells;
+        for (std::size_t i = j - reach; i < j - g; ++i) cells.push_back(i);
+        for (std::size_t i = j + g + 1; i <= j + reach; ++i) cells.push_back(i);
+        std::shuffle(cells.begin(), cells.end(), rng);
+        for (std::size_t k = 0; k < zeros; ++k) row[cells[k]] = 0;
+      } else {
+        std::uniform_int_distribution<std::size_t> at(0, len - 1);
+        const std::size_t start = at(rng) % (len - zeros);
+        for (std::size_t k = 0; k < zeros; ++k) row[trial % 3 == 1 ? start + k : at(rng)] = 0;
+      }
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("block screen is conservative on edge rows, and a loosened one is caught") {
+  const auto rule =
+      cfar::scaled_threshold{1050.0}.bind(cfar::square_law{}, cfar::fidelity::as_coded);
+  const auto& sq = cfar::square_law::table();
+  std::mt19937 rng(29);
+  const auto exact = [](const d::order_prescreen& p, const std::uint8_t* b, std::size_t j0,
+                        std::size_t reach,
+                        std::size_t first) { return d::block_decided(p, b, j0, reach, first); };
+  const auto one_more = [](const d::order_prescreen& p, const std::uint8_t* b, std::size_t j0,
+                           std::size_t reach, std::size_t first) {
+    return d::block_decided(p, b, j0, reach, first + 1);
+  };
+  const auto first_cut_only = [](const d::order_prescreen& p, const std::uint8_t* b, std::size_t j0,
+                                 std::size_t reach, std::size_t first) {
+    const std::uint16_t need = p.block_from[b[j0]];
+    return need <= 255 && d::count_below(b + j0 - reach, 2 * reach + d::prescreen_block,
+                                         static_cast<std::uint8_t>(need)) <= first;
+  };
+  // (guard, cells per side, lowest rank): the TM/OS presets as coded and in paper fidelity,
+  // and small windows
+  struct shape {
+    std::size_t g, n, first, terms;
+  };
+  for (const shape s : {shape{0, 50, 44, 12}, shape{0, 50, 50, 1}, shape{5, 50, 44, 12},
+                        shape{5, 50, 49, 1}, shape{2, 8, 3, 10}, shape{0, 1, 0, 1}}) {
+    INFO("g=" << s.g << " n=" << s.n << " first=" << s.first);
+    const d::order_prescreen p = d::make_order_prescreen(rule, sq, s.terms);
+    REQUIRE(p.uniform);
+    std::size_t decided = 0;
+    std::size_t caught_more = 0;
+    std::size_t caught_first = 0;
+    for (const auto& row : edge_rows(s.g, s.n, s.first, rng)) {
+      const auto [wrong, yes] = wrong_blocks(p, row, s.g, s.n, s.first, exact);
+      REQUIRE(wrong == 0);
+      decided += yes;
+      caught_more += wrong_blocks(p, row, s.g, s.n, s.first, one_more).first;
+      caught_first += wrong_blocks(p, row, s.g, s.n, s.first, first_cut_only).first;
+    }
+    CHECK(decided > 0);  // the screen does decide blocks on these rows
+    if (s.n > 1) {
+      CHECK(caught_more > 0);   // counting one cell too many is wrong on some block
+      CHECK(caught_first > 0);  // so is taking the first CUT's level for the block's
+    }
+  }
+}

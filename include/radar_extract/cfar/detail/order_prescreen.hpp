@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <radar_extract/cfar/affine_threshold.hpp>
 #include <radar_extract/cfar/cell_state.hpp>
@@ -29,11 +34,99 @@ inline constexpr bool monotone_rule<affine_threshold::bound> = true;
 /// whatever the exact Z, so neither the exact rank nor the trimmed sum is needed.
 /// `from[b] == 256` means "never decide early".
 struct order_prescreen {
-  std::array<std::uint16_t, 256> from{};         ///< smallest sufficient lower-bound level
-  std::array<cell_state, 256> state{};           ///< the decision it implies
+  std::array<std::uint16_t, 256> from{};  ///< smallest sufficient lower-bound level
+  std::array<cell_state, 256> state{};    ///< the decision it implies
+  /// `block_from[b] = max(from[0..b])`: one lower-bound level that decides every CUT of
+  /// level <= b at once (a block of CUTs is screened with its strongest CUT's entry).
+  std::array<std::uint16_t, 256> block_from{};
   bool uniform = false;                          ///< every early decision is `uniform_state`
   cell_state uniform_state = cell_state::clear;  ///< (when `uniform`)
 };
+
+/// Fills `p.block_from` from `p.from` (running maximum; 256 stays "never").
+inline void set_block_from(order_prescreen& p) noexcept {
+  std::uint16_t m = 0;
+  for (std::size_t b = 0; b < 256; ++b) {
+    m = std::max(m, p.from[b]);
+    p.block_from[b] = m;
+  }
+}
+
+/// Number of bytes below `c` in [p, p + len). SSE2: sixteen bytes per step; the last
+/// partial step reloads the final sixteen bytes and masks off those already counted, so no
+/// byte outside the range is read.
+[[nodiscard]] inline std::size_t count_below(const std::uint8_t* p, std::size_t len,
+                                             std::uint8_t c) noexcept {
+  if (c == 0) return 0;
+#if defined(__SSE2__)
+  if (len >= 16) {
+    const __m128i top = _mm_set1_epi8(static_cast<char>(c - 1));
+    const __m128i zero = _mm_setzero_si128();
+    std::size_t total = 0;
+    std::size_t i = 0;
+    while (i + 16 <= len) {
+      __m128i acc = zero;  // per-lane counts, at most 255 steps before folding
+      const std::size_t stop = std::min(len - len % 16, i + 16 * 255);
+      for (; i < stop; i += 16) {
+        const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i));
+        acc = _mm_sub_epi8(acc, _mm_cmpeq_epi8(_mm_min_epu8(x, top), x));
+      }
+      const __m128i s = _mm_sad_epu8(acc, zero);
+      total += static_cast<std::size_t>(_mm_cvtsi128_si32(s)) +
+               static_cast<std::size_t>(_mm_cvtsi128_si32(_mm_srli_si128(s, 8)));
+    }
+    if (const std::size_t rem = len - i; rem > 0) {
+      alignas(16) static constexpr std::uint8_t tail_mask[32] = {
+          0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,
+          0,    0,    0,    0,    0,    0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF,
+          0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
+      const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + len - 16));
+      const __m128i m = _mm_loadu_si128(reinterpret_cast<const __m128i*>(tail_mask + rem));
+      const __m128i hit = _mm_and_si128(_mm_cmpeq_epi8(_mm_min_epu8(x, top), x), m);
+      const __m128i s = _mm_sad_epu8(_mm_sub_epi8(zero, hit), zero);
+      total += static_cast<std::size_t>(_mm_cvtsi128_si32(s)) +
+               static_cast<std::size_t>(_mm_cvtsi128_si32(_mm_srli_si128(s, 8)));
+    }
+    return total;
+  }
+#endif
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < len; ++i) total += p[i] < c ? 1U : 0U;
+  return total;
+}
+
+/// Largest of the bytes [p, p + 16).
+[[nodiscard]] inline std::uint8_t max_of_16(const std::uint8_t* p) noexcept {
+#if defined(__SSE2__)
+  __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+  x = _mm_max_epu8(x, _mm_srli_si128(x, 8));
+  x = _mm_max_epu8(x, _mm_srli_si128(x, 4));
+  x = _mm_max_epu8(x, _mm_srli_si128(x, 2));
+  x = _mm_max_epu8(x, _mm_srli_si128(x, 1));
+  return static_cast<std::uint8_t>(_mm_cvtsi128_si32(x) & 0xFF);
+#else
+  std::uint8_t m = 0;
+  for (std::size_t i = 0; i < 16; ++i) m = std::max(m, p[i]);
+  return m;
+#endif
+}
+
+/// CUTs screened together by block_decided().
+inline constexpr std::size_t prescreen_block = 16;
+
+/// True when the CUTs j0 .. j0 + 15 of the byte row `b` are all decided early by a `uniform`
+/// pre-screen `p`, for windows inside the spans [j - reach, j + reach] and the estimate's
+/// lowest rank `first`: the union of the spans holds at most `first` bytes below
+/// `block_from` of the strongest CUT. Then every CUT's window (a subset of the union) has
+/// at most `first` cells below its own `from` level (<= that entry), so its rank `first`
+/// lies at or above it. Reads only [j0 - reach, j0 + 15 + reach].
+[[nodiscard]] inline bool block_decided(const order_prescreen& p, const std::uint8_t* b,
+                                        std::size_t j0, std::size_t reach,
+                                        std::size_t first) noexcept {
+  const std::uint16_t need = p.block_from[max_of_16(b + j0)];
+  return need <= 255 && count_below(b + j0 - reach, 2 * reach + prescreen_block,
+                                    static_cast<std::uint8_t>(need)) <= first;
+}
 
 /// Builds the pre-screen for a monotone `rule` and level powers `v` (non-decreasing), for a
 /// clutter estimate that is the mean of `terms` values at levels in [c, 255].
@@ -51,6 +144,7 @@ template <class Rule>
     rel = static_cast<double>(terms + 2) * 0x1p-52;
     if (!(v[0] >= 0.0) || !std::isfinite(v[255]) || !(rel < 1e-3)) {
       p.from.fill(256);
+      p.block_from.fill(256);
       p.state.fill(cell_state::clear);
       return p;
     }
@@ -78,6 +172,7 @@ template <class Rule>
     }
     p.from[b] = static_cast<std::uint16_t>(lo);
   }
+  set_block_from(p);
   bool seen = false;
   p.uniform = true;
   for (std::size_t b = 0; b < 256; ++b) {
