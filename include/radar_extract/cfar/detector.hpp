@@ -147,7 +147,7 @@ struct detector {
         const std::span<cell_state> st =
             fused ? std::span<cell_state>(ws.states.data() + r * bins, cuts.size()) : state;
         if constexpr (!fused) {
-          estimate_row(row, power, cuts, w, z, ws);
+          estimate_row(row, power, cuts, w, z, ws, rule);
           decide_row(rule, power.data(), cuts, z, w, st);
         }
         const auto azimuth_index = static_cast<std::uint32_t>(a);
@@ -363,9 +363,12 @@ struct detector {
     }
   }
 
-  template <class Sample>
+  /// Z per CUT. A row estimator taking the rule may instead give a CUT whose decision it
+  /// already knows any z that yields that decision (VI's pre-screen).
+  template <class Sample, class Rule>
   void estimate_row(std::span<const Sample> row, std::span<const double> p, bin_span cuts,
-                    const reference_window& w, std::span<double> z, detail::workspace& ws) const {
+                    const reference_window& w, std::span<double> z, detail::workspace& ws,
+                    const Rule& rule) const {
     const std::size_t g = w.guard;
     const std::size_t n = w.cells;
     if constexpr (RowEstimator<Estimator>) {
@@ -374,7 +377,11 @@ struct detector {
         ctx.levels = row;
         ctx.table = &Law::table();
       }
-      estimator.estimate_row(ctx, z);
+      if constexpr (requires { estimator.estimate_row(ctx, z, rule); }) {
+        estimator.estimate_row(ctx, z, rule);
+      } else {
+        estimator.estimate_row(ctx, z);
+      }
     } else if constexpr (RunningSumEstimator<Estimator>) {
       window_sums s{0.0, 0.0, 0.0, 0.0, n, 0.0, mode};
       if constexpr (requires { requires Estimator::needs_squares; }) {
