@@ -60,6 +60,13 @@ struct variability_index {
   /// (sum, square) pairs, the tests without divisions; a test within 1e-12 (relative) of
   /// its tie is re-decided by `estimate` on the cells, in the references' order.
   void estimate_row(const row_context& r, std::span<double> z) const;
+  /// The same for the detector deciding with `rule`: VI's Z is never below the smaller half
+  /// mean, so for a rule S = T*Z (+ b) with T >= 0 a CUT at or below S of that mean (lowered
+  /// by a rounding margin) is not detected whatever the switch decides; such a CUT gets that
+  /// lower bound as z (its decision is the exact one) and skips the sums of squares and the
+  /// switch. Every other CUT gets Z as above; other rules, T < 0 or negative powers: as above.
+  template <class Rule>
+  void estimate_row(const row_context& r, std::span<double> z, const Rule& rule) const;
 };
 
 }  // namespace radar_extract::cfar

@@ -170,8 +170,9 @@ inline void window_sum_pairs(const double* x, std::size_t lo, std::size_t hi, st
 
 /// @brief VI-CFAR's tests on block-sum pairs (sum, sum of squares), split so that the
 /// per-window test (variable or not) runs once per window start rather than twice per CUT.
-/// Each test `a > b` is trusted when |a - b| > tol * (|a| + |b|); closer ones are flagged
-/// for the exact per-cell path.
+/// Each test `a > b` is trusted when |a - b| > tol * (|a| + |b|); closer ones, and any
+/// with a non-finite side (overflowed sums: NaN differences), are flagged for the exact
+/// per-cell path.
 struct vi_switch {
   double n;            ///< the VI's cell count factor (2w as coded, w in the paper)
   double k_vi;         ///< variability threshold
@@ -206,7 +207,7 @@ struct vi_switch {
         const batch b = vk * (s * s);
         s.store_unaligned(sum + i);
         xsimd::select(a > b, one, zero).store_unaligned(var + i);
-        const auto close = xsimd::abs(a - b) <= vt * (a + b);
+        const auto close = !(xsimd::abs(a - b) > vt * (a + b));  // NaN (infinities): a tie
         const bool t = xsimd::any(close);
         tie[i] = 0;
         tie[i + 1] = 0;
@@ -231,11 +232,20 @@ struct vi_switch {
       const double b = k_vi * (s * s);
       sum[i] = s;
       var[i] = a > b ? 1.0 : 0.0;
-      const bool t = std::abs(a - b) <= tol * (a + b);
+      const bool t = !(std::abs(a - b) > tol * (a + b));
       tie[i] = t ? 1 : 0;
       any = any || t;
     }
     return any;
+  }
+
+  /// One window's test (scalar form of `windows`): whether n q > k_vi s^2 for its sum s and
+  /// sum of squares q; `tie` when the test is within tol of its tie or not finite.
+  [[nodiscard]] bool variable(double s, double q, bool& tie) const noexcept {
+    const double a = n * q;
+    const double b = k_vi * (s * s);
+    tie = !(std::abs(a - b) > tol * (a + b));
+    return a > b;
   }
 
   /// Z of one CUT from its half sums and variability (scalar form of `levels`); sets
@@ -248,7 +258,7 @@ struct vi_switch {
     const double sum = sl + sr;
     const double d = mx - k_mr * mn;
     const bool different = k_mr < 1.0 || d > 0.0;
-    tie = k_mr >= 1.0 && std::abs(d) <= tol * k_mr * sum;
+    tie = k_mr >= 1.0 && !(std::abs(d) > tol * k_mr * sum);
     double pick = different ? mx : 0.5 * sum;
     if (var_lag || var_lead) pick = (use_variable ? var_lead : var_lag) ? sr : sl;
     if (var_lag && var_lead) pick = mn;
@@ -284,7 +294,7 @@ struct vi_switch {
         pick = xsimd::select(var_lag || var_lead, xsimd::select(use_lead, r, l), pick);
         pick = xsimd::select(var_lag && var_lead, mn, pick);
         (pick * iw).store_unaligned(z + i);
-        if (xsimd::any(xsimd::abs(d) <= vtk * sum)) {
+        if (xsimd::any(!(xsimd::abs(d) > vtk * sum))) {
           any = true;
           tie[i] = 1;  // both lanes re-decided: rare, and cheaper than finding the lane
           tie[i + 1] = 1;

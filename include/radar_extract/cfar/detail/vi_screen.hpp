@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+// VI-CFAR's pre-screen. Whatever the switch decides (CA mean, GO max, SO min, one half), VI's
+// Z is >= min(lag, lead) / w, the smaller half mean. With a rule whose threshold S(Z) does not
+// decrease with Z (S = T*Z (+ b), T >= 0), a CUT at or below S(min/w) is not detected, so its
+// state is known without the sums of squares or the switch.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include <xsimd/xsimd.hpp>
+
+#include <radar_extract/cfar/affine_threshold.hpp>
+#include <radar_extract/cfar/scaled_threshold.hpp>
+
+namespace radar_extract::cfar::detail {
+
+/// Rules the pre-screen accepts: S = scale*z (+ offset); the scale is checked (>= 0) per row.
+template <class Rule>
+inline constexpr bool vi_screen_rule =
+    std::is_same_v<Rule, scaled_threshold::bound> || std::is_same_v<Rule, affine_threshold::bound>;
+
+/// Relative margin by which the screen's lower bound is lowered below the computed smaller
+/// half mean. The fast window sums (each value passes through at most w additions) and any
+/// plain summation of the references (at most 2w, e.g. the paper's mean of all 2w cells)
+/// are within a relative (2w + 2) * 2^-53 of the exact sums for non-negative values;
+/// the division, the scaling and the margin's own product add a few roundings. 1e-9 is
+/// far above that for any window of fewer than ~10^6 cells, and grows with w beyond.
+[[nodiscard]] inline double vi_screen_margin(std::size_t w) noexcept {
+  return 1e-9 + 8.0 * (static_cast<double>(w) + 4.0) * 0x1p-53;
+}
+
+/// Smallest and largest of x[0, n), n > 0; `ok` is false if any x[i] is NaN.
+struct value_range {
+  double min = 0.0;
+  double max = 0.0;
+  bool ok = false;
+};
+[[nodiscard]] inline value_range range_of(const double* x, std::size_t n) noexcept {
+  using batch = xsimd::batch<double>;
+  constexpr std::size_t bw = batch::size;
+  value_range r{x[0], x[0], true};
+  std::size_t i = 0;
+  if (n >= bw) {
+    batch lo = batch::load_unaligned(x);
+    batch hi = lo;
+    auto nan = lo != lo;
+    for (; i + bw <= n; i += bw) {
+      const batch v = batch::load_unaligned(x + i);
+      lo = xsimd::min(lo, v);
+      hi = xsimd::max(hi, v);
+      nan = nan || (v != v);
+    }
+    alignas(16) double l[bw];
+    alignas(16) double h[bw];
+    lo.store_aligned(l);
+    hi.store_aligned(h);
+    for (std::size_t k = 0; k < bw; ++k) {
+      r.min = std::min(r.min, l[k]);
+      r.max = std::max(r.max, h[k]);
+    }
+    r.ok = !xsimd::any(nan);
+  }
+  for (; i < n; ++i) {
+    r.ok = r.ok && x[i] == x[i];
+    r.min = std::min(r.min, x[i]);
+    r.max = std::max(r.max, x[i]);
+  }
+  return r;
+}
+
+/// The screen over `count` CUTs, for non-negative values (no NaN). Lag window sum of CUT i:
+/// sl[i] + pl[i], lead: sr[i] + pr[i] (split sums); cut[i] its power. zb = min(lag, lead) *
+/// bound_scale, with bound_scale = (1 - margin) / w, is a lower bound of the exact Z. Where
+/// cut[i] <= scale*zb (+ offset) (and, if `Check`, both sums are finite), z[i] = zb: the
+/// decision at zb is the exact one (not detected; skipped or clear as the rule says). Every
+/// other CUT gets bit i of `need` (words of 64 CUTs, ceil(count / 64) of them) and z[i] is to
+/// be computed. Returns whether any bit is set. Without `Check` the caller guarantees finite
+/// sums (e.g. 2w times the largest value is finite).
+template <bool Offset, bool Check>
+inline bool vi_screen(const double* sl, const double* pl, const double* sr, const double* pr,
+                      const double* cut, std::size_t count, double bound_scale, double scale,
+                      double offset, double* z, std::uint64_t* need) noexcept {
+  using batch = xsimd::batch<double>;
+  constexpr std::size_t bw = batch::size;
+  constexpr double top = std::numeric_limits<double>::max();
+  std::uint64_t any = 0;
+  std::uint64_t word = 0;
+  std::size_t i = 0;
+  if constexpr (bw == 2) {
+    const batch c(bound_scale);
+    const batch k(scale);
+    const batch b(offset);
+    const batch big(top);
+    for (; i + 2 <= count; i += 2) {
+      const batch lag = batch::load_unaligned(sl + i) + batch::load_unaligned(pl + i);
+      const batch lead = batch::load_unaligned(sr + i) + batch::load_unaligned(pr + i);
+      const batch zb = xsimd::min(lag, lead) * c;
+      batch s = k * zb;
+      if constexpr (Offset) s = s + b;
+      zb.store_unaligned(z + i);
+      auto fine = batch::load_unaligned(cut + i) <= s;
+      if constexpr (Check) fine = fine && (xsimd::max(lag, lead) <= big);
+#if defined(__SSE2__)
+      const auto bits = static_cast<std::uint64_t>(_mm_movemask_pd(fine)) ^ 3U;
+#else
+      const std::uint64_t bits = (fine.get(0) ? 0U : 1U) | (fine.get(1) ? 0U : 2U);
+#endif
+      word |= bits << (i % 64);
+      if (i % 64 == 62) {
+        need[i / 64] = word;
+        any |= word;
+        word = 0;
+      }
+    }
+  }
+  for (; i < count; ++i) {
+    const double lag = sl[i] + pl[i];
+    const double lead = sr[i] + pr[i];
+    const double zb = std::min(lag, lead) * bound_scale;
+    double s = scale * zb;
+    if constexpr (Offset) s = s + offset;
+    z[i] = zb;
+    bool fine = cut[i] <= s;
+    if constexpr (Check) fine = fine && std::max(lag, lead) <= top;
+    word |= static_cast<std::uint64_t>(fine ? 0U : 1U) << (i % 64);
+    if (i % 64 == 63) {
+      need[i / 64] = word;
+      any |= word;
+      word = 0;
+    }
+  }
+  if (count % 64 != 0) {
+    need[count / 64] = word;
+    any |= word;
+  }
+  return any != 0;
+}
+
+/// @brief Sums of squares of windows of n values over [lo, hi), computed per block of n on
+/// first use (the few CUTs the screen leaves need only the blocks around them). A window at a
+/// is the suffix of a's block plus, unless a starts a block, the prefix of the next block up
+/// to a + n - 1: positive terms only, like the plain sums. `suf` needs indices [lo, hi), `pre`
+/// [lo, hi], `done` one flag per block.
+class lazy_square_sums {
+ public:
+  lazy_square_sums(const double* x, std::size_t lo, std::size_t hi, std::size_t n, double* suf,
+                   double* pre, std::uint8_t* done) noexcept
+      : x_(x), lo_(lo), hi_(hi), n_(n), suf_(suf), pre_(pre), done_(done) {
+    std::fill(done, done + (hi - lo + n - 1) / n, std::uint8_t{0});
+  }
+  /// Sum of x[a .. a+n-1]^2; lo <= a, a + n <= hi.
+  [[nodiscard]] double window(std::size_t a) noexcept {
+    const std::size_t k = (a - lo_) / n_;
+    ensure(k);
+    if (a == lo_ + k * n_) return suf_[a];
+    ensure(k + 1);
+    return suf_[a] + pre_[a + n_];
+  }
+
+ private:
+  void ensure(std::size_t k) noexcept {
+    if (done_[k] != 0) return;
+    done_[k] = 1;
+    const std::size_t b = lo_ + k * n_;
+    const std::size_t e = std::min(b + n_, hi_);
+    double rp = 0.0;
+    double rs = 0.0;
+    for (std::size_t i = b; i < e; ++i) {
+      pre_[i] = rp;
+      rp += x_[i] * x_[i];
+    }
+    if (e == hi_) pre_[e] = rp;  // the last (maybe partial) block's whole prefix
+    for (std::size_t i = e; i-- > b;) {
+      rs += x_[i] * x_[i];
+      suf_[i] = rs;
+    }
+  }
+  const double* x_;
+  std::size_t lo_;
+  std::size_t hi_;
+  std::size_t n_;
+  double* suf_;
+  double* pre_;
+  std::uint8_t* done_;
+};
+
+}  // namespace radar_extract::cfar::detail
