@@ -329,3 +329,52 @@ TEST_CASE("VI with the screen equals per-cell estimates on 8-bit scans for many 
     }
   }
 }
+
+TEST_CASE("VI row with a rule: CUTs one ulp around the exact threshold are decided exactly") {
+  // Adversarial CUTs: every (2 reach + 2)-th bin is set to the exact threshold S(Z) of its
+  // own window (a tie), or one ulp above (detected) or below; with k_vi tiny both halves are
+  // variable and Z is the smaller half mean, the screen's bound itself. A bound loosened by
+  // 1e-9 (relative) screens the CUTs above as clear, away from any near tie: caught here.
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(1.0, 3.0);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::size_t tested = 0;
+  for (const cfar::reference_window w : {cfar::reference_window{2, 10}, {5, 50}}) {
+    const std::size_t reach = w.reach();
+    for (const double k_vi : {1e-9, 5.0}) {
+      const cfar::variability_index vi{.k_vi = k_vi, .k_mr = 1.5};
+      for (const auto mode : {cfar::fidelity::as_coded, cfar::fidelity::paper}) {
+        for (const double t : {3.0, 2000.0}) {
+          const cfar::scaled_threshold::bound rule{t};
+          for (int variant = 0; variant < 3; ++variant) {
+            std::vector<double> p(900);
+            for (auto& v : p) v = u(rng);
+            p[450] = 1e12;
+            const cfar::bin_span cuts{reach + 1, p.size() - reach};
+            const auto exact_at = [&](std::size_t j) {
+              const std::span<const double> s(p);
+              return vi.estimate({s.subspan(j - w.guard - w.cells, w.cells),
+                                  s.subspan(j + w.guard + 1, w.cells), s[j], mode});
+            };
+            for (std::size_t j = cuts.first; j < cuts.last; j += 2 * reach + 2) {
+              const double s = rule.level(exact_at(j));
+              p[j] = variant == 0 ? s : std::nextafter(s, variant == 1 ? inf : -inf);
+            }
+            std::vector<double> z(cuts.size());
+            const cfar::row_context ctx{p, {}, nullptr, cuts, w, mode};
+            vi.estimate_row(ctx, z, rule);
+            for (std::size_t j = cuts.first; j < cuts.last; ++j) {
+              const double zi = z[j - cuts.first];
+              const double s = rule.level(zi);
+              if (std::abs(p[j] - s) <= 1e-10 * std::max(std::abs(p[j]), std::abs(s))) continue;
+              INFO("cells " << w.cells << " k_vi " << k_vi << " T " << t << " bin " << j);
+              REQUIRE(rule.decide(p[j], zi) == rule.decide(p[j], exact_at(j)));
+              ++tested;
+            }
+          }
+        }
+      }
+    }
+  }
+  CHECK(tested > 0);
+}

@@ -96,27 +96,29 @@ inline bool vi_screen(const double* sl, const double* pl, const double* sr, cons
     const batch k(scale);
     const batch b(offset);
     const batch big(top);
-    for (; i + 2 <= count; i += 2) {
-      const batch lag = batch::load_unaligned(sl + i) + batch::load_unaligned(pl + i);
-      const batch lead = batch::load_unaligned(sr + i) + batch::load_unaligned(pr + i);
+    // two CUTs -> two bits of the word (a set bit: not settled)
+    const auto pair = [&](std::size_t at) {
+      const batch lag = batch::load_unaligned(sl + at) + batch::load_unaligned(pl + at);
+      const batch lead = batch::load_unaligned(sr + at) + batch::load_unaligned(pr + at);
       const batch zb = xsimd::min(lag, lead) * c;
       batch s = k * zb;
       if constexpr (Offset) s = s + b;
-      zb.store_unaligned(z + i);
-      auto fine = batch::load_unaligned(cut + i) <= s;
+      zb.store_unaligned(z + at);
+      auto fine = batch::load_unaligned(cut + at) <= s;
       if constexpr (Check) fine = fine && (xsimd::max(lag, lead) <= big);
 #if defined(__SSE2__)
-      const auto bits = static_cast<std::uint64_t>(_mm_movemask_pd(fine)) ^ 3U;
+      return static_cast<std::uint64_t>(_mm_movemask_pd(fine)) ^ 3U;
 #else
-      const std::uint64_t bits = (fine.get(0) ? 0U : 1U) | (fine.get(1) ? 0U : 2U);
+      return std::uint64_t{(fine.get(0) ? 0U : 1U) | (fine.get(1) ? 0U : 2U)};
 #endif
-      word |= bits << (i % 64);
-      if (i % 64 == 62) {
-        need[i / 64] = word;
-        any |= word;
-        word = 0;
-      }
+    };
+    for (; i + 64 <= count; i += 64) {  // one word of flags per 64 CUTs
+      std::uint64_t bits = 0;
+      for (std::size_t t = 0; t < 64; t += 2) bits |= pair(i + t) << t;
+      need[i / 64] = bits;
+      any |= bits;
     }
+    for (; i + 2 <= count; i += 2) word |= pair(i) << (i % 64);
   }
   for (; i < count; ++i) {
     const double lag = sl[i] + pl[i];
