@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <algorithm>
 #include <filesystem>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include <doctest/doctest.h>
@@ -400,4 +402,84 @@ TEST_CASE("OS and TM on 8-bit scans equal the exact float path for many rules") 
     CHECK(cloud_mismatches(p8, radar_extract::extract(tm_s, scan.view())) == 0);
   }
   CHECK(nonempty > 6);
+}
+
+namespace {
+
+/// A grouping the detector does not know: it may read any bin's power, so the row's power
+/// is always converted for it. Delegates to G.
+template <class G>
+struct opaque_grouping {
+  G inner{};
+  template <class Emit>
+  void group(std::span<const cfar::cell_state> states, std::size_t first,
+             std::span<const double> power, cfar::fidelity mode, Emit&& emit) const {
+    inner.group(states, first, power, mode, std::forward<Emit>(emit));
+  }
+};
+
+/// Same points, in order, with the same range, azimuth and intensity.
+std::size_t exact_mismatches(const point_cloud& a, const point_cloud& b) {
+  std::size_t bad = a.size() > b.size() ? a.size() - b.size() : b.size() - a.size();
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    const auto& p = a[i];
+    const auto& q = b[i];
+    if (p.azimuth_index != q.azimuth_index || p.range_m != q.range_m || p.intensity != q.intensity)
+      ++bad;
+  }
+  return bad;
+}
+
+template <class Estimator, class Grouping>
+void check_power_free(const Estimator& e, double t, const cfar::reference_window& w,
+                      cfar::fidelity mode, const radar_extract::polar_scan<std::uint8_t>& scan,
+                      const radar_extract::polar_scan<std::uint8_t>& other, const char* what) {
+  const cfar::detector<Estimator, cfar::scaled_threshold, cfar::square_law, Grouping> known{
+      .estimator = e, .threshold = {t}, .window = w, .gate = {2.0, 80.0}, .mode = mode};
+  const cfar::detector<Estimator, cfar::scaled_threshold, cfar::square_law,
+                       opaque_grouping<Grouping>>
+      opaque{.estimator = e, .threshold = {t}, .window = w, .gate = {2.0, 80.0}, .mode = mode};
+  const cfar::ca_cfar ca{.threshold = {3.0}, .window = w, .gate = {2.0, 80.0}};
+  // the workspace's power rows hold another scan's values before each run (stale power
+  // would choose other peaks)
+  (void)radar_extract::extract(ca, other.view());
+  const point_cloud fast = radar_extract::extract(known, scan.view());
+  (void)radar_extract::extract(ca, other.view());
+  const point_cloud full = radar_extract::extract(opaque, scan.view());
+  INFO(std::string(what) << (mode == paper_mode ? " paper" : " as coded") << ": " << fast.size()
+                         << " points");
+  CHECK(!fast.empty());
+  CHECK(exact_mismatches(fast, full) == 0);
+}
+
+}  // namespace
+
+TEST_CASE("OS and TM without the row's power conversion give the same points and intensities") {
+  // The ranked path stores the power of the cells it detects; the shipped groupings read
+  // no other. A grouping the detector does not know gets the whole converted row.
+  const auto files = oxford_scans();
+  const auto synthetic = radar_extract::test::radar_like_scan(12, 1900, 0.0438, 0.0, 41U);
+  std::vector<radar_extract::polar_scan<std::uint8_t>> scans{synthetic};
+  if (!files.empty())
+    scans.push_back(
+        radar_extract::test::first_rows(radar_extract::io::read_navtech_png(files.front()), 100));
+  for (const auto& s : scans) {
+    // same shape, other bytes: its CA run leaves other values in the power rows
+    const auto other =
+        radar_extract::test::radar_like_scan(s.azimuth_count(), s.bin_count(), 0.0438, 0.0, 43U);
+    for (const auto mode : {cfar::fidelity::as_coded, cfar::fidelity::paper}) {
+      const cfar::order_statistic os{.k = 50};
+      const cfar::trimmed_mean tm{.n1 = 44, .n2 = 30};
+      check_power_free<cfar::order_statistic, cfar::mean_bin_grouping>(os, 1000.0, window, mode, s,
+                                                                       other, "OS mean bin");
+      check_power_free<cfar::order_statistic, cfar::run_max_grouping>(os, 120.0, window, mode, s,
+                                                                      other, "OS run max");
+      check_power_free<cfar::trimmed_mean, cfar::mean_bin_grouping>(tm, 1050.0, window, mode, s,
+                                                                    other, "TM mean bin");
+      check_power_free<cfar::trimmed_mean, cfar::run_max_grouping>(tm, 100.0, window, mode, s,
+                                                                   other, "TM run max");
+      check_power_free<cfar::trimmed_mean, cfar::every_bin_grouping>(tm, 100.0, window, mode, s,
+                                                                     other, "TM every bin");
+    }
+  }
 }

@@ -19,9 +19,11 @@
 #include <radar_extract/cfar/detail/order_prescreen.hpp>
 #include <radar_extract/cfar/detail/workspace.hpp>
 #include <radar_extract/cfar/detector_law.hpp>
+#include <radar_extract/cfar/every_bin_grouping.hpp>
 #include <radar_extract/cfar/mean_bin_grouping.hpp>
 #include <radar_extract/cfar/range_gate.hpp>
 #include <radar_extract/cfar/reference_window.hpp>
+#include <radar_extract/cfar/run_max_grouping.hpp>
 #include <radar_extract/cfar/scaled_threshold.hpp>
 #include <radar_extract/error.hpp>
 #include <radar_extract/point_cloud.hpp>
@@ -95,11 +97,21 @@ struct detector {
                                   !RunningSumEstimator<Estimator> &&
                                   std::is_same_v<Sample, std::uint8_t> && Law::is_monotone;
     detail::order_prescreen screen;
-    if constexpr (ranked_bytes)
+    // The ranked path decides from the bytes alone. The shipped groupings read the power of
+    // detected cells only, which ranked_row then stores itself: the row's conversion is
+    // skipped unless an early decision (which stores nothing) may be `detected`.
+    constexpr bool detected_power_only = std::is_same_v<Grouping, mean_bin_grouping> ||
+                                         std::is_same_v<Grouping, run_max_grouping> ||
+                                         std::is_same_v<Grouping, every_bin_grouping>;
+    bool convert = true;
+    if constexpr (ranked_bytes) {
       screen = make_prescreen(rule, Law::table(), estimator.ranks(2 * w.cells, mode));
+      convert =
+          !(detected_power_only && screen.uniform && screen.uniform_state != cell_state::detected);
+    }
     for (std::size_t a0 = 0; a0 < scan.azimuth_count; a0 += block) {
       const std::size_t nb = std::min(block, scan.azimuth_count - a0);
-      for (std::size_t r = 0; r < nb; ++r) {
+      for (std::size_t r = 0; r < nb && convert; ++r) {
         const std::span<const Sample> row = scan.row(a0 + r);
         double* power = ws.power.data() + r * bins;
         if constexpr (std::is_same_v<Sample, std::uint8_t>) {
@@ -228,7 +240,7 @@ struct detector {
     const bool single = rr.last == rr.first + 1;
     const auto& v = Law::table();
     const std::uint8_t* b = scan.row(a).data();
-    const double* p = ws.power.data() + row_in_block * bins;
+    double* p = ws.power.data() + row_in_block * bins;
     cell_state* st = ws.states.data() + row_in_block * bins;
     auto& c = ws.counts[0];
     c.fill(0);
@@ -263,11 +275,14 @@ struct detector {
       }
       lo.settle(c, v);
       // Ranks [first, last) summed one by one in rank order from the cursor: bit-equal to
-      // the plain estimate over the sorted window (p[j] is v[b[j]]), so decided directly.
+      // the plain estimate over the sorted window (the CUT's power is v[b[j]]), so decided
+      // directly.
       const double z =
           single ? v[lo.level]
                  : detail::ranked_sum(c, v, lo.level, lo.below, rr.first, rr.last) / denom;
-      st[j - cuts.first] = rule.decide(p[j], z);
+      const double cut = v[b[j]];
+      p[j] = cut;  // (the row's power may not be converted: see extract)
+      st[j - cuts.first] = rule.decide(cut, z);
       for (std::size_t i = j - g; i <= j + g; ++i) {
         ++c[b[i]];
         lo.on_add(b[i], v);
