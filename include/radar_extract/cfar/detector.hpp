@@ -159,8 +159,10 @@ struct detector {
         const std::span<cell_state> st =
             fused ? std::span<cell_state>(ws.states.data() + r * bins, cuts.size()) : state;
         if constexpr (!fused) {
-          estimate_row(row, power, cuts, w, z, ws, rule);
-          decide_row(rule, power.data(), cuts, z, w, st);
+          if (!estimator_decides(row, power, cuts, w, rule, st)) {
+            estimate_row(row, power, cuts, w, z, ws, rule);
+            decide_row(rule, power.data(), cuts, z, w, st);
+          }
         }
         const auto azimuth_index = static_cast<std::uint32_t>(a);
         grouping.group(std::span<const cell_state>(st), cuts.first, power, mode,
@@ -375,6 +377,26 @@ struct detector {
         s.cut = p[r][j];
         st[r][j - cuts.first] = rule.decide(p[r][j], estimator.from_sums(s));
       }
+    }
+  }
+
+  /// A row estimator with `decides_rows` may decide the row itself (VI: its pre-screen settles
+  /// most CUTs without Z), handing each other CUT's Z to `decide_checked`; false: declined.
+  template <class Sample, class Rule>
+  bool estimator_decides(std::span<const Sample> row, std::span<const double> p, bin_span cuts,
+                         const reference_window& w, const Rule& rule,
+                         std::span<cell_state> st) const {
+    if constexpr (requires { requires RowEstimator<Estimator> && Estimator::decides_rows; }) {
+      row_context ctx{p, {}, nullptr, cuts, w, mode};
+      if constexpr (std::is_same_v<Sample, std::uint8_t>) {
+        ctx.levels = row;
+        ctx.table = &Law::table();
+      }
+      return estimator.decide_row(ctx, rule, st, [&](std::size_t i, double z) {
+        st[i] = decide_checked(rule, p.data(), cuts.first + i, z, w);
+      });
+    } else {
+      return false;
     }
   }
 
