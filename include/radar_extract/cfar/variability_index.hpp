@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <span>
 
+#include <radar_extract/cfar/cell_state.hpp>
 #include <radar_extract/cfar/detail/sum.hpp>
 #include <radar_extract/cfar/reference_cells.hpp>
 #include <radar_extract/cfar/reference_window.hpp>
@@ -67,6 +68,21 @@ struct variability_index {
   /// switch. Every other CUT gets Z as above; other rules, T < 0 or negative powers: as above.
   template <class Rule>
   void estimate_row(const row_context& r, std::span<double> z, const Rule& rule) const;
+
+  static constexpr bool decides_rows = true;  ///< the detector may call decide_row
+  /// The row's states for `scaled_threshold` directly: the CUTs the bound settles are clear,
+  /// every other CUT i is decided by `decide(i, Z)` (the detector's per-cell decision, near
+  /// ties re-decided on the cells). Returns false (nothing written that counts) for other
+  /// rules, T < 0 or negative powers: the detector then takes estimate_row.
+  template <class Rule, class Decide>
+  bool decide_row(const row_context& r, const Rule& rule, std::span<cell_state> states,
+                  Decide&& decide) const;
+
+ private:
+  /// The screen and the exact path for the CUTs it leaves: each gets `out(i, Z)`; with
+  /// StoreBound the screened CUTs get the bound in z. False if the screen does not apply.
+  template <bool StoreBound, class Rule, class Out>
+  bool screen_row(const row_context& r, const Rule& rule, std::span<double> z, Out&& out) const;
 };
 
 }  // namespace radar_extract::cfar

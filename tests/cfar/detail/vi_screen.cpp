@@ -331,6 +331,7 @@ TEST_CASE("VI with the screen equals per-cell estimates on 8-bit scans for many 
 }
 
 TEST_CASE("VI row with a rule: CUTs one ulp around the exact threshold are decided exactly") {
+  // (estimate_row with the rule and decide_row)
   // Adversarial CUTs: every (2 reach + 2)-th bin is set to the exact threshold S(Z) of its
   // own window (a tie), or one ulp above (detected) or below; with k_vi tiny both halves are
   // variable and Z is the smaller half mean, the screen's bound itself. A bound loosened by
@@ -363,13 +364,29 @@ TEST_CASE("VI row with a rule: CUTs one ulp around the exact threshold are decid
             std::vector<double> z(cuts.size());
             const cfar::row_context ctx{p, {}, nullptr, cuts, w, mode};
             vi.estimate_row(ctx, z, rule);
+            const auto near = [&](std::size_t j, double zi) {
+              const double s = rule.level(zi);
+              return std::abs(p[j] - s) <= 1e-10 * std::max(std::abs(p[j]), std::abs(s));
+            };
             for (std::size_t j = cuts.first; j < cuts.last; ++j) {
               const double zi = z[j - cuts.first];
-              const double s = rule.level(zi);
-              if (std::abs(p[j] - s) <= 1e-10 * std::max(std::abs(p[j]), std::abs(s))) continue;
+              if (near(j, zi)) continue;
               INFO("cells " << w.cells << " k_vi " << k_vi << " T " << t << " bin " << j);
               REQUIRE(rule.decide(p[j], zi) == rule.decide(p[j], exact_at(j)));
               ++tested;
+            }
+            // decide_row, with the detector's per-cell decision (near ties on the cells):
+            // every state must be the exact one
+            std::vector<cfar::cell_state> st(cuts.size(), cfar::cell_state::detected);
+            REQUIRE(vi.decide_row(ctx, rule, std::span<cfar::cell_state>(st),
+                                  [&](std::size_t i, double zi) {
+                                    const std::size_t j = cuts.first + i;
+                                    st[i] = rule.decide(p[j], near(j, zi) ? exact_at(j) : zi);
+                                  }));
+            for (std::size_t j = cuts.first; j < cuts.last; ++j) {
+              INFO("decide_row: cells " << w.cells << " k_vi " << k_vi << " T " << t << " bin "
+                                        << j);
+              REQUIRE(st[j - cuts.first] == rule.decide(p[j], exact_at(j)));
             }
           }
         }

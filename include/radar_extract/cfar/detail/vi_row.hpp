@@ -70,93 +70,110 @@ inline void variability_index::estimate_row(const row_context& r, std::span<doub
   }
 }
 
+template <bool StoreBound, class Rule, class Out>
+inline bool variability_index::screen_row(const row_context& r, const Rule& rule,
+                                          std::span<double> z, Out&& out) const {
+  constexpr bool affine = std::is_same_v<Rule, affine_threshold::bound>;
+  const std::size_t g = r.window.guard;
+  const std::size_t w = r.window.cells;
+  const std::size_t first = r.cuts.first;
+  const std::size_t count = r.cuts.size();
+  const std::size_t lo = first - g - w;  // first bin any window touches
+  const std::size_t hi = r.cuts.last + g + w;
+  const double* const p = r.power.data();
+  if (count == 0 || !(rule.scale >= 0.0)) return false;
+  // The bound needs non-negative values (sums without cancellation, within their rounding
+  // bound of the references' sums) and a threshold that does not decrease with Z.
+  const detail::value_range v = r.table != nullptr && !r.levels.empty()
+                                    ? detail::range_of(r.table->data(), r.table->size())
+                                    : detail::range_of(p + lo, hi - lo);
+  if (!v.ok || !(v.min >= 0.0)) return false;
+  thread_local std::vector<double> scratch;
+  thread_local std::vector<std::uint8_t> flags;
+  thread_local std::vector<std::uint64_t> need;
+  const std::size_t size = r.power.size() + 1;
+  if (scratch.size() < 4 * size) scratch.resize(4 * size);
+  if (flags.size() < size) flags.resize(size);
+  if (need.size() < size / 64 + 1) need.resize(size / 64 + 1);
+  double* const suf = scratch.data();
+  double* const pre = suf + size;
+  double* const suf_sq = pre + size;
+  double* const pre_sq = suf_sq + size;
+
+  detail::split_sums(p, lo, hi, w, suf, pre, [](double x) { return x; });
+  const std::size_t a1 = first - g - w;  // lag window start of the first CUT
+  const std::size_t a2 = first + g + 1;  // its lead window start
+  const double wd = static_cast<double>(w);
+  const double offset = [&] {
+    if constexpr (affine) {
+      return rule.offset;
+    } else {
+      return 0.0;
+    }
+  }();
+  const double bound_scale = (1.0 - detail::vi_screen_margin(w)) / wd;
+  // 2w times the largest value finite: no window sum can overflow, no check per CUT
+  const bool finite = v.max <= std::numeric_limits<double>::max() / (2.0 * wd + 2.0);
+  const auto screen = [&](auto check) {
+    return detail::vi_screen<affine, decltype(check)::value, StoreBound>(
+        suf + a1, pre + a1 + w, suf + a2, pre + a2 + w, p + first, count, bound_scale, rule.scale,
+        offset, z.data(), need.data());
+  };
+  if (!(finite ? screen(std::false_type{}) : screen(std::true_type{}))) return true;
+
+  // The CUTs the bound does not settle: sums of squares of their windows, the switch with
+  // its near-tie checks (a near tie, or a sum not > 0 or not finite: per-cell estimate).
+  const bool as_coded = r.mode == fidelity::as_coded;
+  const detail::vi_switch sw{as_coded ? 2.0 * wd : wd, k_vi,    k_mr, 1.0 / wd,
+                             1.0 / (2.0 * wd),         as_coded};
+  detail::lazy_square_sums sq(p, lo, hi, w, suf_sq, pre_sq, flags.data());
+  for (std::size_t i0 = 0; i0 < count; i0 += 64) {
+    for (std::uint64_t word = need[i0 / 64]; word != 0; word &= word - 1) {
+      const std::size_t i = i0 + static_cast<std::size_t>(std::countr_zero(word));
+      const std::size_t j = first + i;
+      const double sl = suf[a1 + i] + pre[a1 + i + w];
+      const double sr = suf[a2 + i] + pre[a2 + i + w];
+      bool tie = !(sl > 0.0 && sr > 0.0 && sl <= std::numeric_limits<double>::max() &&
+                   sr <= std::numeric_limits<double>::max());
+      double zi = 0.0;
+      if (!tie) {
+        bool tie_lag = false;
+        bool tie_lead = false;
+        bool tie_mr = false;
+        const bool var_lag = sw.variable(sl, sq.window(a1 + i), tie_lag);
+        const bool var_lead = sw.variable(sr, sq.window(a2 + i), tie_lead);
+        zi = sw.level(sl, var_lag, sr, var_lead, tie_mr);
+        tie = tie_lag || tie_lead || tie_mr;
+      }
+      if (tie) {
+        const reference_cells c{r.power.subspan(j - g - w, w), r.power.subspan(j + g + 1, w), p[j],
+                                r.mode};
+        zi = estimate(c);
+      }
+      out(i, zi);
+    }
+  }
+  return true;
+}
+
 template <class Rule>
 inline void variability_index::estimate_row(const row_context& r, std::span<double> z,
                                             const Rule& rule) const {
-  if constexpr (!detail::vi_screen_rule<Rule>) {
-    estimate_row(r, z);
-  } else {
-    constexpr bool affine = std::is_same_v<Rule, affine_threshold::bound>;
-    const std::size_t g = r.window.guard;
-    const std::size_t w = r.window.cells;
-    const std::size_t first = r.cuts.first;
-    const std::size_t count = r.cuts.size();
-    const std::size_t lo = first - g - w;  // first bin any window touches
-    const std::size_t hi = r.cuts.last + g + w;
-    const double* const p = r.power.data();
-    // The bound needs non-negative values (sums without cancellation, within their rounding
-    // bound of the references' sums) and a threshold that does not decrease with Z.
-    const detail::value_range v = r.table != nullptr && !r.levels.empty()
-                                      ? detail::range_of(r.table->data(), r.table->size())
-                                      : detail::range_of(p + lo, hi - lo);
-    if (count == 0 || !(rule.scale >= 0.0) || !v.ok || !(v.min >= 0.0)) {
-      estimate_row(r, z);
-      return;
-    }
-    thread_local std::vector<double> scratch;
-    thread_local std::vector<std::uint8_t> flags;
-    thread_local std::vector<std::uint64_t> need;
-    const std::size_t size = r.power.size() + 1;
-    if (scratch.size() < 4 * size) scratch.resize(4 * size);
-    if (flags.size() < size) flags.resize(size);
-    if (need.size() < size / 64 + 1) need.resize(size / 64 + 1);
-    double* const suf = scratch.data();
-    double* const pre = suf + size;
-    double* const suf_sq = pre + size;
-    double* const pre_sq = suf_sq + size;
-
-    detail::split_sums(p, lo, hi, w, suf, pre, [](double x) { return x; });
-    const std::size_t a1 = first - g - w;  // lag window start of the first CUT
-    const std::size_t a2 = first + g + 1;  // its lead window start
-    const double wd = static_cast<double>(w);
-    const double offset = [&] {
-      if constexpr (affine) {
-        return rule.offset;
-      } else {
-        return 0.0;
-      }
-    }();
-    const double bound_scale = (1.0 - detail::vi_screen_margin(w)) / wd;
-    // 2w times the largest value finite: no window sum can overflow, no check per CUT
-    const bool finite = v.max <= std::numeric_limits<double>::max() / (2.0 * wd + 2.0);
-    const auto screen = [&](auto check) {
-      return detail::vi_screen<affine, decltype(check)::value>(
-          suf + a1, pre + a1 + w, suf + a2, pre + a2 + w, p + first, count, bound_scale, rule.scale,
-          offset, z.data(), need.data());
-    };
-    if (!(finite ? screen(std::false_type{}) : screen(std::true_type{}))) return;
-
-    // The CUTs the bound does not settle: sums of squares of their windows, the switch with
-    // its near-tie checks (a near tie, or a sum not > 0 or not finite: per-cell estimate).
-    const bool as_coded = r.mode == fidelity::as_coded;
-    const detail::vi_switch sw{as_coded ? 2.0 * wd : wd, k_vi,    k_mr, 1.0 / wd,
-                               1.0 / (2.0 * wd),         as_coded};
-    detail::lazy_square_sums sq(p, lo, hi, w, suf_sq, pre_sq, flags.data());
-    for (std::size_t i0 = 0; i0 < count; i0 += 64) {
-      for (std::uint64_t word = need[i0 / 64]; word != 0; word &= word - 1) {
-        const std::size_t i = i0 + static_cast<std::size_t>(std::countr_zero(word));
-        const std::size_t j = first + i;
-        const double sl = suf[a1 + i] + pre[a1 + i + w];
-        const double sr = suf[a2 + i] + pre[a2 + i + w];
-        bool tie = !(sl > 0.0 && sr > 0.0 && sl <= std::numeric_limits<double>::max() &&
-                     sr <= std::numeric_limits<double>::max());
-        if (!tie) {
-          bool tie_lag = false;
-          bool tie_lead = false;
-          bool tie_mr = false;
-          const bool var_lag = sw.variable(sl, sq.window(a1 + i), tie_lag);
-          const bool var_lead = sw.variable(sr, sq.window(a2 + i), tie_lead);
-          z[i] = sw.level(sl, var_lag, sr, var_lead, tie_mr);
-          tie = tie_lag || tie_lead || tie_mr;
-        }
-        if (tie) {
-          const reference_cells c{r.power.subspan(j - g - w, w), r.power.subspan(j + g + 1, w),
-                                  p[j], r.mode};
-          z[i] = estimate(c);
-        }
-      }
-    }
+  if constexpr (detail::vi_screen_rule<Rule>) {
+    if (screen_row<true>(r, rule, z, [&](std::size_t i, double zi) { z[i] = zi; })) return;
   }
+  estimate_row(r, z);
+}
+
+template <class Rule, class Decide>
+inline bool variability_index::decide_row(const row_context& r, const Rule& rule,
+                                          std::span<cell_state> states, Decide&& decide) const {
+  if constexpr (std::is_same_v<Rule, scaled_threshold::bound>) {
+    // a CUT the bound settles is clear (cut <= T*z): every state starts clear
+    std::fill(states.begin(), states.end(), cell_state::clear);
+    if (screen_row<false>(r, rule, {}, decide)) return true;
+  }
+  return false;
 }
 
 }  // namespace radar_extract::cfar

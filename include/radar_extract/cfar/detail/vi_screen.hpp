@@ -80,8 +80,9 @@ struct value_range {
 /// decision at zb is the exact one (not detected; skipped or clear as the rule says). Every
 /// other CUT gets bit i of `need` (words of 64 CUTs, ceil(count / 64) of them) and z[i] is to
 /// be computed. Returns whether any bit is set. Without `Check` the caller guarantees finite
-/// sums (e.g. 2w times the largest value is finite).
-template <bool Offset, bool Check>
+/// sums (e.g. 2w times the largest value is finite). Without `StoreBound` z is not written
+/// (the caller knows the screened CUTs' state).
+template <bool Offset, bool Check, bool StoreBound = true>
 inline bool vi_screen(const double* sl, const double* pl, const double* sr, const double* pr,
                       const double* cut, std::size_t count, double bound_scale, double scale,
                       double offset, double* z, std::uint64_t* need) noexcept {
@@ -103,7 +104,7 @@ inline bool vi_screen(const double* sl, const double* pl, const double* sr, cons
       const batch zb = xsimd::min(lag, lead) * c;
       batch s = k * zb;
       if constexpr (Offset) s = s + b;
-      zb.store_unaligned(z + at);
+      if constexpr (StoreBound) zb.store_unaligned(z + at);
       auto fine = batch::load_unaligned(cut + at) <= s;
       if constexpr (Check) fine = fine && (xsimd::max(lag, lead) <= big);
 #if defined(__SSE2__)
@@ -126,7 +127,7 @@ inline bool vi_screen(const double* sl, const double* pl, const double* sr, cons
     const double zb = std::min(lag, lead) * bound_scale;
     double s = scale * zb;
     if constexpr (Offset) s = s + offset;
-    z[i] = zb;
+    if constexpr (StoreBound) z[i] = zb;
     bool fine = cut[i] <= s;
     if constexpr (Check) fine = fine && std::max(lag, lead) <= top;
     word |= static_cast<std::uint64_t>(fine ? 0U : 1U) << (i % 64);
