@@ -7,7 +7,8 @@
 //            [--param KEY=VALUE ...] --out FILE [--format tum|kitti|boreas] [--plot FILE.svg]
 //
 // --param keys go to the extractor, except `icp.KEY` (odometry settings, see
-// odometry/settings_parameters.hpp) and `sim.KEY` (speed_mps, length_m, max_frames, sequence).
+// odometry/settings_parameters.hpp), `sim.KEY` (speed_mps, length_m, max_frames, sequence) and
+// `io.KEY` (range_offset, range_resolution: override the Oxford reader's range of a bin).
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -49,12 +50,15 @@ struct sim_options {
   double length_m = 0.0;
   std::size_t max_frames = 0;
   std::size_t sequence = 0;
+  re::io::navtech_png_options png{};  ///< io.range_offset / io.range_resolution (real data)
 };
 
 scan_source open_source(const std::string& spec, const sim_options& so) {
   scan_source src;
   if (spec.rfind("oxford:", 0) == 0) {
-    auto seq = std::make_shared<re::io::oxford_sequence>(spec.substr(7));
+    re::io::oxford_sequence_options oo;
+    oo.png = so.png;
+    auto seq = std::make_shared<re::io::oxford_sequence>(spec.substr(7), oo);
     src.name = spec;
     src.size = seq->size();
     auto i = std::make_shared<std::size_t>(0);
@@ -156,6 +160,14 @@ int main(int argc, char** argv) {
         else
           throw re::input_error("--param " + key,
                                 "valid sim keys: speed_mps, length_m, max_frames, sequence");
+      } else if (key.rfind("io.", 0) == 0) {
+        const std::string k = key.substr(3);
+        if (k == "range_offset")
+          so.png.range_offset = std::stod(value);
+        else if (k == "range_resolution")
+          so.png.range_resolution = std::stod(value);
+        else
+          throw re::input_error("--param " + key, "valid io keys: range_offset, range_resolution");
       } else {
         extractor_params.push_back(kv);
       }
@@ -186,7 +198,7 @@ int main(int argc, char** argv) {
         est_with_gt.push_back({r.timestamp_us, r.pose3});
       }
       if (per_scan) {
-        double err_t = 0.0, err_r = 0.0, gt_step = 0.0;
+        double err_t = 0.0, err_r = 0.0, gt_step = 0.0, err_x = 0.0, err_y = 0.0;
         const std::size_t n_gt = gt.size();
         if (gt_pose && n_gt >= 2) {
           const re::se2 g = re::se2::from_se3(gt[n_gt - 2].pose.inverse() * gt[n_gt - 1].pose);
@@ -194,14 +206,16 @@ int main(int argc, char** argv) {
               re::se2::from_se3(est_with_gt[n_gt - 2].pose.inverse() * est_with_gt[n_gt - 1].pose);
           const re::se2 d = g.inverse() * e;
           err_t = std::hypot(d.x, d.y);
+          err_x = d.x;
+          err_y = d.y;
           err_r = d.theta;
           gt_step = std::hypot(g.x, g.y);
         }
         std::fprintf(stderr,
                      "scan %5zu status %2u points %5zu matches %5zu it %2d v (%7.3f %7.3f %8.5f) "
-                     "gt step %6.3f m err %7.4f m %8.4f deg\n",
+                     "gt step %6.3f m err %7.4f m (%7.4f %7.4f) %8.4f deg\n",
                      k, static_cast<unsigned>(r.status), r.points_used, r.matches, r.iterations,
-                     r.velocity[0], r.velocity[1], r.velocity[2], gt_step, err_t,
+                     r.velocity[0], r.velocity[1], r.velocity[2], gt_step, err_t, err_x, err_y,
                      err_r * 180.0 / std::numbers::pi);
       }
       if (!quiet && (k % 25 == 0 || k == src.size))

@@ -133,6 +133,30 @@ TEST_CASE("ct_icp: a sequence from the first scan tracks constant motion; compen
   CHECK(err_off > 2.0 * err_on);
 }
 
+TEST_CASE("ct_icp: without compensation an Oxford-stamped scan still corrects the twist") {
+  // The stamp is the first azimuth, where knot k sits locked: the rigid scan must be placed at
+  // mid-scan, else it cannot observe anything and the wrong starting twist stays.
+  const auto world = jittered_grid(3.0, 70.0, 4);
+  const vec3<double> v(12.0, 0.0, 0.05);
+  const std::int64_t t0 = 1'000'000;
+  auto truth = [&](std::int64_t t) {
+    return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t - t0));
+  };
+  ct_icp::settings s;
+  s.motion_compensation = false;
+  s.velocity_prior_sigma = {1e3, 1e3, 1e3};
+  ct_icp icp(s);
+  const Eigen::Vector3d wrong(10.0, 0.0, 0.0);
+  icp.start(t0, to_se2(vec3<double>::Zero()), wrong, world);
+  const std::int64_t stamp = t0 + scan_us / azimuths;
+  const scan_result r = icp.register_cloud(observe(world, t0, stamp, truth));
+  MESSAGE("twist " << r.velocity.transpose() << " (truth " << v.transpose() << ")");
+  CHECK(r.status == scan_status::ok);
+  // The old placement left the forward speed at the wrong 10 m/s; the rigid scan's own
+  // distortion (+-1.5 m at 12 m/s) limits how close it gets.
+  CHECK(std::abs(r.velocity[0] - v[0]) < 0.75 * std::abs(wrong[0] - v[0]));
+}
+
 // Fewer points and scans in Debug (sanitizer runs): the checks stay the same.
 #ifdef NDEBUG
 constexpr int option_points = 2500, option_scans = 6;

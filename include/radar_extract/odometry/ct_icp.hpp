@@ -53,7 +53,7 @@ class ct_icp {
     robust_loss loss = robust_loss::cauchy;
     double loss_scale_m = 1.0;  ///< Cauchy / Huber k
     interpolation mode = interpolation::gp;
-    bool motion_compensation = true;  ///< false: every point uses the pose at the scan time
+    bool motion_compensation = true;  ///< false: every point uses the pose at mid-scan
     double doppler_beta = 0.0;        ///< range += beta * (ray . v): 0 turns the correction off
     /// WNOA PSD (forward, lateral, yaw). Yaw 2e-3, not vtr3's 1e-2: turns were overshot and the
     /// heading wandered on straights (sim-F2 1 km: 0.82 % KITTI instead of 1.09 %,
@@ -366,8 +366,19 @@ class ct_icp {
       pts.push_back(&p);
     }
     const std::int64_t t_scan = cloud.scan_timestamp_us;
+    // Without motion compensation every point takes one time: the middle of the scan's
+    // azimuth times, not the stamp (an Oxford stamp is the first azimuth, where knot k sits
+    // locked, so a rigid scan placed there could not move the solution at all).
+    std::int64_t t_rigid = t_scan;
+    if (!s_.motion_compensation && !pts.empty()) {
+      const auto [lo, hi] = std::minmax_element(pts.begin(), pts.end(),
+                                                [](const radar_point* a, const radar_point* b) {
+                                                  return a->timestamp_us < b->timestamp_us;
+                                                });
+      t_rigid = (*lo)->timestamp_us + ((*hi)->timestamp_us - (*lo)->timestamp_us) / 2;
+    }
     auto time_of = [&](const radar_point* p) {
-      return s_.motion_compensation ? p->timestamp_us : t_scan;
+      return s_.motion_compensation ? p->timestamp_us : t_rigid;
     };
     std::stable_sort(pts.begin(), pts.end(), [&](const radar_point* a, const radar_point* b) {
       return time_of(a) < time_of(b);
