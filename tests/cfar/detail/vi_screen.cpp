@@ -395,3 +395,50 @@ TEST_CASE("VI row with a rule: CUTs one ulp around the exact threshold are decid
   }
   CHECK(tested > 0);
 }
+
+TEST_CASE("VI detector with the screen equals per-cell estimates on subnormal powers") {
+  // The screen's bound holds by monotone rounding, not by a relative error bound, so it must
+  // hold where products lose relative precision: square-law powers 10^-300 .. 10^-325
+  // (subnormal, some 0), rows that step from normal to subnormal, a subnormal offset
+  // (b = 10^-310), and T up to infinity (T*0 is NaN: such CUTs are not screened).
+  auto scan = test::to_float(test::radar_like_scan(5, 300, 0.0438, 0.0, 101U));
+  for (std::size_t j = 0; j < 300; ++j) {
+    scan.at(0, j) = -3000.0F - static_cast<float>((j * 37) % 250);
+    if (j < 150) scan.at(1, j) = -3100.0F;
+    scan.at(2, j) = -3075.0F + static_cast<float>((j * 13) % 7);
+    if (j % 40 == 7) scan.at(2, j) = -3050.0F;  // strong (still subnormal) returns
+    if (j > 100 && j < 200) scan.at(3, j) = -3230.0F - static_cast<float>(j % 3) * 5.0F;
+  }
+  const cfar::range_gate gate{0.0, 100.0};
+  using per_cell = test::switching::per_cell<cfar::variability_index>;
+  std::size_t points = 0;
+  for (const double k_vi : {2.5, 1e-9}) {
+    const cfar::variability_index vi{.k_vi = k_vi, .k_mr = 1.5};
+    for (const auto mode : {cfar::fidelity::as_coded, cfar::fidelity::paper}) {
+      for (const double t : {1.0, 3.0, 1e300, std::numeric_limits<double>::infinity()}) {
+        INFO("k_vi " << k_vi << " T " << t);
+        const cfar::detector<cfar::variability_index> fast{
+            .estimator = vi, .threshold = {t}, .window = {2, 10}, .gate = gate, .mode = mode};
+        const cfar::detector<per_cell> slow{
+            .estimator = {vi}, .threshold = {t}, .window = {2, 10}, .gate = gate, .mode = mode};
+        const auto a = radar_extract::extract(fast, scan.view());
+        points += a.size();
+        CHECK(test::cloud_mismatches(a, radar_extract::extract(slow, scan.view())) == 0);
+        const cfar::detector<cfar::variability_index, cfar::affine_threshold> fast_b{
+            .estimator = vi,
+            .threshold = {t, -1550.0},
+            .window = {2, 10},
+            .gate = gate,
+            .mode = mode};
+        const cfar::detector<per_cell, cfar::affine_threshold> slow_b{.estimator = {vi},
+                                                                      .threshold = {t, -1550.0},
+                                                                      .window = {2, 10},
+                                                                      .gate = gate,
+                                                                      .mode = mode};
+        CHECK(test::cloud_mismatches(radar_extract::extract(fast_b, scan.view()),
+                                     radar_extract::extract(slow_b, scan.view())) == 0);
+      }
+    }
+  }
+  CHECK(points > 0);
+}
