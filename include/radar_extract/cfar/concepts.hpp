@@ -49,6 +49,18 @@ concept RankedEstimator = ClutterEstimator<E> && requires(const E& e, std::size_
 };
 
 /// Refinement: the estimator fills Z for every CUT of a row itself (its own fast path).
+/// Two optional hooks let it use the detector's bound threshold rule (`rule` below, the
+/// result of `Threshold::bind`); an estimator without them is unaffected (VI has both):
+/// - `estimate_row(r, z, rule)`, called instead of `estimate_row(r, z)`: a CUT whose decision
+///   the estimator already knows may get any z that `rule` decides the same way (VI: a lower
+///   bound of Z for CUTs that cannot be detected); the detector then decides every CUT from z
+///   as usual, near ties re-decided on the cells.
+/// - `static constexpr bool decides_rows = true` and
+///   `bool decide_row(r, rule, std::span<cell_state> states, decide)`, tried first: it writes
+///   every CUT's state itself, calling `decide(i, Z)` (the detector's per-cell decision with
+///   the near-tie re-check) for each CUT i it does not settle; returning false declines the
+///   row (for this rule or these values), which then takes `estimate_row` and the decide loop.
+/// Both must give exactly the states the plain per-cell definition gives.
 template <class E>
 concept RowEstimator = ClutterEstimator<E> &&
     requires(const E& e, const row_context& r, std::span<double> z) {
@@ -71,6 +83,8 @@ concept ThresholdRule = std::copyable<R> && requires(const R& r, const Law& law,
 };
 
 /// PeakGrouping: cell states of a gate -> points, via `emit(double bin, std::size_t peak)`.
+/// Optional: `static constexpr bool reads_detected_power_only = true` when `group` reads
+/// `power[j]` of detected bins only; OS/TM on 8-bit scans then convert only those bins.
 template <class G>
 concept PeakGrouping = std::copyable<G> &&
     requires(const G& g, std::span<const cell_state> s, std::size_t first,

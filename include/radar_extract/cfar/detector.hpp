@@ -19,11 +19,9 @@
 #include <radar_extract/cfar/detail/order_prescreen.hpp>
 #include <radar_extract/cfar/detail/workspace.hpp>
 #include <radar_extract/cfar/detector_law.hpp>
-#include <radar_extract/cfar/every_bin_grouping.hpp>
 #include <radar_extract/cfar/mean_bin_grouping.hpp>
 #include <radar_extract/cfar/range_gate.hpp>
 #include <radar_extract/cfar/reference_window.hpp>
-#include <radar_extract/cfar/run_max_grouping.hpp>
 #include <radar_extract/cfar/scaled_threshold.hpp>
 #include <radar_extract/error.hpp>
 #include <radar_extract/point_cloud.hpp>
@@ -97,12 +95,11 @@ struct detector {
                                   !RunningSumEstimator<Estimator> &&
                                   std::is_same_v<Sample, std::uint8_t> && Law::is_monotone;
     detail::order_prescreen screen;
-    // The ranked path decides from the bytes alone. The shipped groupings read the power of
-    // detected cells only, which ranked_row then stores itself: the row's conversion is
-    // skipped unless an early decision (which stores nothing) may be `detected`.
-    constexpr bool detected_power_only = std::is_same_v<Grouping, mean_bin_grouping> ||
-                                         std::is_same_v<Grouping, run_max_grouping> ||
-                                         std::is_same_v<Grouping, every_bin_grouping>;
+    // The ranked path decides from the bytes alone. A grouping that reads the power of
+    // detected cells only gets it from ranked_row, which stores it for the cells it decides
+    // exactly: the row's conversion is skipped unless an early decision (which stores
+    // nothing) may be `detected`.
+    constexpr bool detected_power_only = requires { requires Grouping::reads_detected_power_only; };
     bool convert = true;
     if constexpr (ranked_bytes) {
       screen = make_prescreen(rule, Law::table(), estimator.ranks(2 * w.cells, mode));

@@ -11,6 +11,9 @@ namespace radar_extract::cfar {
 
 /// @brief No grouping: every detected bin is a point.
 struct every_bin_grouping {
+  /// group() reads the power of detected bins only (OS/TM on 8-bit scans may then skip
+  /// converting the rest of the row).
+  static constexpr bool reads_detected_power_only = true;
   /// Same contract as mean_bin_grouping::group; `emit(double bin, std::size_t bin)`.
   template <class Emit>
   void group(std::span<const cell_state> states, std::size_t first,

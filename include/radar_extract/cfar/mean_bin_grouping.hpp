@@ -15,6 +15,9 @@ namespace radar_extract::cfar {
 /// In `as_coded` mode a run still open at the end of the gate is dropped, as in the code;
 /// in `paper` mode it is emitted.
 struct mean_bin_grouping {
+  /// group() reads the power of detected bins only (OS/TM on 8-bit scans may then skip
+  /// converting the rest of the row).
+  static constexpr bool reads_detected_power_only = true;
   /// @param states   cell states of bins [first, first + states.size())
   /// @param power    the whole row's power (indexed by absolute bin), for the run maximum
   /// @param emit     called as `emit(double mean_bin, std::size_t strongest_bin)`

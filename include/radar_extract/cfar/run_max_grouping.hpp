@@ -12,6 +12,9 @@ namespace radar_extract::cfar {
 /// @brief One point per contiguous run of detections, at its strongest bin (first on ties).
 /// Runs are delimited as in mean_bin_grouping (same `skipped` and open-run rules).
 struct run_max_grouping {
+  /// group() reads the power of detected bins only (OS/TM on 8-bit scans may then skip
+  /// converting the rest of the row).
+  static constexpr bool reads_detected_power_only = true;
   /// Same contract as mean_bin_grouping::group; `emit(double bin, std::size_t bin)`.
   template <class Emit>
   void group(std::span<const cell_state> states, std::size_t first, std::span<const double> power,
