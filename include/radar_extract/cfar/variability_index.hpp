@@ -79,6 +79,8 @@ struct variability_index {
                   Decide&& decide) const;
 
  private:
+  /// `estimate` on the cells of CUT j of the row (the exact fallback of the fast paths).
+  [[nodiscard]] double estimate_at(const row_context& r, std::size_t j) const;
   /// The screen and the exact path for the CUTs it leaves: each gets `out(i, Z)`; with
   /// StoreBound the screened CUTs get the bound in z. False if the screen does not apply.
   template <bool StoreBound, class Rule, class Out>

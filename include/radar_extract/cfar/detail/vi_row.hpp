@@ -15,6 +15,13 @@
 
 namespace radar_extract::cfar {
 
+inline double variability_index::estimate_at(const row_context& r, std::size_t j) const {
+  const std::size_t g = r.window.guard;
+  const std::size_t w = r.window.cells;
+  return estimate(
+      {r.power.subspan(j - g - w, w), r.power.subspan(j + g + 1, w), r.power[j], r.mode});
+}
+
 inline void variability_index::estimate_row(const row_context& r, std::span<double> z) const {
   const std::size_t g = r.window.guard;
   const std::size_t w = r.window.cells;
@@ -50,9 +57,7 @@ inline void variability_index::estimate_row(const row_context& r, std::span<doub
   if (!positive) {  // a window sum <= 0 (identity or log law on odd samples): per cell
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t j = first + i;
-      const reference_cells c{r.power.subspan(j - g - w, w), r.power.subspan(j + g + 1, w), p[j],
-                              r.mode};
-      z[i] = estimate(c);
+      z[i] = estimate_at(r, j);
     }
     return;
   }
@@ -64,9 +69,7 @@ inline void variability_index::estimate_row(const row_context& r, std::span<doub
   for (std::size_t i = 0; i < count; ++i) {
     if (tie[i] == 0 && window_tie[a1 + i] == 0 && window_tie[a2 + i] == 0) continue;
     const std::size_t j = first + i;
-    const reference_cells c{r.power.subspan(j - g - w, w), r.power.subspan(j + g + 1, w), p[j],
-                            r.mode};
-    z[i] = estimate(c);
+    z[i] = estimate_at(r, j);
   }
 }
 
@@ -119,7 +122,8 @@ inline bool variability_index::screen_row(const row_context& r, const Rule& rule
         suf + a1, pre + a1 + w, suf + a2, pre + a2 + w, p + first, count, bound_scale, rule.scale,
         offset, z.data(), need.data());
   };
-  if (!(finite ? screen(std::false_type{}) : screen(std::true_type{}))) return true;
+  const bool any_left = finite ? screen(std::false_type{}) : screen(std::true_type{});
+  if (!any_left) return true;  // the bound settled every CUT
 
   // The CUTs the bound does not settle: sums of squares of their windows, the switch with
   // its near-tie checks (a near tie, or a sum not > 0 or not finite: per-cell estimate).
@@ -145,11 +149,7 @@ inline bool variability_index::screen_row(const row_context& r, const Rule& rule
         zi = sw.level(sl, var_lag, sr, var_lead, tie_mr);
         tie = tie_lag || tie_lead || tie_mr;
       }
-      if (tie) {
-        const reference_cells c{r.power.subspan(j - g - w, w), r.power.subspan(j + g + 1, w), p[j],
-                                r.mode};
-        zi = estimate(c);
-      }
+      if (tie) zi = estimate_at(r, j);
       out(i, zi);
     }
   }
