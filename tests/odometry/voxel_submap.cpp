@@ -119,3 +119,93 @@ TEST_CASE("voxel_submap: ring search equals brute force with several points per 
     }
   }
 }
+
+TEST_CASE("voxel_submap: map point rules on hand-made inserts") {
+  using radar_extract::odometry::map_point_rule;
+  // Three inserts into voxel (2, -1) of a 1 m map (centre (2.5, -0.5)), in three scans.
+  const std::vector<Eigen::Vector2d> in = {
+      {2.1, -0.9}, {2.6, -0.4}, {2.95, -0.05}};  // the second is the nearest the centre
+  auto run = [&](map_point_rule rule, int life) {
+    voxel_submap map(1.0, life, 1, 0.0, rule);
+    CHECK(map.rule() == rule);
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      if (i > 0) map.age();
+      map.insert({in[i]});
+    }
+    REQUIRE(map.size() == 1);
+    return map.points().front();
+  };
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : in) mean += p;
+  mean /= static_cast<double>(in.size());
+
+  CHECK((run(map_point_rule::first, 3) - in.front()).norm() == doctest::Approx(0.0));
+  CHECK((run(map_point_rule::centroid, 3) - mean).norm() == doctest::Approx(0.0).epsilon(1e-12));
+  // The centroid is over the point's whole life: a life time of 2, refreshed every scan, does
+  // not forget the first insert (the window centroid below does).
+  CHECK((run(map_point_rule::centroid, 2) - mean).norm() == doctest::Approx(0.0).epsilon(1e-12));
+  CHECK((run(map_point_rule::window_centroid, 3) - mean).norm() ==
+        doctest::Approx(0.0).epsilon(1e-12));
+  // Window of 2 scans: only the last two inserts count.
+  const Eigen::Vector2d last_two = 0.5 * (in[1] + in[2]);
+  CHECK((run(map_point_rule::window_centroid, 2) - last_two).norm() ==
+        doctest::Approx(0.0).epsilon(1e-12));
+  CHECK((run(map_point_rule::window_centroid, 1) - in.back()).norm() ==
+        doctest::Approx(0.0).epsilon(1e-12));
+  // Nearest the centre, whatever the order of the inserts.
+  for (int life : {2, 3}) {
+    CHECK((run(map_point_rule::closest_to_centre, life) - in[1]).norm() == doctest::Approx(0.0));
+    voxel_submap rev(1.0, life, 1, 0.0, map_point_rule::closest_to_centre);
+    rev.insert({in[2], in[0]});
+    rev.age();
+    rev.insert({in[1]});
+    CHECK((rev.points().front() - in[1]).norm() == doctest::Approx(0.0));
+  }
+  // Negative voxel indices: centre of voxel (-3, -1) is (-2.5, -0.5).
+  voxel_submap neg(1.0, 3, 1, 0.0, map_point_rule::closest_to_centre);
+  neg.insert(
+      {Eigen::Vector2d(-2.9, -0.1), Eigen::Vector2d(-2.45, -0.6), Eigen::Vector2d(-2.1, -0.9)});
+  CHECK((neg.points().front() - Eigen::Vector2d(-2.45, -0.6)).norm() == doctest::Approx(0.0));
+}
+
+TEST_CASE("voxel_submap: window centroid against a plain per-scan reference") {
+  using radar_extract::odometry::map_point_rule;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int life : {1, 2, 3, 5}) {
+    voxel_submap win(1.0, life, 1, 0.0, map_point_rule::window_centroid);
+    voxel_submap all(1.0, life, 1, 0.0, map_point_rule::centroid);
+    std::vector<std::vector<Eigen::Vector2d>> scans;
+    for (int s = 0; s < 12; ++s) {
+      if (s > 0) {
+        win.age();
+        all.age();
+      }
+      std::vector<Eigen::Vector2d> scan;
+      const int n = static_cast<int>(u(rng) * 4.0) + (s % 4 == 3 ? 0 : 1);  // some scans miss
+      for (int i = 0; i < n; ++i) scan.emplace_back(5.0 + u(rng), 7.0 + u(rng));
+      win.insert(scan);
+      all.insert(scan);
+      scans.push_back(scan);
+      // Reference: mean of the last `life` scans' points, as long as the voxel lives.
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+      int count = 0, since_hit = -1;
+      for (int k = s; k >= 0 && k > s - life; --k)
+        for (const auto& p : scans[static_cast<std::size_t>(k)]) {
+          sum += p;
+          ++count;
+        }
+      for (int k = s; k >= 0; --k)
+        if (!scans[static_cast<std::size_t>(k)].empty()) {
+          since_hit = s - k;
+          break;
+        }
+      const bool alive = since_hit >= 0 && since_hit < life;
+      REQUIRE(win.size() == (alive ? 1U : 0U));
+      REQUIRE(all.size() == win.size());
+      if (alive) {
+        CHECK((win.points().front() - sum / count).norm() == doctest::Approx(0.0).epsilon(1e-12));
+      }
+    }
+  }
+}

@@ -49,6 +49,9 @@ class ct_icp {
     /// is quantised by the voxel; more (CT-ICP / KISS-ICP style) keeps the map dense.
     std::size_t max_points_per_voxel = 1;
     double min_point_spacing_m = 0.0;  ///< a new map point must be this far from kept ones
+    /// What a refreshed map point becomes: the first point kept (vtr3), the centroid of the
+    /// merged points, of those in the life window, or the one nearest the voxel centre.
+    map_point_rule map_rule = map_point_rule::first;
     double max_pair_distance_m = 5.0;  ///< association gate
     robust_loss loss = robust_loss::cauchy;
     double loss_scale_m = 1.0;  ///< Cauchy / Huber k
@@ -158,7 +161,8 @@ class ct_icp {
   /// A fresh odometry; throws input_error on bad settings.
   explicit ct_icp(const settings& s)
       : s_(checked(s)),
-        map_(s.voxel_size_m, s.map_lifetime_scans, s.max_points_per_voxel, s.min_point_spacing_m) {
+        map_(s.voxel_size_m, s.map_lifetime_scans, s.max_points_per_voxel, s.min_point_spacing_m,
+             s.map_rule) {
     switch (s_.loss) {
       case robust_loss::cauchy:
         loss_ = std::make_unique<ceres::CauchyLoss>(s_.loss_scale_m);

@@ -52,11 +52,13 @@ namespace radar_extract::odometry {
           "converge_rotation_deg",
           "max_points_per_voxel",
           "min_point_spacing_m",
-          "points_reference_scans"};
+          "points_reference_scans",
+          "map_point_rule"};
 }
 
 /// @brief Sets one `ct_icp::settings` field from text (`loss`: l2|cauchy|huber,
-/// `interpolation`: gp|cv, booleans: 0|1|true|false). Throws input_error naming the key.
+/// `interpolation`: gp|cv, `map_point_rule`: first|centroid|window_centroid|closest_to_centre,
+/// booleans: 0|1|true|false). Throws input_error naming the key.
 inline void apply_parameter(ct_icp::settings& s, std::string_view key, std::string_view value) {
   const std::string where = "odometry parameter '" + std::string(key) + "'";
   auto real = [&]() {
@@ -164,7 +166,19 @@ inline void apply_parameter(ct_icp::settings& s, std::string_view key, std::stri
     s.points_reference_scans = static_cast<std::size_t>(whole());
   else if (key == "min_point_spacing_m")
     s.min_point_spacing_m = real();
-  else if (key == "converge_rotation_deg")
+  else if (key == "map_point_rule") {
+    if (value == "first")
+      s.map_rule = map_point_rule::first;
+    else if (value == "centroid")
+      s.map_rule = map_point_rule::centroid;
+    else if (value == "window_centroid")
+      s.map_rule = map_point_rule::window_centroid;
+    else if (value == "closest_to_centre")
+      s.map_rule = map_point_rule::closest_to_centre;
+    else
+      throw input_error(where, "not first|centroid|window_centroid|closest_to_centre: '" +
+                                   std::string(value) + "'");
+  } else if (key == "converge_rotation_deg")
     s.converge_rotation_rad = real() * std::numbers::pi / 180.0;
   else {
     std::string names;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -16,6 +17,14 @@
 #include <radar_extract/error.hpp>
 
 namespace radar_extract::odometry {
+
+/// What a kept map point is once later points of the same voxel (within the minimum spacing of
+/// it) refresh it. `first`: the first point stays (vtr3); `centroid`: the mean of every point
+/// merged into it since it was created; `window_centroid`: the mean of the points merged into
+/// it during the last `lifetime` scans; `closest_to_centre`: of those merged points, the one
+/// nearest the voxel centre. All keep one representative per merge, so the map density is the
+/// same; only `first` depends on the order of the inserts.
+enum class map_point_rule { first, centroid, window_centroid, closest_to_centre };
 
 /// The nearest sub-map point of a query and its squared distance.
 struct neighbor {
@@ -34,13 +43,16 @@ class voxel_submap {
   /// @param lifetime_scans scans a point survives without being refreshed (>= 1), 3 by default
   /// @param max_points_per_voxel points kept per voxel (>= 1)
   /// @param min_spacing_m a new point nearer than this to a kept one only refreshes it (>= 0)
+  /// @param rule what a refreshed point becomes (`map_point_rule`)
   explicit voxel_submap(double voxel_size_m = 1.0, int lifetime_scans = 3,
-                        std::size_t max_points_per_voxel = 1, double min_spacing_m = 0.0)
+                        std::size_t max_points_per_voxel = 1, double min_spacing_m = 0.0,
+                        map_point_rule rule = map_point_rule::first)
       : voxel_(voxel_size_m),
         inv_voxel_(1.0 / voxel_size_m),
         lifetime_(lifetime_scans),
         max_points_(max_points_per_voxel),
-        min_spacing_sq_(min_spacing_m * min_spacing_m) {
+        min_spacing_sq_(min_spacing_m * min_spacing_m),
+        rule_(rule) {
     if (!(voxel_size_m > 0.0) || !std::isfinite(voxel_size_m))
       throw input_error("voxel_submap: voxel_size_m", "must be positive and finite");
     if (lifetime_scans < 1) throw input_error("voxel_submap: lifetime_scans", "must be >= 1");
@@ -51,12 +63,14 @@ class voxel_submap {
   }
 
   /// Adds world-frame points. A point is kept if its voxel has room and no kept point lies
-  /// within the minimum spacing; otherwise the nearest kept point of the voxel gets a full
-  /// life time instead (so with one point per voxel, a voxel hit again lives on).
+  /// within the minimum spacing; otherwise it is merged into the nearest kept point of the
+  /// voxel (by the `map_point_rule`), which gets a full life time (so with one point per
+  /// voxel, a voxel hit again lives on).
   void insert(const std::vector<Eigen::Vector2d>& points) {
     for (const auto& p : points) {
       if (!p.allFinite()) continue;
-      auto& pts = cells_[key_of(p)].points;
+      const std::uint64_t key = key_of(p);
+      auto& pts = cells_[key].points;
       entry* nearest_kept = nullptr;
       double best = std::numeric_limits<double>::infinity();
       for (auto& e : pts) {
@@ -67,24 +81,31 @@ class voxel_submap {
         }
       }
       if (nearest_kept == nullptr || (pts.size() < max_points_ && best >= min_spacing_sq_)) {
-        pts.push_back({p, lifetime_});
+        entry e{p, lifetime_, p, 1.0, {}};
+        if (rule_ == map_point_rule::window_centroid) {
+          e.slots.assign(static_cast<std::size_t>(lifetime_), Eigen::Vector3d::Zero());
+          e.slots[slot()] = Eigen::Vector3d(p.x(), p.y(), 1.0);
+        }
+        pts.push_back(std::move(e));
         ++count_;
       } else {
-        nearest_kept->life = lifetime_;
+        merge(*nearest_kept, p, key);
       }
     }
   }
 
   /// Ends a scan: every point loses one life; points at zero and empty voxels are removed.
   void age() {
+    ++scan_;
     for (auto it = cells_.begin(); it != cells_.end();) {
       auto& pts = it->second.points;
       for (std::size_t i = 0; i < pts.size();) {
         if (--pts[i].life <= 0) {
-          pts[i] = pts.back();
+          pts[i] = std::move(pts.back());
           pts.pop_back();
           --count_;
         } else {
+          if (rule_ == map_point_rule::window_centroid) drop_oldest(pts[i]);
           ++i;
         }
       }
@@ -188,12 +209,63 @@ class voxel_submap {
   [[nodiscard]] int lifetime() const noexcept { return lifetime_; }
   /// Points kept per voxel at most.
   [[nodiscard]] std::size_t max_points_per_voxel() const noexcept { return max_points_; }
+  /// What a refreshed point becomes.
+  [[nodiscard]] map_point_rule rule() const noexcept { return rule_; }
 
  private:
   struct entry {
     Eigen::Vector2d point;
     int life;
+    Eigen::Vector2d sum;  // centroid: every merged point
+    double n;
+    std::vector<Eigen::Vector3d> slots;  // window_centroid: (sum x, sum y, count) per scan
   };
+
+  // The ring slot of the current scan (window_centroid).
+  [[nodiscard]] std::size_t slot() const noexcept {
+    return static_cast<std::size_t>(scan_ % static_cast<std::uint64_t>(lifetime_));
+  }
+
+  void merge(entry& e, const Eigen::Vector2d& p, std::uint64_t key) {
+    e.life = lifetime_;
+    switch (rule_) {
+      case map_point_rule::first:
+        break;
+      case map_point_rule::centroid:
+        e.sum += p;
+        e.n += 1.0;
+        e.point = e.sum / e.n;
+        break;
+      case map_point_rule::window_centroid: {
+        e.slots[slot()] += Eigen::Vector3d(p.x(), p.y(), 1.0);
+        window_mean(e);
+        break;
+      }
+      case map_point_rule::closest_to_centre: {
+        const Eigen::Vector2d c = centre_of(key);
+        if ((p - c).squaredNorm() < (e.point - c).squaredNorm()) e.point = p;
+        break;
+      }
+    }
+  }
+
+  // Ends a scan for one point: the slot about to be reused holds the scan that left the window.
+  void drop_oldest(entry& e) const {
+    e.slots[slot()].setZero();
+    window_mean(e);
+  }
+
+  static void window_mean(entry& e) {
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    for (const auto& s : e.slots) t += s;
+    if (t.z() > 0.0) e.point = t.head<2>() / t.z();
+  }
+
+  [[nodiscard]] Eigen::Vector2d centre_of(std::uint64_t key) const noexcept {
+    const auto ix = static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32U));
+    const auto iy = static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffffULL));
+    return {(static_cast<double>(ix) + 0.5) * voxel_, (static_cast<double>(iy) + 0.5) * voxel_};
+  }
   struct cell {
     std::vector<entry> points;
   };
@@ -223,6 +295,8 @@ class voxel_submap {
   int lifetime_;
   std::size_t max_points_;
   double min_spacing_sq_;
+  map_point_rule rule_;
+  std::uint64_t scan_ = 0;
   std::size_t count_ = 0;
   std::unordered_map<std::uint64_t, cell, key_hash> cells_;
 };
