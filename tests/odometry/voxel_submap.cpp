@@ -209,3 +209,20 @@ TEST_CASE("voxel_submap: window centroid against a plain per-scan reference") {
     }
   }
 }
+
+TEST_CASE("voxel_submap: first-scan centroid is fixed after the creating scan") {
+  using radar_extract::odometry::map_point_rule;
+  voxel_submap map(1.0, 3, 1, 0.0, map_point_rule::first_scan_centroid);
+  const Eigen::Vector2d a(0.1, 0.2), b(0.5, 0.8), c(0.9, 0.3), later(0.4, 0.4);
+  map.insert({a, b});
+  map.insert({c});  // same scan: still averaged
+  const Eigen::Vector2d mean = (a + b + c) / 3.0;
+  REQUIRE(map.size() == 1);
+  CHECK((map.points().front() - mean).norm() == doctest::Approx(0.0).epsilon(1e-12));
+  for (int s = 0; s < 5; ++s) {
+    map.age();
+    map.insert({later});  // refreshes the life, not the point
+  }
+  REQUIRE(map.size() == 1);
+  CHECK((map.points().front() - mean).norm() == doctest::Approx(0.0).epsilon(1e-12));
+}

@@ -57,7 +57,8 @@ namespace radar_extract::odometry {
 }
 
 /// @brief Sets one `ct_icp::settings` field from text (`loss`: l2|cauchy|huber,
-/// `interpolation`: gp|cv, `map_point_rule`: first|centroid|window_centroid|closest_to_centre,
+/// `interpolation`: gp|cv, `map_point_rule`: first|centroid|window_centroid|closest_to_centre|
+/// first_scan_centroid,
 /// booleans: 0|1|true|false). Throws input_error naming the key.
 inline void apply_parameter(ct_icp::settings& s, std::string_view key, std::string_view value) {
   const std::string where = "odometry parameter '" + std::string(key) + "'";
@@ -175,9 +176,12 @@ inline void apply_parameter(ct_icp::settings& s, std::string_view key, std::stri
       s.map_rule = map_point_rule::window_centroid;
     else if (value == "closest_to_centre")
       s.map_rule = map_point_rule::closest_to_centre;
+    else if (value == "first_scan_centroid")
+      s.map_rule = map_point_rule::first_scan_centroid;
     else
-      throw input_error(where, "not first|centroid|window_centroid|closest_to_centre: '" +
-                                   std::string(value) + "'");
+      throw input_error(
+          where, "not first|centroid|window_centroid|closest_to_centre|first_scan_centroid: '" +
+                     std::string(value) + "'");
   } else if (key == "converge_rotation_deg")
     s.converge_rotation_rad = real() * std::numbers::pi / 180.0;
   else {

@@ -22,9 +22,17 @@ namespace radar_extract::odometry {
 /// it) refresh it. `first`: the first point stays (vtr3); `centroid`: the mean of every point
 /// merged into it since it was created; `window_centroid`: the mean of the points merged into
 /// it during the last `lifetime` scans; `closest_to_centre`: of those merged points, the one
-/// nearest the voxel centre. All keep one representative per merge, so the map density is the
-/// same; only `first` depends on the order of the inserts.
-enum class map_point_rule { first, centroid, window_centroid, closest_to_centre };
+/// nearest the voxel centre; `first_scan_centroid`: the mean of the points merged during the
+/// scan that created it, then fixed like `first`. All keep one representative per merge, so
+/// the map density is the same; `first` and `first_scan_centroid` depend on the age of the
+/// inserts, the others do not.
+enum class map_point_rule {
+  first,
+  centroid,
+  window_centroid,
+  closest_to_centre,
+  first_scan_centroid
+};
 
 /// The nearest sub-map point of a query and its squared distance.
 struct neighbor {
@@ -81,7 +89,7 @@ class voxel_submap {
         }
       }
       if (nearest_kept == nullptr || (pts.size() < max_points_ && best >= min_spacing_sq_)) {
-        entry e{p, lifetime_, p, 1.0, {}};
+        entry e{p, lifetime_, p, 1.0, scan_, {}};
         if (rule_ == map_point_rule::window_centroid) {
           e.slots.assign(static_cast<std::size_t>(lifetime_), Eigen::Vector3d::Zero());
           e.slots[slot()] = Eigen::Vector3d(p.x(), p.y(), 1.0);
@@ -218,6 +226,7 @@ class voxel_submap {
     int life;
     Eigen::Vector2d sum;  // centroid: every merged point
     double n;
+    std::uint64_t born;                  // scan of creation
     std::vector<Eigen::Vector3d> slots;  // window_centroid: (sum x, sum y, count) per scan
   };
 
@@ -235,6 +244,13 @@ class voxel_submap {
         e.sum += p;
         e.n += 1.0;
         e.point = e.sum / e.n;
+        break;
+      case map_point_rule::first_scan_centroid:
+        if (e.born == scan_) {
+          e.sum += p;
+          e.n += 1.0;
+          e.point = e.sum / e.n;
+        }
         break;
       case map_point_rule::window_centroid: {
         e.slots[slot()] += Eigen::Vector3d(p.x(), p.y(), 1.0);
