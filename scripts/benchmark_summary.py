@@ -3,6 +3,10 @@
 
 Median CPU time per benchmark; each fast path is divided by the reference measured in the same
 run, and compared with its issue's targets (ms per scan, minimum speed-up, maximum ratio to CA).
+Given several run folders (whole runs of all programs, one after another), every figure is the
+median over the runs and the fast time's range over the runs is shown: on a shared VM the
+machine's speed drifts over minutes, which one run cannot show.
+Usage: benchmark_summary.py RUN_FOLDER [RUN_FOLDER ...]
 """
 import json
 import os
@@ -49,7 +53,7 @@ def fmt_ms(ms):
     return f"{ms:.3g} ms" if ms >= 0.1 else f"{ms * 1e3:.3g} us"
 
 
-def main(folder):
+def load_run(folder):
     runs = {}
     for row in ROWS:
         path = os.path.join(folder, row[1] + ".json")
@@ -57,21 +61,34 @@ def main(folder):
             if not os.path.exists(path):
                 sys.exit(f"{path}: missing; run scripts/run-benchmarks.sh")
             runs[row[1]] = medians(path)
-    ca = runs["cfar"].get("fast/ca")
-    with open(os.path.join(folder, "cfar.json"), encoding="utf-8") as f:
+    return runs
+
+
+def median(values):
+    v = sorted(values)
+    n = len(v)
+    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+
+
+def main(folders):
+    runs = [load_run(f) for f in folders]
+    with open(os.path.join(folders[0], "cfar.json"), encoding="utf-8") as f:
         context = json.load(f)["context"]
     print(f"Measured {context.get('date', '?')} on {context.get('host_name', '?')}, "
           f"{context.get('num_cpus', '?')} CPUs, load average {' '.join(f'{x:.2f}' for x in context.get('load_avg', []))}; "
-          "median CPU time of the repetitions.\n")
-    print("| component | fast (median CPU) | reference, same run | speed-up | target | status |")
-    print("|---|---|---|---|---|---|")
-    for label, run, fast, ref, ms_target, min_speedup, max_ca in ROWS:
-        t = runs[run].get(fast)
-        if t is None:
-            print(f"| {label} | missing benchmark `{fast}` | | | | |")
+          f"median CPU time of the repetitions, median over {len(runs)} run(s).\n")
+    print("| component | fast (median CPU) | range over runs | reference, same run | speed-up | target | status |")
+    print("|---|---|---|---|---|---|---|")
+    for label, program, fast, ref, ms_target, min_speedup, max_ca in ROWS:
+        times = [r[program].get(fast) for r in runs]
+        if any(t is None for t in times):
+            print(f"| {label} | missing benchmark `{fast}` | | | | | |")
             continue
-        r = runs[run].get(ref) if ref else None
-        speedup = r / t if r else None
+        t = median(times)
+        refs = [r[program].get(ref) for r in runs] if ref else []
+        r = median(refs) if refs and all(refs) else None
+        speedup = median([x / y for x, y in zip(refs, times)]) if r else None
+        to_ca = median([y / run["cfar"]["fast/ca"] for y, run in zip(times, runs)])
         targets, ok = [], True
         if ms_target is not None:
             targets.append(f"< {ms_target:g} ms")
@@ -79,13 +96,14 @@ def main(folder):
         if min_speedup is not None:
             targets.append(f">= {min_speedup}x")
             ok &= speedup is not None and speedup >= min_speedup
-        if max_ca is not None and ca:
-            targets.append(f"<= {max_ca:g}x CA ({t / ca:.2f}x)")
-            ok &= t / ca <= max_ca
-        print(f"| {label} | {fmt_ms(t)} | {fmt_ms(r) if r else '-'} | "
+        if max_ca is not None:
+            targets.append(f"<= {max_ca:g}x CA ({to_ca:.2f}x)")
+            ok &= to_ca <= max_ca
+        spread = f"{fmt_ms(min(times))} - {fmt_ms(max(times))}" if len(times) > 1 else "-"
+        print(f"| {label} | {fmt_ms(t)} | {spread} | {fmt_ms(r) if r else '-'} | "
               f"{f'{speedup:.1f}x' if speedup else '-'} | {', '.join(targets) or '-'} | "
               f"{('met' if ok else 'not met') if targets else '-'} |")
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "out/benchmarks")
+    main(sys.argv[1:] or ["out/benchmarks"])

@@ -1,25 +1,32 @@
 #!/usr/bin/env bash
 # Runs every benchmark program (Release build) and prints the summary table of
 # docs/performance.md: each fast path next to the reference measured in the same run.
-# Usage: bash scripts/run-benchmarks.sh [BUILD_DIR] [REPETITIONS]
+# Usage: bash scripts/run-benchmarks.sh [BUILD_DIR] [REPETITIONS] [RUNS]
 #   BUILD_DIR defaults to build/gcc (the Release build scripts/test-all.sh makes).
+#   RUNS (default 3) whole runs of all four programs, one after another; the table gives the
+#   median over the runs and each fast time's range (a shared VM's speed drifts over minutes).
 # Needs ../shared/data (or RADAR_EXTRACT_DATA) for the real Oxford scan; run it on an idle machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/gcc}
 reps=${2:-3}
+count=${3:-3}
 export RADAR_EXTRACT_DATA=${RADAR_EXTRACT_DATA:-$(cd .. && pwd)/shared/data}
-out=out/benchmarks
-mkdir -p "$out"
-run() {  # run NAME PROGRAM
-  local program="$build/benchmarks/$2"
+folders=()
+run() {  # run FOLDER NAME PROGRAM
+  local program="$build/benchmarks/$3"
   [ -x "$program" ] || { echo "missing $program: build the benchmarks first" >&2; exit 1; }
-  echo "running $1 ($reps repetitions)..." >&2
   "$program" --benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true \
-    --benchmark_format=json --benchmark_out="$out/$1.json" --benchmark_out_format=json > /dev/null
+    --benchmark_format=json --benchmark_out="$1/$2.json" --benchmark_out_format=json > /dev/null
 }
-run cfar cfar/radar_extract_cfar_bench
-run extractors extractors/extractors_benchmark
-run sim sim/bench_sim
-run odometry odometry/odometry_benchmark
-python3 scripts/benchmark_summary.py "$out"
+for i in $(seq 1 "$count"); do
+  out=out/benchmarks/run$i
+  mkdir -p "$out"
+  echo "run $i of $count ($reps repetitions each): cfar, extractors, sim, odometry..." >&2
+  run "$out" cfar cfar/radar_extract_cfar_bench
+  run "$out" extractors extractors/extractors_benchmark
+  run "$out" sim sim/bench_sim
+  run "$out" odometry odometry/odometry_benchmark
+  folders+=("$out")
+done
+python3 scripts/benchmark_summary.py "${folders[@]}"
