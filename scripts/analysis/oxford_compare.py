@@ -17,6 +17,8 @@ import sys
 
 import numpy as np
 
+from se2 import compose, inverse
+
 ap = argparse.ArgumentParser()
 ap.add_argument('--dense', required=True, help='JSON written by oxford_dense_registration.py')
 ap.add_argument('--tum', required=True, help="the project's odometry output (TUM rows)")
@@ -27,16 +29,6 @@ data = os.path.join(os.environ.get('RADAR_EXTRACT_DATA', os.path.join(os.path.di
                     'oxford_tiny')
 if not os.path.isdir(os.path.join(data, 'radar')):
     sys.exit(f'no Oxford data at {data} (set RADAR_EXTRACT_DATA)')
-
-
-def compose(a, b):
-    c, s = np.cos(a[2]), np.sin(a[2])
-    return np.array([a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], a[2] + b[2]])
-
-
-def inverse(a):
-    c, s = np.cos(a[2]), np.sin(a[2])
-    return np.array([-c * a[0] - s * a[1], s * a[0] - c * a[1], -a[2]])
 
 
 def error(truth, estimate):  # translation [m] and |heading| [deg] of truth^-1 estimate

@@ -17,6 +17,8 @@ import numpy as np
 from PIL import Image
 from scipy import ndimage, optimize
 
+from se2 import compose, inverse
+
 ap = argparse.ArgumentParser()
 ap.add_argument('--res', type=float, default=0.1)
 ap.add_argument('--rmax', type=float, default=80.0)
@@ -95,16 +97,6 @@ def log2(T):
     a = (ph / 2) / np.tan(ph / 2)
     b = ph / 2
     return np.array([a * x + b * y, -b * x + a * y, ph])
-
-
-def compose(A, B):
-    c, s = np.cos(A[2]), np.sin(A[2])
-    return np.array([A[0] + c * B[0] - s * B[1], A[1] + s * B[0] + c * B[1], A[2] + B[2]])
-
-
-def inverse(A):
-    c, s = np.cos(A[2]), np.sin(A[2])
-    return np.array([-c * A[0] - s * A[1], s * A[0] - c * A[1], -A[2]])
 
 
 def exp2v(X):  # vectorised, X (n,3)
