@@ -15,6 +15,7 @@
 #include <radar_extract/cfar/cell_average.hpp>
 #include <radar_extract/cfar/concepts.hpp>
 #include <radar_extract/cfar/detail/block_sums.hpp>
+#include <radar_extract/cfar/detail/count_below.hpp>
 #include <radar_extract/cfar/detail/decide_linear.hpp>
 #include <radar_extract/cfar/detail/order_prescreen.hpp>
 #include <radar_extract/cfar/detail/workspace.hpp>
@@ -313,7 +314,7 @@ struct detector {
         }
       }
       at = to;
-      lo.below = detail::count_below(b + to - reach, span, static_cast<std::uint8_t>(lo.level));
+      lo.below = detail::count_below(b + to - reach, span, lo.level);
       lo.settle_down(c, v);
     };
     std::size_t j = cuts.first;

@@ -149,33 +149,14 @@ TEST_CASE("tables with negative powers give a trimmed mean no early decisions") 
   check_os(rule, v, "negative table, OS");
 }
 
-TEST_CASE("count_below and max_of_16 equal their scalar definitions, reading only the range") {
+TEST_CASE("max_of_16 equals the largest of its sixteen bytes") {
   std::mt19937 rng(23);
   std::uniform_int_distribution<int> byte(0, 255);
-  std::size_t checked = 0;
-  for (std::size_t len = 0; len <= 300; len += len < 40 ? 1U : 13U) {
-    // a buffer of exactly `len` bytes: a read outside the range trips the sanitizer build
-    std::vector<std::uint8_t> x(len);
-    for (int trial = 0; trial < 4; ++trial) {
-      for (auto& xi : x) {
-        xi = static_cast<std::uint8_t>(trial == 0   ? 0
-                                       : trial == 1 ? 255
-                                       : trial == 2 ? 99 + byte(rng) % 3  // around c = 100
-                                                    : byte(rng));
-      }
-      for (const int c : {0, 1, 2, 99, 100, 101, 128, 200, 254, 255}) {
-        const auto expect = static_cast<std::size_t>(
-            std::count_if(x.begin(), x.end(), [c](std::uint8_t xi) { return xi < c; }));
-        REQUIRE(d::count_below(x.data(), len, static_cast<std::uint8_t>(c)) == expect);
-        ++checked;
-      }
-      if (len == 16) REQUIRE(d::max_of_16(x.data()) == *std::max_element(x.begin(), x.end()));
-    }
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<std::uint8_t> x(16);  // exactly the bytes it may read
+    for (auto& xi : x) xi = static_cast<std::uint8_t>(trial < 2 ? 255 * trial : byte(rng));
+    REQUIRE(d::max_of_16(x.data()) == *std::max_element(x.begin(), x.end()));
   }
-  // more than 255 full steps (the per-lane counters are folded before they wrap)
-  const std::vector<std::uint8_t> zeros(16 * 300 + 5, 0);
-  CHECK(d::count_below(zeros.data(), zeros.size(), 1) == zeros.size());
-  CHECK(checked > 1000);
 }
 
 TEST_CASE("block_from is the running maximum of from (256 stays never)") {

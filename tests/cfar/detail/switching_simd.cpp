@@ -62,25 +62,6 @@ TEST_CASE("byte kernels equal their scalar definitions") {
   }
 }
 
-TEST_CASE("count_below counts bytes under every level for every length") {
-  const auto b = random_bytes(300, 3U);
-  for (std::size_t n = 0; n <= 70; ++n) {
-    for (std::size_t level = 0; level <= 256; level += (level < 8 || level > 248) ? 1 : 7) {
-      std::size_t expect = 0;
-      for (std::size_t i = 0; i < n; ++i) expect += b[i] < level ? 1U : 0U;
-      INFO("n " << n << " level " << level);
-      REQUIRE(detail::count_below(b.data() + 5, n, level) ==
-              static_cast<std::size_t>(std::count_if(b.begin() + 5,
-                                                     b.begin() + 5 + static_cast<std::ptrdiff_t>(n),
-                                                     [&](std::uint8_t v) { return v < level; })));
-      REQUIRE(detail::count_below(b.data(), n, level) == expect);
-    }
-  }
-  const std::vector<std::uint8_t> all(2100, 7);  // beyond one byte accumulator's range
-  CHECK(detail::count_below(all.data(), all.size(), 8) == all.size());
-  CHECK(detail::count_below(all.data(), all.size(), 7) == 0);
-}
-
 TEST_CASE("both_at_least flags exactly the CUTs whose bounds miss the level") {
   const auto lb1 = random_bytes(100, 4U);
   const auto lb2 = random_bytes(100, 5U);

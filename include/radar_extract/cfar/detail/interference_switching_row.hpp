@@ -8,6 +8,7 @@
 #include <cstring>
 #include <vector>
 
+#include <radar_extract/cfar/detail/count_below.hpp>
 #include <radar_extract/cfar/detail/is_comb_bound.hpp>
 #include <radar_extract/cfar/detail/is_level_table.hpp>
 #include <radar_extract/cfar/detail/switching_simd.hpp>

@@ -13,6 +13,7 @@
 
 #include <radar_extract/cfar/affine_threshold.hpp>
 #include <radar_extract/cfar/cell_state.hpp>
+#include <radar_extract/cfar/detail/count_below.hpp>
 #include <radar_extract/cfar/scaled_threshold.hpp>
 
 namespace radar_extract::cfar::detail {
@@ -52,49 +53,6 @@ inline void set_block_from(order_prescreen& p) noexcept {
   }
 }
 
-/// Number of bytes below `c` in [p, p + len). SSE2: sixteen bytes per step; the last
-/// partial step reloads the final sixteen bytes and masks off those already counted, so no
-/// byte outside the range is read.
-[[nodiscard]] inline std::size_t count_below(const std::uint8_t* p, std::size_t len,
-                                             std::uint8_t c) noexcept {
-  if (c == 0) return 0;
-#if defined(__SSE2__)
-  if (len >= 16) {
-    const __m128i top = _mm_set1_epi8(static_cast<char>(c - 1));
-    const __m128i zero = _mm_setzero_si128();
-    std::size_t total = 0;
-    std::size_t i = 0;
-    while (i + 16 <= len) {
-      __m128i acc = zero;  // per-lane counts, at most 255 steps before folding
-      const std::size_t stop = std::min(len - len % 16, i + 16 * 255);
-      for (; i < stop; i += 16) {
-        const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i));
-        acc = _mm_sub_epi8(acc, _mm_cmpeq_epi8(_mm_min_epu8(x, top), x));
-      }
-      const __m128i s = _mm_sad_epu8(acc, zero);
-      total += static_cast<std::size_t>(_mm_cvtsi128_si32(s)) +
-               static_cast<std::size_t>(_mm_cvtsi128_si32(_mm_srli_si128(s, 8)));
-    }
-    if (const std::size_t rem = len - i; rem > 0) {
-      alignas(16) static constexpr std::uint8_t tail_mask[32] = {
-          0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,
-          0,    0,    0,    0,    0,    0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF,
-          0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
-      const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + len - 16));
-      const __m128i m = _mm_loadu_si128(reinterpret_cast<const __m128i*>(tail_mask + rem));
-      const __m128i hit = _mm_and_si128(_mm_cmpeq_epi8(_mm_min_epu8(x, top), x), m);
-      const __m128i s = _mm_sad_epu8(_mm_sub_epi8(zero, hit), zero);
-      total += static_cast<std::size_t>(_mm_cvtsi128_si32(s)) +
-               static_cast<std::size_t>(_mm_cvtsi128_si32(_mm_srli_si128(s, 8)));
-    }
-    return total;
-  }
-#endif
-  std::size_t total = 0;
-  for (std::size_t i = 0; i < len; ++i) total += p[i] < c ? 1U : 0U;
-  return total;
-}
-
 /// Largest of the bytes [p, p + 16).
 [[nodiscard]] inline std::uint8_t max_of_16(const std::uint8_t* p) noexcept {
 #if defined(__SSE2__)
@@ -124,8 +82,7 @@ inline constexpr std::size_t prescreen_block = 16;
                                         std::size_t j0, std::size_t reach,
                                         std::size_t first) noexcept {
   const std::uint16_t need = p.block_from[max_of_16(b + j0)];
-  return need <= 255 && count_below(b + j0 - reach, 2 * reach + prescreen_block,
-                                    static_cast<std::uint8_t>(need)) <= first;
+  return need <= 255 && count_below(b + j0 - reach, 2 * reach + prescreen_block, need) <= first;
 }
 
 /// Builds the pre-screen for a monotone `rule` and level powers `v` (non-decreasing), for a

@@ -404,44 +404,4 @@ inline bool both_at_least(const std::uint8_t* lb1, const std::uint8_t* lb2, cons
   return s;
 }
 
-/// Number of x[i] < level for i in [0, n), level in [0, 256].
-[[nodiscard]] inline std::size_t count_below(const std::uint8_t* x, std::size_t n,
-                                             std::size_t level) noexcept {
-  if (level == 0) return 0;
-  if (level > 255) return n;
-  using batch = xsimd::batch<std::uint8_t>;
-  using wide = xsimd::batch<std::uint64_t>;
-  constexpr std::size_t bw = batch::size;
-  if (n < bw || n > 127 * bw) {
-    std::size_t total = 0;
-    for (std::size_t i = 0; i < n; ++i) total += x[i] < level ? 1U : 0U;
-    return total;
-  }
-  // Counts the cells above top = level - 1 (the saturated difference is > 0 there) in byte
-  // lanes (each lane <= 127 here); the last batch overlaps the previous ones and its
-  // already-counted lanes are masked off.
-  const batch top(static_cast<std::uint8_t>(level - 1));
-  const batch one(std::uint8_t{1});
-  batch acc(std::uint8_t{0});
-  std::size_t i = 0;
-  for (; i + bw <= n; i += bw) {
-    const batch e = xsimd::ssub(batch::load_unaligned(x + i), top);
-    acc += e - xsimd::ssub(e, one);  // min(e, 1)
-  }
-  if (i < n) {
-    alignas(16) static constexpr std::uint8_t keep[2 * bw] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
-                                                              0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1,
-                                                              1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
-    const batch e = xsimd::ssub(batch::load_unaligned(x + n - bw), top);
-    const batch mask = batch::load_unaligned(keep + (n - i));  // 1 on the n - i new lanes
-    acc += (e - xsimd::ssub(e, one)) & mask;
-  }
-  // fold: the two 64-bit halves add bytewise without carries, then 16-bit pairs, then one
-  // multiply sums the four 16-bit lanes into the top one
-  std::uint64_t h = xsimd::hadd(xsimd::bitwise_cast<wide>(acc));
-  h = (h & 0x00FF00FF00FF00FFULL) + ((h >> 8) & 0x00FF00FF00FF00FFULL);
-  const auto above = static_cast<std::size_t>((h * 0x0001000100010001ULL) >> 48);
-  return n - above;
-}
-
 }  // namespace radar_extract::cfar::detail
