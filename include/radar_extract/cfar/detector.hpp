@@ -159,7 +159,7 @@ struct detector {
         if constexpr (!fused) {
           if (!estimator_decides(row, power, cuts, w, rule, st)) {
             estimate_row(row, power, cuts, w, z, ws, rule);
-            decide_row(rule, power.data(), cuts, z, w, st);
+            decide_cuts(rule, power.data(), cuts, z, w, st);
           }
         }
         const auto azimuth_index = static_cast<std::uint32_t>(a);
@@ -178,10 +178,11 @@ struct detector {
   static constexpr double near_tie = 1e-10;
 
   /// Decides the CUTs of one row from their Z (`decide_checked` per cell); the linear rules
-  /// take a vectorised loop with the same decisions (detail/decide_linear.hpp).
+  /// take a vectorised loop with the same decisions (detail/decide_linear.hpp). (Not the
+  /// estimator hook `decide_row`, which decides a row inside the estimator's last pass.)
   template <class Rule>
-  void decide_row(const Rule& rule, const double* p, bin_span cuts, std::span<const double> z,
-                  const reference_window& w, std::span<cell_state> st) const {
+  void decide_cuts(const Rule& rule, const double* p, bin_span cuts, std::span<const double> z,
+                   const reference_window& w, std::span<cell_state> st) const {
     const auto per_cell = [&](std::size_t i) {
       st[i] = decide_checked(rule, p, cuts.first + i, z[i], w);
     };
