@@ -107,10 +107,16 @@ std::size_t screen_errors(double margin_factor, const Rule& rule, std::size_t& s
             }
             std::vector<double> z(count);
             std::vector<std::uint64_t> need(count / 64 + 1);
-            detail::vi_screen<affine, true>(suf.data() + lo, pre.data() + lo + w,
-                                            suf.data() + first + g + 1,
-                                            pre.data() + first + g + 1 + w, cut.data(), count,
-                                            bound_scale, rule.scale, offset, z.data(), need.data());
+            const detail::vi_screen_input in{.lag_suffix = suf.data() + lo,
+                                             .lag_prefix = pre.data() + lo + w,
+                                             .lead_suffix = suf.data() + first + g + 1,
+                                             .lead_prefix = pre.data() + first + g + 1 + w,
+                                             .cut = cut.data(),
+                                             .count = count,
+                                             .bound_scale = bound_scale,
+                                             .scale = rule.scale,
+                                             .offset = offset};
+            detail::vi_screen<affine, true>(in, z.data(), need.data());
             for (std::size_t i = 0; i < count; ++i) {
               if ((need[i / 64] >> (i % 64)) & 1U) continue;
               ++screened;
@@ -160,8 +166,16 @@ TEST_CASE("VI screen: infinite window sums are left to the exact path when check
   const std::vector<double> cut{0.0, 0.0, 0.0, 0.0, 5.0};
   std::vector<double> z(5);
   std::vector<std::uint64_t> need(1);
-  CHECK(detail::vi_screen<false, true>(sl.data(), zero.data(), sr.data(), zero.data(), cut.data(),
-                                       5, 0.5, 2.0, 0.0, z.data(), need.data()));
+  const detail::vi_screen_input in{.lag_suffix = sl.data(),
+                                   .lag_prefix = zero.data(),
+                                   .lead_suffix = sr.data(),
+                                   .lead_prefix = zero.data(),
+                                   .cut = cut.data(),
+                                   .count = 5,
+                                   .bound_scale = 0.5,
+                                   .scale = 2.0,
+                                   .offset = 0.0};
+  CHECK(detail::vi_screen<false, true>(in, z.data(), need.data()));
   // infinite sums (0, 1, 3) and a CUT above the bound (4: 5 > 2 * 0.5) are left
   CHECK(need[0] == 0b11011U);
   CHECK(z[2] == 1.0);

@@ -118,9 +118,16 @@ inline bool variability_index::screen_row(const row_context& r, const Rule& rule
   // 2w times the largest value finite: no window sum can overflow, no check per CUT
   const bool finite = v.max <= std::numeric_limits<double>::max() / (2.0 * wd + 2.0);
   const auto screen = [&](auto check) {
-    return detail::vi_screen<affine, decltype(check)::value, StoreBound>(
-        suf + a1, pre + a1 + w, suf + a2, pre + a2 + w, p + first, count, bound_scale, rule.scale,
-        offset, z.data(), need.data());
+    const detail::vi_screen_input in{.lag_suffix = suf + a1,
+                                     .lag_prefix = pre + a1 + w,
+                                     .lead_suffix = suf + a2,
+                                     .lead_prefix = pre + a2 + w,
+                                     .cut = p + first,
+                                     .count = count,
+                                     .bound_scale = bound_scale,
+                                     .scale = rule.scale,
+                                     .offset = offset};
+    return detail::vi_screen<affine, decltype(check)::value, StoreBound>(in, z.data(), need.data());
   };
   const bool any_left = finite ? screen(std::false_type{}) : screen(std::true_type{});
   if (!any_left) return true;  // the bound settled every CUT

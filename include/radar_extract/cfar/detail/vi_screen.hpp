@@ -73,19 +73,40 @@ struct value_range {
   return r;
 }
 
-/// The screen over `count` CUTs, for non-negative values (no NaN). Lag window sum of CUT i:
-/// sl[i] + pl[i], lead: sr[i] + pr[i] (split sums); cut[i] its power. zb = min(lag, lead) *
-/// bound_scale, with bound_scale = (1 - margin) / w, is a lower bound of the exact Z. Where
-/// cut[i] <= scale*zb (+ offset) (and, if `Check`, both sums are finite), z[i] = zb: the
-/// decision at zb is the exact one (not detected; skipped or clear as the rule says). Every
-/// other CUT gets bit i of `need` (words of 64 CUTs, ceil(count / 64) of them) and z[i] is to
-/// be computed. Returns whether any bit is set. Without `Check` the caller guarantees finite
-/// sums (e.g. 2w times the largest value is finite). Without `StoreBound` z is not written
-/// (the caller knows the screened CUTs' state).
+/// @brief The inputs of vi_screen() for `count` CUTs: the split window sums of each CUT's
+/// lag window (lag_suffix[i] + lag_prefix[i]) and lead window (lead_suffix[i] +
+/// lead_prefix[i]), its power cut[i], and the bound rule S = scale * Z (+ offset).
+struct vi_screen_input {
+  const double* lag_suffix;
+  const double* lag_prefix;
+  const double* lead_suffix;
+  const double* lead_prefix;
+  const double* cut;
+  std::size_t count;
+  double bound_scale;  ///< (1 - margin) / w: min(lag, lead) * bound_scale <= the exact Z
+  double scale;
+  double offset;  ///< (used with `Offset`)
+};
+
+/// The screen over `in.count` CUTs, for non-negative values (no NaN). zb = min(lag, lead) *
+/// bound_scale is a lower bound of the exact Z. Where cut[i] <= scale*zb (+ offset) (and,
+/// if `Check`, both sums are finite), z[i] = zb: the decision at zb is the exact one (not
+/// detected; skipped or clear as the rule says). Every other CUT gets bit i of `need` (words
+/// of 64 CUTs, ceil(count / 64) of them) and z[i] is to be computed. Returns whether any bit
+/// is set. Without `Check` the caller guarantees finite sums (e.g. 2w times the largest value
+/// is finite). Without `StoreBound` z is not written (the caller knows the screened CUTs'
+/// state).
 template <bool Offset, bool Check, bool StoreBound = true>
-inline bool vi_screen(const double* sl, const double* pl, const double* sr, const double* pr,
-                      const double* cut, std::size_t count, double bound_scale, double scale,
-                      double offset, double* z, std::uint64_t* need) noexcept {
+inline bool vi_screen(const vi_screen_input& in, double* z, std::uint64_t* need) noexcept {
+  const double* sl = in.lag_suffix;  // (short names in the kernel)
+  const double* pl = in.lag_prefix;
+  const double* sr = in.lead_suffix;
+  const double* pr = in.lead_prefix;
+  const double* cut = in.cut;
+  const std::size_t count = in.count;
+  const double bound_scale = in.bound_scale;
+  const double scale = in.scale;
+  const double offset = in.offset;
   using batch = xsimd::batch<double>;
   constexpr std::size_t bw = batch::size;
   constexpr double top = std::numeric_limits<double>::max();
