@@ -100,6 +100,7 @@ inline void write_text_file(const std::filesystem::path& file, const std::string
   std::ofstream out(file, std::ios::binary);
   if (!out) throw input_error(file.string(), "cannot open for writing");
   out << text;
+  out.flush();  // a full disk shows here, not silently in the destructor
   if (!out) throw input_error(file.string(), "write failed");
 }
 

@@ -269,6 +269,7 @@ inline void write_file_bytes(const std::filesystem::path& path, std::span<const 
   if (!out) throw input_error(path.string(), "cannot open file for writing");
   out.write(reinterpret_cast<const char*>(bytes.data()),
             static_cast<std::streamsize>(bytes.size()));
+  out.flush();  // a full disk shows here, not silently in the destructor
   if (!out) throw input_error(path.string(), "cannot write file");
 }
 
