@@ -7,6 +7,11 @@
 // tum   : both TUM files; the ground truth is interpolated to the estimate's timestamps.
 // boreas: --gt is a Boreas applanix/radar_poses.csv, --est a Boreas benchmark file
 //         (timestamp_us + T_k_0); pyboreas' planar (radar) metric, step 4.
+// --planar: kitti/tum poses projected onto the plane normal to a body axis, each trajectory
+//           relative to its first pose (eval/planar_projection.hpp); --plane-normal auto
+//           takes y for a camera that moves along z (KITTI), else z (radar, z-up or z-down).
+// --json:   one JSON object on stdout (translation_error_percent, rotation_error_deg_per_m,
+//           rotation_error_rad_per_m, segments, poses, ...) instead of the text report.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -18,8 +23,10 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
 #include <radar_extract/eval/kitti_metrics.hpp>
+#include <radar_extract/eval/planar_projection.hpp>
 #include <radar_extract/eval/pyboreas_metrics.hpp>
 #include <radar_extract/eval/svg_plot.hpp>
 #include <radar_extract/eval/trajectory_interpolation.hpp>
@@ -64,9 +71,9 @@ void align_by_time(const trajectory& gt, trajectory& est, trajectory& gt_at_est)
 
 int main(int argc, char** argv) {
   CLI::App app{"KITTI odometry metrics (t_err %, r_err deg/m) of an estimate against ground truth"};
-  std::string gt_file, est_file, format = "kitti", plot_file, path_plot_file;
+  std::string gt_file, est_file, format = "kitti", plot_file, path_plot_file, normal_name = "auto";
   std::size_t step = 0;
-  bool planar = false, double_precision = false;
+  bool planar = false, double_precision = false, json = false;
   double expect_t = std::nan(""), expect_r = std::nan(""), tolerance = 1e-6;
   app.add_option("--gt", gt_file, "ground-truth trajectory file")->required();
   app.add_option("--est", est_file, "estimated trajectory file")->required();
@@ -76,6 +83,10 @@ int main(int argc, char** argv) {
   app.add_option("--trajectory-plot", path_plot_file, "write the x-y paths to this SVG");
   app.add_option("--step", step, "first-frame step (default: 10; boreas: 4)");
   app.add_flag("--planar", planar, "evaluate the SE(2) projections of the poses");
+  app.add_option("--plane-normal", normal_name,
+                 "--planar: body axis normal to the plane of motion (auto, x, y, z)")
+      ->check(CLI::IsMember({"auto", "x", "y", "z"}));
+  app.add_flag("--json", json, "print the result as one JSON object (for scripts)");
   app.add_flag("--double", double_precision, "double arithmetic instead of the devkit's floats");
   app.add_option("--expect-t", expect_t, "check: expected mean t_err/L (ratio); exit 1 if off");
   app.add_option("--expect-r", expect_r, "check: expected mean r_err/L (rad/m); exit 1 if off");
@@ -85,6 +96,7 @@ int main(int argc, char** argv) {
   try {
     trajectory gt, est;
     eval::kitti_result r;
+    std::string plane;  // the normal used by --planar (kitti, tum)
     if (format == "boreas") {
       for (const auto& rec : io::read_boreas_poses(std::filesystem::path(gt_file)))
         gt.push_back(rec.to_stamped_pose(true));
@@ -109,20 +121,51 @@ int main(int argc, char** argv) {
       eval::kitti_options o;
       if (step != 0) o.step_frames = step;
       if (double_precision) o.arithmetic = eval::kitti_arithmetic::double_precision;
-      r = planar ? eval::kitti_errors_planar(gt, est, o) : eval::kitti_errors(gt, est, o);
+      if (planar) {
+        const auto normal =
+            eval::resolve_plane_normal(eval::parse_plane_normal(normal_name, "--plane-normal"), gt);
+        plane = eval::to_string(normal);
+        r = eval::kitti_errors_planar(gt, est, o, normal);
+      } else {
+        r = eval::kitti_errors(gt, est, o);
+      }
     }
-    fmt::print("poses:    {}\n", gt.size());
-    fmt::print("segments: {}\n", r.segments.size());
+    if (json) {
+      nlohmann::json j;
+      j["format"] = format;
+      j["poses"] = gt.size();
+      j["segments"] = r.segments.size();
+      if (!plane.empty()) j["plane_normal"] = plane;
+      if (r.empty()) {
+        j["translation_error_percent"] = nullptr;
+        j["rotation_error_deg_per_m"] = nullptr;
+        j["rotation_error_rad_per_m"] = nullptr;
+      } else {
+        j["translation_error_percent"] = r.translation_percent();
+        j["rotation_error_deg_per_m"] = r.rotation_deg_per_m();
+        j["rotation_error_rad_per_m"] = r.rotation_error;
+      }
+      fmt::print("{}\n", j.dump());
+    } else {
+      fmt::print("poses:    {}\n", gt.size());
+      fmt::print("segments: {}\n", r.segments.size());
+      if (!plane.empty()) fmt::print("plane:    normal to body axis {}\n", plane);
+    }
     if (r.empty()) {
       fmt::print(stderr, "evaluate: no segment of 100 m or more: the trajectory is too short\n");
       return 2;
     }
-    fmt::print("t_err:    {:.6f} %   (mean t_err/L = {:.6f})\n", r.translation_percent(),
-               r.translation_error);
-    fmt::print("r_err:    {:.6f} deg/m   ({:.4f} 1e-3 deg/m, {:.6f} rad/m)\n",
-               r.rotation_deg_per_m(), 1000.0 * r.rotation_deg_per_m(), r.rotation_error);
+    // In --json mode stdout holds only the JSON object; the notes go to stderr.
+    std::FILE* const text = json ? stderr : stdout;
+    if (!json) {
+      fmt::print("t_err:    {:.6f} %   (mean t_err/L = {:.6f})\n", r.translation_percent(),
+                 r.translation_error);
+      fmt::print("r_err:    {:.6f} deg/m   ({:.4f} 1e-3 deg/m, {:.6f} rad/m)\n",
+                 r.rotation_deg_per_m(), 1000.0 * r.rotation_deg_per_m(), r.rotation_error);
+      fmt::print(
+          "\n| length [m] | segments | t_err [%] | r_err [1e-3 deg/m] |\n|---|---|---|---|\n");
+    }
     const auto by_length = eval::errors_by_length(r);
-    fmt::print("\n| length [m] | segments | t_err [%] | r_err [1e-3 deg/m] |\n|---|---|---|---|\n");
     eval::plot_series t_series, r_series;
     t_series.label = "t_err [%]";
     r_series.label = "r_err [1e-3 deg/m]";
@@ -130,7 +173,7 @@ int main(int argc, char** argv) {
     for (const auto& b : by_length) {
       const double t = 100.0 * b.translation_error,
                    q = 1000.0 * b.rotation_error * 180.0 / std::numbers::pi;
-      fmt::print("| {:.0f} | {} | {:.4f} | {:.4f} |\n", b.key, b.count, t, q);
+      if (!json) fmt::print("| {:.0f} | {} | {:.4f} | {:.4f} |\n", b.key, b.count, t, q);
       t_series.x.push_back(b.key);
       t_series.y.push_back(t);
       r_series.x.push_back(b.key);
@@ -144,7 +187,7 @@ int main(int argc, char** argv) {
           .y_label("error");
       p.add(t_series).add(r_series);
       p.save(plot_file);
-      fmt::print("\nwrote {}\n", plot_file);
+      fmt::print(text, "\nwrote {}\n", plot_file);
     }
     if (!path_plot_file.empty()) {
       // KITTI camera frames are y-down: plot the x-z plane there.
@@ -156,7 +199,7 @@ int main(int argc, char** argv) {
             p.pose.translation() = Eigen::Vector3d(v.x(), v.z(), 0.0);
           }
       eval::trajectory_plot(g, {{"estimate", e}}, "trajectory").save(path_plot_file);
-      fmt::print("wrote {}\n", path_plot_file);
+      fmt::print(text, "wrote {}\n", path_plot_file);
     }
     bool ok = true;
     if (std::isfinite(expect_t) && std::abs(r.translation_error - expect_t) > tolerance) {
@@ -170,7 +213,7 @@ int main(int argc, char** argv) {
       ok = false;
     }
     if (std::isfinite(expect_t) || std::isfinite(expect_r))
-      fmt::print("{}\n", ok ? "checks passed" : "checks FAILED");
+      fmt::print(text, "{}\n", ok ? "checks passed" : "checks FAILED");
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "evaluate: {}\n", e.what());

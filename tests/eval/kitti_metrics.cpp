@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include <doctest/doctest.h>
@@ -248,4 +251,53 @@ TEST_CASE("kitti_metrics: reproduces the KITTI devkit on sequence 09") {
     MESSAGE(name << ": devkit-float t " << r.translation_error << " r " << r.rotation_error
                  << "; double t " << d.translation_error << " r " << d.rotation_error);
   }
+}
+
+TEST_CASE("kitti_metrics: the planar evaluation holds for z-down and y-down sensor frames") {
+  // A curved drive with a lateral drift: the SE(2) truth `g` and estimate `e` (z-up), and the
+  // same motions of a z-down sensor (Boreas: T_enu = Rx(pi) T, as sim::to_enu_pose) and of a
+  // y-down camera looking along z (KITTI: body axes permuted).
+  std::vector<se2> g, e;
+  se2 pg{}, pe{};
+  for (int k = 0; k < 300; ++k) {
+    g.push_back(pg);
+    e.push_back(pe);
+    const se2 step{2.0, 0.0, 0.01 * std::sin(k / 20.0)};
+    pg = pg * step;
+    pe = pe * se2{2.0, 0.02, step.theta};
+  }
+  const auto expected = eval::kitti_errors(std::span<const se2>(g), std::span<const se2>(e));
+  REQUIRE(expected.translation_error > 0.005);
+
+  Eigen::Isometry3d flip = Eigen::Isometry3d::Identity();
+  flip.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  Eigen::Isometry3d cam = Eigen::Isometry3d::Identity();  // body (x, y, z) -> camera (z, x, y)
+  cam.linear() << 0, 1, 0, 0, 0, 1, 1, 0, 0;
+  radar_extract::trajectory gz, ez, gcam, ecam;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const auto t = static_cast<std::int64_t>(i);
+    // The estimate of a z-down sensor lives in its first body frame: z-up coordinates.
+    gz.push_back({t, flip * g[i].to_se3()});
+    ez.push_back({t, e[i].to_se3()});
+    gcam.push_back({t, cam * g[i].to_se3() * cam.inverse()});
+    ecam.push_back({t, cam * e[i].to_se3() * cam.inverse()});
+  }
+  CHECK(eval::detect_plane_normal(gz) == eval::plane_normal::z);
+  CHECK(eval::detect_plane_normal(gcam) == eval::plane_normal::y);
+  for (const auto& [gt, est] : {std::pair{&gz, &ez}, std::pair{&gcam, &ecam}}) {
+    const auto r = eval::kitti_errors_planar(*gt, *est);
+    CHECK(r.segments.size() == expected.segments.size());
+    CHECK(r.translation_error == doctest::Approx(expected.translation_error).epsilon(1e-5));
+    CHECK(r.rotation_error == doctest::Approx(expected.rotation_error).epsilon(1e-4));
+  }
+  // The world-frame projection of the z-down truth mirrors its turns: far off.
+  std::vector<se2> mirrored, flat;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    mirrored.push_back(gz[i].planar());
+    flat.push_back(ez[i].planar());
+  }
+  const auto wrong = eval::kitti_errors(std::span<const se2>(mirrored), std::span<const se2>(flat));
+  CHECK(wrong.translation_error > 3.0 * expected.translation_error);
+  CHECK_THROWS_AS((void)eval::planar_trajectory(gz, eval::plane_normal::automatic),
+                  radar_extract::input_error);
 }

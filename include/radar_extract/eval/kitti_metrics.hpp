@@ -15,6 +15,7 @@
 #include <Eigen/LU>
 
 #include <radar_extract/error.hpp>
+#include <radar_extract/eval/planar_projection.hpp>
 #include <radar_extract/se2.hpp>
 #include <radar_extract/stamped_pose.hpp>
 
@@ -281,13 +282,16 @@ template <class InBin>
                       options);
 }
 
-/// KITTI errors of the exact SE(2) projections (`se2::from_se3`) of two trajectories: the
-/// planar evaluation of 3D poses (drops z, roll and pitch before the procedure).
-[[nodiscard]] inline kitti_result kitti_errors_planar(const trajectory& gt, const trajectory& est,
-                                                      const kitti_options& options = {}) {
-  std::vector<se2> g(gt.size()), e(est.size());
-  for (std::size_t i = 0; i < gt.size(); ++i) g[i] = gt[i].planar();
-  for (std::size_t i = 0; i < est.size(); ++i) e[i] = est[i].planar();
+/// @brief The planar KITTI evaluation of 3D poses: both trajectories projected by
+/// `planar_trajectory` (each relative to its own first pose, onto the plane normal to body
+/// axis `normal`; automatic decides from the ground truth, see `plane_normal`), then the SE(2)
+/// procedure. Right for z-up and z-down (Boreas radar) sensor frames and for KITTI's y-down
+/// camera alike, where a projection of the absolute poses onto the world x-y plane is not.
+[[nodiscard]] inline kitti_result kitti_errors_planar(
+    const trajectory& gt, const trajectory& est, const kitti_options& options = {},
+    plane_normal normal = plane_normal::automatic) {
+  const plane_normal n = resolve_plane_normal(normal, gt);
+  const std::vector<se2> g = planar_trajectory(gt, n), e = planar_trajectory(est, n);
   return kitti_errors(std::span<const se2>(g), std::span<const se2>(e), options);
 }
 
