@@ -15,8 +15,9 @@ using radar_extract::polar_scan;
 
 namespace {
 
-polar_scan<std::uint8_t> small_boreas_scan(std::int64_t t0, std::size_t bins) {
-  polar_scan<std::uint8_t> scan(16, bins, 0.0596, -0.31);
+polar_scan<std::uint8_t> small_boreas_scan(std::int64_t t0, std::size_t bins,
+                                           double resolution = 0.0596) {
+  polar_scan<std::uint8_t> scan(16, bins, resolution, -0.31);
   for (std::size_t a = 0; a < 16; ++a) {
     scan.timestamps_us()[a] = t0 + static_cast<std::int64_t>(a) * 15625;
     for (std::size_t b = 0; b < bins; ++b)
@@ -88,12 +89,40 @@ TEST_CASE("boreas_sequence: without a dated folder name the first frame's time d
   const auto dir = fresh("boreas_undated");
   {
     io::boreas_sequence_writer w(dir);
-    w.write_frame(small_boreas_scan(io::boreas_resolution_upgrade_us + 5, io::boreas_bin_count));
+    w.write_frame(small_boreas_scan(io::boreas_resolution_upgrade_us + 5, io::boreas_bin_count,
+                                    io::boreas_new_range_resolution));
   }
   io::boreas_sequence seq(dir);
   CHECK(seq.date_range_resolution() == io::boreas_new_range_resolution);
   CHECK(seq.read_frame(0).range_resolution() == io::boreas_new_range_resolution);
   CHECK(seq.ground_truth().empty());
+}
+
+TEST_CASE("boreas_sequence: the writer refuses a range its readers would not infer") {
+  // An F1 (0.0596 m) scan dated after the firmware upgrade would read back at 0.04381 m.
+  const auto dir = fresh("boreas_writer_mismatch");
+  io::boreas_sequence_writer w(dir);
+  const auto late = small_boreas_scan(io::boreas_resolution_upgrade_us + 5, io::boreas_bin_count);
+  CHECK_THROWS_WITH_AS(w.write_frame(late),
+                       doctest::Contains("a reader of this folder infers 0.04381"), input_error);
+  CHECK(w.frames() == 0);
+  // An unknown layout has no inferable range at all.
+  CHECK_THROWS_WITH_AS(
+      w.write_frame(small_boreas_scan(io::boreas_resolution_upgrade_us + 5, 100, 0.05)),
+      doctest::Contains("100 range bins"), input_error);
+  // The folder's date is its first frame's: a later F2 frame is refused in an F1 folder.
+  const auto early_dir = fresh("boreas_writer_f1");
+  io::boreas_sequence_writer f1(early_dir);
+  f1.write_frame(
+      small_boreas_scan(io::boreas_resolution_upgrade_us - 1000000, io::boreas_bin_count));
+  CHECK_THROWS_AS(
+      f1.write_frame(small_boreas_scan(io::boreas_resolution_upgrade_us + 5, io::boreas_bin_count,
+                                       io::boreas_new_range_resolution)),
+      input_error);
+  // What it accepts reads back with the resolution it had.
+  f1.write_frame(small_boreas_scan(io::boreas_resolution_upgrade_us + 5, io::boreas_bin_count));
+  CHECK(io::boreas_sequence(early_dir).read_frame(1).range_resolution() ==
+        io::boreas_old_range_resolution);
 }
 
 TEST_CASE("boreas_sequence: missing folders and ground truth are reported") {

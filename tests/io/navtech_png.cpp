@@ -83,7 +83,7 @@ TEST_CASE("navtech_png: write then read gives the identical scan for each known 
       {io::oxford_bin_count, 0.0432, 0.0, 1547131046353776},
       {io::boreas_bin_count, 0.0596, -0.31, 1628166000000000},   // before the upgrade
       {io::boreas_bin_count, 0.04381, -0.31, 1632182400000000},  // at the upgrade
-      {io::boreas_rt_bin_count, 0.0438, -0.31, 1700000000000000},
+      {io::boreas_rt_bin_count, 0.04381, -0.31, 1700000000000000},
   };
   for (const auto& l : layouts) {
     CAPTURE(l.bins);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -151,9 +152,22 @@ class boreas_sequence : public detail::sequential_frames<boreas_sequence> {
   double date_resolution_ = boreas_new_range_resolution;
 };
 
+/// @brief The range of a bin a boreas_sequence reader of a folder infers for frames of `bins`
+/// range bins, the folder dated `date_us` (its `boreas-YYYY-MM-DD` name, else its first
+/// frame's time): navtech_layout_range_of; nothing for a layout no reader knows.
+[[nodiscard]] inline std::optional<navtech_layout_range> boreas_sequence_range(
+    std::size_t bins, std::int64_t date_us) noexcept {
+  return navtech_layout_range_of(bins, date_us);
+}
+
 /// @brief Writes frames in the Boreas layout: `radar/<timestamp_us>.png` per scan and one
 /// `applanix/radar_poses.csv` row per frame that has a pose (written and flushed as it
 /// goes, so a crash leaves a readable prefix).
+///
+/// The files do not store the range of a bin: readers infer it (boreas_sequence_range). So
+/// the writer refuses a scan whose resolution or offset a reader of the folder would not
+/// infer (an F1 0.0596 m scan dated after the 2021-09-21 firmware upgrade, an unknown bin
+/// count...): what it writes reads back with the range it had, by construction.
 class boreas_sequence_writer {
  public:
   /// Creates `folder/radar` and `folder/applanix` and the CSV header.
@@ -174,7 +188,9 @@ class boreas_sequence_writer {
   /// (the record's time is set to the scan's, in microseconds).
   void write_frame(const polar_scan_view<std::uint8_t>& scan,
                    std::optional<boreas_pose_record> pose = std::nullopt) {
-    write_navtech_png(folder_ / "radar" / (std::to_string(scan.timestamp_us) + ".png"), scan);
+    const auto file = folder_ / "radar" / (std::to_string(scan.timestamp_us) + ".png");
+    check_layout(scan, file);
+    write_navtech_png(file, scan);
     if (pose) {
       pose->gps_time = scan.timestamp_us;
       pose->unit = gps_time_unit::microseconds;
@@ -194,6 +210,34 @@ class boreas_sequence_writer {
   [[nodiscard]] const std::filesystem::path& folder() const noexcept { return folder_; }
 
  private:
+  void check_layout(const polar_scan_view<std::uint8_t>& scan, const std::filesystem::path& file) {
+    if (!date_us_) {
+      const auto named = detail::boreas_folder_date_us(folder_.filename().string());
+      date_us_ = named ? *named : scan.timestamp_us;
+    }
+    const auto expected = boreas_sequence_range(scan.bin_count, *date_us_);
+    if (!expected)
+      throw input_error(file.string(),
+                        std::to_string(scan.bin_count) +
+                            " range bins: no Navtech reader infers a range for that layout "
+                            "(known: 3360 Boreas, 6848 Boreas-RT, 3768 Oxford)");
+    const auto off = [](double a, double b) { return std::abs(a - b) > 1e-9; };
+    if (off(scan.range_resolution, expected->range_resolution) ||
+        off(scan.range_offset, expected->range_offset)) {
+      std::ostringstream why;
+      why.precision(6);
+      why << "scan has " << scan.range_resolution << " m/bin, offset " << scan.range_offset
+          << " m, but a reader of this folder infers " << expected->range_resolution
+          << " m/bin, offset " << expected->range_offset << " m";
+      if (scan.bin_count == boreas_bin_count)
+        why << " (3360-bin Boreas frames take 0.0596 m/bin before the 2021-09-21 firmware "
+               "upgrade, 0.04381 m/bin from then; this folder is dated "
+            << (*date_us_ < boreas_resolution_upgrade_us ? "before" : "after")
+            << " it): give the sequence a start time on the profile's side of that date";
+      throw input_error(file.string(), why.str());
+    }
+  }
+
   void write_rows(std::span<const boreas_pose_record> rows) {
     // Reuse the writer's row format without repeating the header.
     std::ostringstream text;
@@ -207,6 +251,7 @@ class boreas_sequence_writer {
   std::filesystem::path folder_;
   std::ofstream poses_;
   std::size_t frames_ = 0;
+  std::optional<std::int64_t> date_us_;  ///< the folder's date, fixed by the first frame
 };
 
 }  // namespace radar_extract::io

@@ -32,7 +32,8 @@ inline constexpr std::size_t boreas_rt_bin_count = 6848;  ///< Boreas-RT RAS6
 inline constexpr double oxford_range_resolution = 0.0432;
 inline constexpr double boreas_old_range_resolution = 0.0596;   ///< before the firmware upgrade
 inline constexpr double boreas_new_range_resolution = 0.04381;  ///< after the firmware upgrade
-inline constexpr double boreas_rt_range_resolution = 0.0438;
+/// Boreas-RT (RAS6) frames carry the new firmware's resolution (data README, sensor configs).
+inline constexpr double boreas_rt_range_resolution = boreas_new_range_resolution;
 /// Boreas range offset (Navtech-provided, metres added to `bin * resolution`).
 inline constexpr double boreas_range_offset = -0.31;
 /// Boreas radar firmware upgrade: scans stamped at or after this (Unix microseconds) use
@@ -45,10 +46,28 @@ inline constexpr std::int64_t boreas_resolution_upgrade_us = 1632182400LL * 1000
                                                      : boreas_new_range_resolution;
 }
 
-/// Options of the Navtech PNG reader. Unset resolution/offset come from the layout:
-/// 3768 bins = Oxford (0.0432 m, offset 0); 3360 bins = Boreas (resolution from the scan
-/// timestamp, offset -0.31 m); 6848 bins = Boreas-RT (0.0438 m, offset -0.31 m); any other
-/// bin count needs an explicit `range_resolution` (offset then defaults to 0).
+/// Range of a bin a reader infers from a Navtech layout (no file stores it).
+struct navtech_layout_range {
+  double range_resolution = 0.0;  ///< metres per bin
+  double range_offset = 0.0;      ///< metres added to `bin * range_resolution`
+};
+
+/// @brief The one rule every Navtech reader uses: 3768 bins = Oxford (0.0432 m, offset 0);
+/// 3360 bins = Boreas (resolution from `timestamp_us`, see boreas_range_resolution; offset
+/// -0.31 m); 6848 bins = Boreas-RT (0.04381 m, offset -0.31 m); nothing for other counts.
+[[nodiscard]] constexpr std::optional<navtech_layout_range> navtech_layout_range_of(
+    std::size_t bins, std::int64_t timestamp_us) noexcept {
+  if (bins == oxford_bin_count) return navtech_layout_range{oxford_range_resolution, 0.0};
+  if (bins == boreas_bin_count)
+    return navtech_layout_range{boreas_range_resolution(timestamp_us), boreas_range_offset};
+  if (bins == boreas_rt_bin_count)
+    return navtech_layout_range{boreas_rt_range_resolution, boreas_range_offset};
+  return std::nullopt;
+}
+
+/// Options of the Navtech PNG reader. Unset resolution/offset come from the layout
+/// (navtech_layout_range_of); any other bin count needs an explicit `range_resolution`
+/// (offset then defaults to 0).
 struct navtech_png_options {
   std::optional<double> range_resolution;             ///< metres per bin override
   std::optional<double> range_offset;                 ///< metres offset override
@@ -133,17 +152,14 @@ inline void store_le_i64(std::uint8_t* p, std::int64_t value) noexcept {
 
   double resolution = 0.0;
   double offset = 0.0;
-  if (bins == oxford_bin_count) {
-    resolution = oxford_range_resolution;
-  } else if (bins == boreas_bin_count) {
-    resolution = boreas_range_resolution(scan_time);
-    offset = boreas_range_offset;
-  } else if (bins == boreas_rt_bin_count) {
-    resolution = boreas_rt_range_resolution;
-    offset = boreas_range_offset;
+  if (const auto layout = navtech_layout_range_of(bins, scan_time)) {
+    resolution = layout->range_resolution;
+    offset = layout->range_offset;
   } else if (!options.range_resolution) {
-    throw input_error(name, "unknown layout with " + std::to_string(bins) +
-                                " range bins; pass an explicit range_resolution");
+    throw input_error(name, "unknown Navtech layout with " + std::to_string(bins) +
+                                " range bins (known: 3768 Oxford, 3360 Boreas, 6848 Boreas-RT; a "
+                                "RADIATE scan is read with read_radiate_png / radiate:DIR); "
+                                "pass an explicit range_resolution");
   }
   if (options.range_resolution) resolution = *options.range_resolution;
   if (options.range_offset) offset = *options.range_offset;

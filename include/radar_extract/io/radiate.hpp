@@ -21,8 +21,9 @@
 
 namespace radar_extract::io {
 
-/// RADIATE Navtech CTS350-X range resolution (m per bin; 576 bins cover 100 m).
-inline constexpr double radiate_range_resolution = 0.175;
+/// RADIATE Navtech CTS350-X range resolution: 576 bins cover 100 m, 0.173611 m per bin (as
+/// the RADIATE data README states; 0.175 would put the last bin at 100.8 m).
+inline constexpr double radiate_range_resolution = 100.0 / 576.0;
 
 /// @brief Options of the RADIATE polar reader. The files carry no metadata, so these
 /// describe the sensor.
