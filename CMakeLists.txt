@@ -19,6 +19,8 @@ option(RADAR_EXTRACT_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LE
 option(RADAR_EXTRACT_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 option(RADAR_EXTRACT_WERROR "Treat warnings as errors on the project's own targets" ${PROJECT_IS_TOP_LEVEL})
 option(RADAR_EXTRACT_INSTALL "Generate install rules" ON)
+# Skipped with a message when Python 3 headers or pybind11 are missing (python/CMakeLists.txt).
+option(RADAR_EXTRACT_BUILD_PYTHON "Build the Python module radar_extract (pybind11)" ${PROJECT_IS_TOP_LEVEL})
 
 include(GNUInstallDirs)
 
@@ -82,6 +84,9 @@ if(PROJECT_IS_TOP_LEVEL)
   if(RADAR_EXTRACT_BUILD_FUZZERS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
     add_subdirectory(tests/fuzz)
   endif()
+endif()
+if(RADAR_EXTRACT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # ---- package: install tree and build tree ----------------------------------------------------

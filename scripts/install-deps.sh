@@ -7,6 +7,7 @@ packages=(
   cmake ninja-build g++ clang clang-format libclang-rt-14-dev git
   libeigen3-dev libxsimd-dev libceres-dev libpng-dev
   doctest-dev libfmt-dev libcli11-dev nlohmann-json3-dev libnanoflann-dev libbenchmark-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()

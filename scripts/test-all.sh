@@ -27,12 +27,13 @@ step "g++ tests (all, including package consumers)"
 ctest --test-dir build/gcc -j "$jobs" --output-on-failure
 
 # The sanitizer build covers the library through its tests; the examples ran in the g++ build.
+# No Python module there: an ASan extension does not load in a plain interpreter.
 step "clang ASan+UBSan build (Debug)"
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
   -DRADAR_EXTRACT_WERROR=ON -DRADAR_EXTRACT_BUILD_BENCHMARKS=OFF -DRADAR_EXTRACT_BUILD_EXAMPLES=OFF \
-  -DRADAR_EXTRACT_BUILD_FUZZERS=ON > build/asan-configure.log || { cat build/asan-configure.log; exit 1; }
+  -DRADAR_EXTRACT_BUILD_PYTHON=OFF -DRADAR_EXTRACT_BUILD_FUZZERS=ON > build/asan-configure.log || { cat build/asan-configure.log; exit 1; }
 cmake --build build/asan -j "$jobs"
 
 step "clang ASan+UBSan tests"
