@@ -22,6 +22,14 @@ import time
 import radar_extract as rx
 
 DEFAULT = ["kstrong", "ca", "os", "bfar", "cfear", "cen2018"]
+NOT_CFAR = {"kstrong", "cen2018", "cen2019", "cfear"}
+
+
+def preset_of(name, preset):
+    """"auto": the presets of docs/performance.md (CFAR with F2, the others with F1)."""
+    if preset != "auto":
+        return preset
+    return "paper-F1" if name in NOT_CFAR else "paper-F2"
 
 
 def oxford_scan(path):
@@ -49,7 +57,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scan", help="a Navtech polar PNG (default: the first Oxford scan)")
     parser.add_argument("--extractors", default=",".join(DEFAULT), help="names, or 'all'")
-    parser.add_argument("--preset", default="paper-F1")
+    parser.add_argument("--preset", default="auto", help="auto: CFAR paper-F2, others paper-F1")
     parser.add_argument("--repeats", type=int, default=40, help="calls per mode and round")
     parser.add_argument("--rounds", type=int, default=5, help="alternating rounds")
     parser.add_argument("--check", type=float, help="fail if Python costs more than this %% extra")
@@ -63,24 +71,24 @@ def main():
     print("|---|---|---|---|---|---|---|---|")
     worst = 0.0
     for name in names:
-        extractor = rx.Extractor(name, preset=args.preset)
-        expected = len(rx.extract(scan, name, preset=args.preset))
+        preset = preset_of(name, args.preset)
+        extractor = rx.Extractor(name, preset=preset)
+        expected = len(rx.extract(scan, name, preset=preset))
         times = {"cpp": [], "py": [], "cpp_pre": [], "py_pre": []}
         for _ in range(args.rounds):
-            seconds, points = rx._benchmark.cpp_extract_seconds(scan, name, args.preset,
-                                                                 args.repeats, True)
+            seconds, points = rx._benchmark.cpp_extract_seconds(scan, name, preset, args.repeats,
+                                                                 True)
             assert points == expected * args.repeats, (name, points, expected)
             times["cpp"] += seconds.tolist()
-            times["py"] += python_seconds(lambda: rx.extract(scan, name, preset=args.preset),
+            times["py"] += python_seconds(lambda: rx.extract(scan, name, preset=preset),
                                           args.repeats)
-            seconds, _ = rx._benchmark.cpp_extract_seconds(scan, name, args.preset,
-                                                           args.repeats, False)
+            seconds, _ = rx._benchmark.cpp_extract_seconds(scan, name, preset, args.repeats, False)
             times["cpp_pre"] += seconds.tolist()
             times["py_pre"] += python_seconds(lambda: extractor.extract(scan), args.repeats)
         med = {k: 1000.0 * statistics.median(v) for k, v in times.items()}
         ratio, ratio_pre = med["py"] / med["cpp"], med["py_pre"] / med["cpp_pre"]
         worst = max(worst, ratio, ratio_pre)
-        print(f"| {name} | {expected} | {med['cpp']:.3f} | {med['py']:.3f} | {ratio:.3f} "
+        print(f"| {name} ({preset}) | {expected} | {med['cpp']:.3f} | {med['py']:.3f} | {ratio:.3f} "
               f"| {med['cpp_pre']:.3f} | {med['py_pre']:.3f} | {ratio_pre:.3f} |", flush=True)
     print(f"\nworst ratio Python / C++: {worst:.3f}")
     if args.check is not None and worst > 1.0 + args.check / 100.0:
