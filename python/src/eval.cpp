@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // radar_extract.kitti_errors / pyboreas_errors on numpy arrays of poses, and read_kitti_poses.
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <optional>
@@ -13,6 +14,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <radar_extract/eval/kitti_metrics.hpp>
+#include <radar_extract/eval/planar_projection.hpp>
 #include <radar_extract/eval/pyboreas_metrics.hpp>
 #include <radar_extract/io/kitti_poses.hpp>
 
@@ -101,7 +103,8 @@ segment (a structured array of the devkit's errors/<seq>.txt columns).
   m.def(
       "kitti_errors",
       [](const py::object& gt, const py::object& est, const py::object& lengths_m, std::size_t step,
-         double frame_period_s, const std::string& arithmetic, bool planar) {
+         double frame_period_s, const std::string& arithmetic, bool planar,
+         const std::string& plane_normal) {
         eval::kitti_options o;
         o.lengths_m = lengths_of(lengths_m);
         o.step_frames = step;
@@ -110,25 +113,30 @@ segment (a structured array of the devkit's errors/<seq>.txt columns).
           o.arithmetic = eval::kitti_arithmetic::double_precision;
         else if (arithmetic != "devkit")
           throw input_error("arithmetic '" + arithmetic + "'", "unknown; valid: devkit, double");
+        const auto normal = eval::parse_plane_normal(plane_normal, "kitti_errors: plane_normal");
         const auto g = poses_of(gt, "kitti_errors: gt");
         const auto e = poses_of(est, "kitti_errors: est");
         py::gil_scoped_release release;
         if (!planar)
           return eval::kitti_errors(std::span<const Eigen::Matrix4d>(g),
                                     std::span<const Eigen::Matrix4d>(e), o);
-        // The SE(2) projections, as evaluate --planar (eval::kitti_errors_planar).
-        std::vector<se2> g2, e2;
-        for (const auto& p : g) g2.push_back(se2::from_se3(Eigen::Isometry3d(p)));
-        for (const auto& p : e) e2.push_back(se2::from_se3(Eigen::Isometry3d(p)));
-        return eval::kitti_errors(std::span<const se2>(g2), std::span<const se2>(e2), o);
+        // As evaluate --planar: each trajectory projected in its first body frame.
+        trajectory gt_path, est_path;
+        for (std::size_t i = 0; i < g.size(); ++i)
+          gt_path.push_back({static_cast<std::int64_t>(i), Eigen::Isometry3d(g[i])});
+        for (std::size_t i = 0; i < e.size(); ++i)
+          est_path.push_back({static_cast<std::int64_t>(i), Eigen::Isometry3d(e[i])});
+        return eval::kitti_errors_planar(gt_path, est_path, o, normal);
       },
       py::arg("gt"), py::arg("est"), py::kw_only(), py::arg("lengths_m") = py::none(),
       py::arg("step") = 10, py::arg("frame_period_s") = 0.1, py::arg("arithmetic") = "devkit",
-      py::arg("planar") = false,
+      py::arg("planar") = false, py::arg("plane_normal") = "auto",
       R"doc(The KITTI devkit procedure (evaluate_odometry.cpp) on poses T_world_k, one to one:
 gt and est are float64 arrays (N, 4, 4) or (N, 3, 4). Defaults are the devkit's: lengths
 100..800 m, first frames every 10, float arithmetic ("double" for KISS-ICP / pyboreas style);
-planar=True evaluates the SE(2) projections. The same figures as the `evaluate` program.)doc");
+planar=True evaluates the SE(2) projections, each trajectory relative to its first pose onto the
+plane normal to body axis plane_normal ("auto", "x", "y", "z": eval::kitti_errors_planar). The
+same figures as the `evaluate` program.)doc");
 
   m.def(
       "pyboreas_errors",

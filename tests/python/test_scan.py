@@ -128,7 +128,7 @@ def test_bad_files_raise_value_error_naming_the_file(tmp_path):
         rx.read_navtech_png(garbage)
     odd = tmp_path / "odd.png"
     odd.write_bytes(navtech_png_bytes(np.zeros((2, 500), np.uint8), [0, 1], [0, 14]))
-    with pytest.raises(ValueError, match="unknown layout with 500 range bins"):
+    with pytest.raises(ValueError, match="odd.png: unknown Navtech layout with 500 range bins"):
         rx.read_navtech_png(odd)
     with pytest.raises(ValueError, match="layout 'radiate': unknown"):
         rx.read_navtech_png(odd, layout="radiate")
