@@ -39,7 +39,7 @@ set_tests_properties(extract_unknown_parameter PROPERTIES FIXTURES_REQUIRED extr
 add_test(NAME extract_bad_value
          COMMAND extract --extractor os --param k=x --out "${_dir}/x.csv" "${_dir}/ring.png")
 set_tests_properties(extract_bad_value PROPERTIES FIXTURES_REQUIRED extract_scan
-  PASS_REGULAR_EXPRESSION "os.k: 'x' is not a non-negative integer")
+  PASS_REGULAR_EXPRESSION "os.k: 'x' is not a whole number")
 
 # The real Oxford sequence folder, when the shared data is present.
 set(_oxford "${PROJECT_SOURCE_DIR}/../shared/data/oxford_tiny")

@@ -59,7 +59,7 @@ TEST_CASE("bad names, presets and parameters are named in the error") {
   CHECK_THROWS_WITH_AS((void)ex::make_extractor("kstrong", "", {{"k", "three"}}),
                        doctest::Contains("kstrong.k"), rx::input_error);
   CHECK_THROWS_WITH_AS((void)ex::make_extractor("kstrong", "", {{"k", "-3"}}),
-                       doctest::Contains("non-negative"), rx::input_error);
+                       doctest::Contains("kstrong.k: '-3' is negative"), rx::input_error);
   CHECK_THROWS_WITH_AS((void)ex::make_extractor("cfear", "", {{"r", "-1"}}),
                        doctest::Contains("cfear.r"), rx::input_error);
   CHECK_THROWS_WITH_AS((void)ex::make_extractor("tm", "paper-F1", {{"n1", "60"}}),

@@ -193,7 +193,7 @@ void add_cfar_common(std::vector<parameter<D>>& v) {
       "threshold", "scale factor T (IS: beta_I, VI: C_N)",
       [](const D& d) { return format_double(d.threshold.scale); },
       [](D& d, std::string_view s, const std::string& at) {
-        d.threshold.scale = parse_double(s, at);
+        d.threshold.scale = parse_double(s, at, positive);
       }));
   v.push_back(custom<D>(
       "guard", "guard cells per side", [](const D& d) { return std::to_string(d.window.guard); },
@@ -216,13 +216,13 @@ void add_cfar_common(std::vector<parameter<D>>& v) {
       "min_range", "closest range tested (m)",
       [](const D& d) { return format_double(d.gate.min_range_m); },
       [](D& d, std::string_view s, const std::string& at) {
-        d.gate.min_range_m = parse_double(s, at);
+        d.gate.min_range_m = parse_double(s, at, metres_range);
       }));
   v.push_back(custom<D>(
       "max_range", "farthest range tested (m)",
       [](const D& d) { return format_double(d.gate.max_range_m); },
       [](D& d, std::string_view s, const std::string& at) {
-        d.gate.max_range_m = parse_double(s, at);
+        d.gate.max_range_m = parse_double(s, at, metres_range);
       }));
   v.push_back(mode<D>(&D::mode));
 }
@@ -256,8 +256,8 @@ parameter<D> estimator_field(std::string name, std::string help, T E::*field) {
 
 template <class X>
 void add_range(std::vector<parameter<X>>& v) {
-  v.push_back(real<X>("min_range", "closest range tested (m)", &X::min_range_m));
-  v.push_back(real<X>("max_range", "farthest range tested (m)", &X::max_range_m));
+  v.push_back(real<X>("min_range", "closest range tested (m)", &X::min_range_m, metres_range));
+  v.push_back(real<X>("max_range", "farthest range tested (m)", &X::max_range_m, metres_range));
   v.push_back(mode<X>(&X::mode));
 }
 
@@ -347,12 +347,16 @@ inline const registry& registry::builtin() {
     {
       using X = cen2018;
       std::vector<parameter<X>> v{
-          detail::real<X>("sigma", "w_binom: Gaussian sigma in bins", &X::sigma_bins),
-          detail::real<X>("zq", "threshold factor z_q", &X::zq),
+          detail::real<X>("sigma", "w_binom: Gaussian sigma in bins", &X::sigma_bins,
+                          {.min = 0.0,
+                           .max = 1000.0,
+                           .min_open = true,
+                           .max_reason = "a sanity bound: the kernel spans 6 sigma bins"}),
+          detail::real<X>("zq", "threshold factor z_q", &X::zq, detail::positive_metres),
           detail::flag<X>("multipath", "remove multipath copies (paper option)",
                           &X::remove_multipath),
           detail::real<X>("multipath_distance", "d_thresh for multipath removal",
-                          &X::multipath_distance)};
+                          &X::multipath_distance, detail::metres_range)};
       detail::add_range(v);
       r.add<X>("cen2018", "Cen 2018: unbiased, smoothed, attenuated, z_q sigma_q threshold", {},
                presets::c18, std::move(v));
@@ -360,7 +364,8 @@ inline const registry& registry::builtin() {
     {
       using X = cen2019;
       std::vector<parameter<X>> v{
-          detail::count<X>("l_max", "regions to grow", &X::l_max),
+          detail::count<X>("l_max", "regions to grow", &X::l_max,
+                           {.min = 1, .max = 100000000, .max_reason = "regions grown per scan"}),
           detail::count<X>("width", "as coded: window width of the column shift", &X::width),
           detail::count<X>("guard", "as coded: guard cells of the column shift", &X::guard)};
       detail::add_range(v);
@@ -372,8 +377,9 @@ inline const registry& registry::builtin() {
       std::vector<parameter<X>> v{
           detail::count<X>("k", "K-strongest points per azimuth", &X::k),
           detail::real<X>("z_min", "static floor on z = b/255", &X::z_min),
-          detail::real<X>("r", "neighbourhood radius (m)", &X::r),
-          detail::real<X>("f", "paper: resampling factor, grid r/f (unused as coded)", &X::f)};
+          detail::real<X>("r", "neighbourhood radius (m)", &X::r, detail::positive_metres),
+          detail::real<X>("f", "paper: resampling factor, grid r/f (unused as coded)", &X::f,
+                          detail::positive_metres)};
       detail::add_range(v);
       r.add<X>("cfear", "CFEAR filtering: K-strongest, grid, neighbourhood means", {},
                presets::cfear_filter, std::move(v));

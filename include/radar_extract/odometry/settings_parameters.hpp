@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -10,6 +9,7 @@
 
 #include <radar_extract/error.hpp>
 #include <radar_extract/odometry/ct_icp.hpp>
+#include <radar_extract/parse_value.hpp>
 
 namespace radar_extract::odometry {
 
@@ -59,28 +59,14 @@ namespace radar_extract::odometry {
 /// @brief Sets one `ct_icp::settings` field from text (`loss`: l2|cauchy|huber,
 /// `interpolation`: gp|cv, `map_point_rule`: first|centroid|window_centroid|closest_to_centre|
 /// first_scan_centroid,
-/// booleans: 0|1|true|false). Throws input_error naming the key.
+/// booleans: true|false|1|0|on|off|yes|no; integers must fit an int). Throws input_error
+/// naming the key.
 inline void apply_parameter(ct_icp::settings& s, std::string_view key, std::string_view value) {
   const std::string where = "odometry parameter '" + std::string(key) + "'";
-  auto real = [&]() {
-    double v = 0.0;
-    const auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-    if (ec != std::errc() || p != value.data() + value.size() || !std::isfinite(v))
-      throw input_error(where, "not a number: '" + std::string(value) + "'");
-    return v;
-  };
-  auto whole = [&]() {
-    long v = 0;
-    const auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-    if (ec != std::errc() || p != value.data() + value.size() || v < 0)
-      throw input_error(where, "not a non-negative integer: '" + std::string(value) + "'");
-    return v;
-  };
-  auto boolean = [&]() {
-    if (value == "1" || value == "true") return true;
-    if (value == "0" || value == "false") return false;
-    throw input_error(where, "not a boolean (0, 1, true, false): '" + std::string(value) + "'");
-  };
+  auto real = [&]() { return parse_real(value, where); };
+  // Integer settings are ints or sizes: refuse what an int cannot hold instead of narrowing.
+  auto whole = [&]() { return static_cast<int>(parse_count(value, where, {.max = int_max})); };
+  auto boolean = [&]() { return parse_bool(value, where); };
   if (key == "voxel_size_m")
     s.voxel_size_m = real();
   else if (key == "map_lifetime_scans")

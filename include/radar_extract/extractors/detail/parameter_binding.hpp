@@ -1,10 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include <cerrno>
-#include <cmath>
 #include <cstddef>
-#include <cstdlib>
 #include <functional>
 #include <sstream>
 #include <string>
@@ -14,6 +11,7 @@
 
 #include <radar_extract/error.hpp>
 #include <radar_extract/extractors/fidelity.hpp>
+#include <radar_extract/parse_value.hpp>
 
 namespace radar_extract::extractors::detail {
 
@@ -22,30 +20,19 @@ namespace radar_extract::extractors::detail {
   return std::string(extractor) + "." + std::string(key);
 }
 
-[[nodiscard]] inline double parse_double(std::string_view text, const std::string& at) {
-  const std::string s(text);
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
-    throw input_error(at, "'" + s + "' is not a finite number");
-  return v;
+// The registry's readers are the library's one strict grammar (radar_extract/parse_value.hpp).
+[[nodiscard]] inline double parse_double(std::string_view text, const std::string& at,
+                                         const real_range& range = any_finite) {
+  return radar_extract::parse_real(text, at, range);
 }
 
-[[nodiscard]] inline std::size_t parse_count(std::string_view text, const std::string& at) {
-  const std::string s(text);
-  char* end = nullptr;
-  errno = 0;
-  const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
-  if (s.empty() || s[0] == '-' || s[0] == '+' || end != s.c_str() + s.size() || errno == ERANGE)
-    throw input_error(at, "'" + s + "' is not a non-negative integer");
-  return static_cast<std::size_t>(v);
+[[nodiscard]] inline std::size_t parse_count(std::string_view text, const std::string& at,
+                                             const count_range& range = any_count) {
+  return static_cast<std::size_t>(radar_extract::parse_count(text, at, range));
 }
 
 [[nodiscard]] inline bool parse_bool(std::string_view s, const std::string& at) {
-  if (s == "true" || s == "1" || s == "on" || s == "yes") return true;
-  if (s == "false" || s == "0" || s == "off" || s == "no") return false;
-  throw input_error(at, "'" + std::string(s) + "' is not a boolean (true/false)");
+  return radar_extract::parse_bool(s, at);
 }
 
 [[nodiscard]] inline fidelity parse_fidelity(std::string_view s, const std::string& at) {
@@ -70,20 +57,33 @@ struct parameter {
   std::function<std::string(const X&)> get;
 };
 
+/// Ranges in metres and factors: far beyond any radar, so what exceeds them is a typo; the
+/// message says they are upper bounds (the extractors' own checks stop below 1e6 or 1e9).
+inline constexpr real_range metres_range{
+    .min = 0.0, .max = 1e5, .max_reason = "a sanity bound, far beyond any radar's range"};
+inline constexpr real_range positive_metres{
+    .min = 0.0,
+    .max = 1e5,
+    .min_open = true,
+    .max_reason = "a sanity bound, far beyond any radar's range"};
+
 template <class X>
-[[nodiscard]] parameter<X> real(std::string name, std::string help, double X::*member) {
+[[nodiscard]] parameter<X> real(std::string name, std::string help, double X::*member,
+                                real_range range = any_finite) {
   return {std::move(name), std::move(help),
-          [member](X& x, std::string_view v, const std::string& at) {
-            x.*member = parse_double(v, at);
+          [member, range](X& x, std::string_view v, const std::string& at) {
+            x.*member = parse_double(v, at, range);
           },
           [member](const X& x) { return format_double(x.*member); }};
 }
 template <class X>
-[[nodiscard]] parameter<X> count(std::string name, std::string help, std::size_t X::*member) {
-  return {
-      std::move(name), std::move(help),
-      [member](X& x, std::string_view v, const std::string& at) { x.*member = parse_count(v, at); },
-      [member](const X& x) { return std::to_string(x.*member); }};
+[[nodiscard]] parameter<X> count(std::string name, std::string help, std::size_t X::*member,
+                                 count_range range = any_count) {
+  return {std::move(name), std::move(help),
+          [member, range](X& x, std::string_view v, const std::string& at) {
+            x.*member = static_cast<std::size_t>(radar_extract::parse_count(v, at, range));
+          },
+          [member](const X& x) { return std::to_string(x.*member); }};
 }
 template <class X>
 [[nodiscard]] parameter<X> flag(std::string name, std::string help, bool X::*member) {
