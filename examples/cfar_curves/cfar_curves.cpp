@@ -18,6 +18,9 @@
 #include <radar_extract/cfar/identity_law.hpp>
 #include <radar_extract/cfar/variants.hpp>
 #include <radar_extract/eval/svg_plot.hpp>
+#include <radar_extract/io/staged_file.hpp>
+
+#include "program.hpp"
 
 namespace cfar = radar_extract::cfar;
 namespace an = radar_extract::cfar::analysis;
@@ -54,6 +57,15 @@ double monte_carlo_pd(E estimator, double t, double snr, std::size_t trials, std
   return static_cast<double>(hits) / static_cast<double>(trials);
 }
 
+/// Writes a plot through a staged file, so a failed write leaves no truncated SVG.
+void save(const eval::line_plot& plot, const std::filesystem::path& file) {
+  radar_extract::io::staged_file staged(file);
+  plot.save(staged.path());
+  staged.commit();
+}
+
+int write_curves(const std::filesystem::path& out, double pfa, std::size_t trials, std::size_t k);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -63,10 +75,26 @@ int main(int argc, char** argv) {
   std::size_t trials = 100000;
   std::size_t k = 75;
   app.add_option("--out", out, "output folder");
-  app.add_option("--pfa", pfa, "design false-alarm probability of the Pd curves");
-  app.add_option("--trials", trials, "Monte Carlo trials per SNR point");
-  app.add_option("--os-k", k, "OS order statistic (1-based)");
-  CLI11_PARSE(app, argc, argv);
+  program::add_real(app, "--pfa", pfa, {.min = 0.0, .max = 1.0, .min_open = true, .max_open = true},
+                    "design false-alarm probability of the Pd curves (default 1e-4)");
+  // Below 100 trials the 4-sigma check of the CA Monte Carlo against theory means nothing.
+  program::add_count(app, "--trials", trials,
+                     {.min = 100,
+                      .max = 10000000,
+                      .max_reason = "13 SNR points x 4 estimators x "
+                                    "trials rows; 1e7 takes minutes"},
+                     "Monte Carlo trials per SNR point (default 100000)");
+  program::add_count(app, "--os-k", k, {.min = 1, .max = n_cells},
+                     "OS order statistic, 1-based, of the N = 100 cells (default 75)");
+  return program::run("cfar_curves", app, argc, argv, 2,
+                      [&] { return write_curves(out, pfa, trials, k); });
+}
+
+namespace {
+
+int write_curves(const std::filesystem::path& out, double pfa, std::size_t trials, std::size_t k) {
+  if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
+    throw radar_extract::input_error("--out " + out.string(), "is a file; expected a folder");
   std::filesystem::create_directories(out);
 
   // Pfa versus T
@@ -88,7 +116,7 @@ int main(int argc, char** argv) {
       .y_range(1e-12, 1.0);
   pfa_plot.add_line("CA", ts, ca).add_line("GO (CAGO)", ts, go).add_line("SO (CASO)", ts, so);
   pfa_plot.add_line(fmt::format("OS k={}", k), ts, os);
-  pfa_plot.save(out / "pfa_vs_t.svg");
+  save(pfa_plot, out / "pfa_vs_t.svg");
   fmt::print("wrote {}\n", (out / "pfa_vs_t.svg").string());
 
   // Pd versus SNR at the design Pfa
@@ -137,7 +165,9 @@ int main(int argc, char** argv) {
   pd_plot.add(series("GO Monte Carlo", go_mc, "6 3", true));
   pd_plot.add(series("SO Monte Carlo", so_mc, "2 2", true));
   pd_plot.add(series(fmt::format("OS k={} Monte Carlo", k), os_mc, "8 2 2 2", true));
-  pd_plot.save(out / "pd_vs_snr.svg");
+  save(pd_plot, out / "pd_vs_snr.svg");
   fmt::print("wrote {}\n", (out / "pd_vs_snr.svg").string());
   return ok ? 0 : 1;
 }
+
+}  // namespace

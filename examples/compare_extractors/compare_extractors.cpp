@@ -40,6 +40,8 @@
 #include <radar_extract/sim/dataset.hpp>
 #include <radar_extract/sim/sequence.hpp>
 
+#include "program.hpp"
+
 namespace eval = radar_extract::eval;
 namespace ex = radar_extract::extractors;
 namespace io = radar_extract::io;
@@ -148,13 +150,12 @@ int main(int argc, char** argv) {
   app.add_option("--param", params, "NAME.KEY=VALUE: a parameter of one extractor (repeatable)");
   app.add_option("--split", split, "simulated datasets: testing, training or all")
       ->check(CLI::IsMember({"testing", "training", "all"}));
-  app.add_option("--max-frames", max_frames, "stop each sequence after this many scans (0 = all)");
+  program::add_count(app, "--max-frames", max_frames, radar_extract::any_count,
+                     "stop each sequence after this many scans (0 = all)");
   app.add_option("--out", out_dir, "output folder");
   app.add_flag("--quiet", quiet, "no progress lines");
   app.add_flag("--no-odometry", no_odometry, "extraction only: runtime and points, no drift");
-  CLI11_PARSE(app, argc, argv);
-
-  try {
+  return program::run("compare_extractors", app, argc, argv, 1, [&] {
     // ---- sources
     std::vector<std::unique_ptr<frame_source>> sources;
     std::string dataset_preset = "defaults";
@@ -195,6 +196,15 @@ int main(int argc, char** argv) {
     const auto& reg = ex::registry::builtin();
     const std::vector<std::string> names =
         extractor_list == "all" ? reg.names() : split_list(extractor_list);
+    if (names.empty())
+      throw radar_extract::input_error(
+          "--extractors '" + extractor_list + "'",
+          "names no extractor; give 'all' or some of: " + ex::join_names(reg.names()));
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), names[i]) !=
+          names.begin() + static_cast<std::ptrdiff_t>(i))
+        throw radar_extract::input_error("--extractors " + extractor_list,
+                                         "names '" + names[i] + "' twice");
     std::map<std::string, ex::parameter_map> per_extractor;
     for (const auto& p : params) {
       const auto dot = p.find('.'), eq = p.find('=');
@@ -318,8 +328,5 @@ int main(int argc, char** argv) {
     fmt::print("\n{}\nwrote {}/report.md, report.csv, t_err.svg, runtime.svg\n",
                table.to_markdown(), out_dir);
     return 0;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "compare_extractors: {}\n", e.what());
-    return 1;
-  }
+  });
 }

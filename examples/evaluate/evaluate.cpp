@@ -17,7 +17,9 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +36,11 @@
 #include <radar_extract/io/boreas_benchmark_poses.hpp>
 #include <radar_extract/io/boreas_poses.hpp>
 #include <radar_extract/io/kitti_poses.hpp>
+#include <radar_extract/io/output_paths.hpp>
+#include <radar_extract/io/staged_file.hpp>
 #include <radar_extract/io/tum_poses.hpp>
+
+#include "program.hpp"
 
 namespace eval = radar_extract::eval;
 namespace io = radar_extract::io;
@@ -67,6 +73,29 @@ void align_by_time(const trajectory& gt, trajectory& est, trajectory& gt_at_est)
   gt_at_est = eval::interpolate(gt, times);
 }
 
+/// A TUM trajectory whose times increase (interpolation needs it); a repeated or earlier time
+/// is refused naming file:line (the reader numbers data lines after comments and blanks).
+trajectory read_increasing_tum(const std::string& file) {
+  trajectory t = io::read_tum_poses(std::filesystem::path(file));
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (t[i].timestamp_us > t[i - 1].timestamp_us) continue;
+    std::ifstream in(file);
+    std::string line;
+    std::size_t number = 0, data = 0;
+    while (std::getline(in, line)) {
+      ++number;
+      const auto first = line.find_first_not_of(" \t\r");
+      if (first == std::string::npos || line[first] == '#') continue;
+      if (data++ == i) break;
+    }
+    throw radar_extract::input_error(radar_extract::file_line(file, number),
+                                     "time " + std::to_string(t[i].timestamp_us) +
+                                         " us is not after the previous pose's " +
+                                         std::to_string(t[i - 1].timestamp_us) + " us");
+  }
+  return t;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -81,19 +110,27 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"kitti", "tum", "boreas"}));
   app.add_option("--plot", plot_file, "write errors vs segment length to this SVG");
   app.add_option("--trajectory-plot", path_plot_file, "write the x-y paths to this SVG");
-  app.add_option("--step", step, "first-frame step (default: 10; boreas: 4)");
+  program::add_count(app, "--step", step, {.min = 1}, "first-frame step (default: 10; boreas: 4)");
   app.add_flag("--planar", planar, "evaluate the SE(2) projections of the poses");
   app.add_option("--plane-normal", normal_name,
                  "--planar: body axis normal to the plane of motion (auto, x, y, z)")
       ->check(CLI::IsMember({"auto", "x", "y", "z"}));
   app.add_flag("--json", json, "print the result as one JSON object (for scripts)");
   app.add_flag("--double", double_precision, "double arithmetic instead of the devkit's floats");
-  app.add_option("--expect-t", expect_t, "check: expected mean t_err/L (ratio); exit 1 if off");
-  app.add_option("--expect-r", expect_r, "check: expected mean r_err/L (rad/m); exit 1 if off");
-  app.add_option("--tolerance", tolerance, "absolute tolerance of the checks");
-  CLI11_PARSE(app, argc, argv);
+  program::add_real(app, "--expect-t", expect_t, radar_extract::non_negative,
+                    "check: expected mean t_err/L (ratio); exit 1 if off");
+  program::add_real(app, "--expect-r", expect_r, radar_extract::non_negative,
+                    "check: expected mean r_err/L (rad/m); exit 1 if off");
+  program::add_real(app, "--tolerance", tolerance, radar_extract::non_negative,
+                    "absolute tolerance of the checks (default 1e-6)");
 
-  try {
+  return program::run("evaluate", app, argc, argv, 1, [&] {
+    // Plots never overwrite the trajectories read or each other.
+    io::check_output_paths({{"--gt", gt_file}, {"--est", est_file}},
+                           {{"--plot", plot_file}, {"--trajectory-plot", path_plot_file}});
+    std::optional<io::staged_file> plot_out, path_plot_out;
+    if (!plot_file.empty()) plot_out.emplace(plot_file);
+    if (!path_plot_file.empty()) path_plot_out.emplace(path_plot_file);
     trajectory gt, est;
     eval::kitti_result r;
     std::string plane;  // the normal used by --planar (kitti, tum)
@@ -114,8 +151,8 @@ int main(int argc, char** argv) {
         gt = from_isometries(io::read_kitti_poses(std::filesystem::path(gt_file)));
         est = from_isometries(io::read_kitti_poses(std::filesystem::path(est_file)));
       } else {
-        const trajectory g = io::read_tum_poses(std::filesystem::path(gt_file));
-        est = io::read_tum_poses(std::filesystem::path(est_file));
+        const trajectory g = read_increasing_tum(gt_file);
+        est = read_increasing_tum(est_file);
         align_by_time(g, est, gt);
       }
       eval::kitti_options o;
@@ -186,7 +223,8 @@ int main(int argc, char** argv) {
           .x_label("segment length [m]")
           .y_label("error");
       p.add(t_series).add(r_series);
-      p.save(plot_file);
+      p.save(plot_out->path());
+      plot_out->commit();
       fmt::print(text, "\nwrote {}\n", plot_file);
     }
     if (!path_plot_file.empty()) {
@@ -198,7 +236,8 @@ int main(int argc, char** argv) {
             const Eigen::Vector3d v = p.pose.translation();
             p.pose.translation() = Eigen::Vector3d(v.x(), v.z(), 0.0);
           }
-      eval::trajectory_plot(g, {{"estimate", e}}, "trajectory").save(path_plot_file);
+      eval::trajectory_plot(g, {{"estimate", e}}, "trajectory").save(path_plot_out->path());
+      path_plot_out->commit();
       fmt::print(text, "wrote {}\n", path_plot_file);
     }
     bool ok = true;
@@ -215,8 +254,5 @@ int main(int argc, char** argv) {
     if (std::isfinite(expect_t) || std::isfinite(expect_r))
       fmt::print(text, "{}\n", ok ? "checks passed" : "checks FAILED");
     return ok ? 0 : 1;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "evaluate: {}\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -11,12 +11,15 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
-#include <fmt/os.h>
 
 #include <radar_extract/extractors/registry.hpp>
 #include <radar_extract/io/cartesian_render.hpp>
 #include <radar_extract/io/navtech_png.hpp>
+#include <radar_extract/io/output_paths.hpp>
 #include <radar_extract/io/png_image.hpp>
+#include <radar_extract/io/staged_file.hpp>
+
+#include "program.hpp"
 
 namespace fs = std::filesystem;
 namespace rx = radar_extract;
@@ -71,20 +74,23 @@ int main(int argc, char** argv) {
                  "ca, cago, caso, is, vi, os, tm, msca, bfar, kstrong, cen2018, cen2019, cfear");
   app.add_option("--preset", preset, "paper-F1, paper-F2 (Table I, as coded) or defaults");
   app.add_option("--param", params, "KEY=VALUE, applied after the preset (repeatable)");
-  app.add_option("--resolution", resolution, "range resolution in m per bin (default: layout)");
-  app.add_option("--range-offset", offset, "range offset in m (default: layout)");
-  app.add_option("--min-range", min_range, "closest range tested in m");
-  app.add_option("--max-range", max_range, "farthest range tested in m");
+  program::add_real(app, "--resolution", resolution, program::range_resolution,
+                    "range resolution in m per bin (default: layout)");
+  program::add_real(app, "--range-offset", offset, program::range_offset,
+                    "range offset in m (default: layout)");
+  program::add_real(app, "--min-range", min_range, program::range_metres,
+                    "closest range tested in m");
+  program::add_real(app, "--max-range", max_range, program::range_metres,
+                    "farthest range tested in m");
   app.add_option("--image", image, "also write a Cartesian overlay PNG (first scan)");
   app.add_option("--out", out, "points CSV");
   app.add_option("input", input, "polar PNG or sequence folder");
   app.add_flag("--list", list, "list the extractors, their parameters and presets, then exit");
-  CLI11_PARSE(app, argc, argv);
-  if (list) {
-    list_extractors();
-    return 0;
-  }
-  try {
+  return program::run("extract", app, argc, argv, 1, [&] {
+    if (list) {
+      list_extractors();
+      return 0;
+    }
     if (name.empty())
       throw rx::input_error("--extractor", "required; valid names: " +
                                                ex::join_names(ex::registry::builtin().names()));
@@ -101,8 +107,13 @@ int main(int argc, char** argv) {
     options.range_resolution = resolution;
     options.range_offset = offset;
     const auto files = inputs_of(input);
-    auto csv = fmt::output_file(out);
-    csv.print("azimuth_index,timestamp_us,range_m,azimuth_rad,x_m,y_m,intensity\n");
+    // Outputs never overwrite the input or each other, and replace their targets only once
+    // every scan has been processed (a corrupt scan leaves the old files as they were).
+    rx::io::check_output_paths({{"INPUT", input}}, {{"--out", out}, {"--image", image}});
+    program::text_output csv(out);
+    std::optional<rx::io::staged_file> image_file;
+    if (!image.empty()) image_file.emplace(image);
+    fmt::print(csv.get(), "azimuth_index,timestamp_us,range_m,azimuth_rad,x_m,y_m,intensity\n");
     std::size_t total = 0;
     for (std::size_t f = 0; f < files.size(); ++f) {
       const auto scan = rx::io::read_navtech_png(files[f], options);
@@ -115,26 +126,24 @@ int main(int argc, char** argv) {
                                     : a.range_m < b.range_m;
                        });
       for (const auto& p : cloud) {
-        csv.print("{},{},{:.6f},{:.9f},{:.6f},{:.6f},{:.3f}\n", p.azimuth_index, p.timestamp_us,
-                  p.range_m, p.azimuth_rad, p.x_m, p.y_m, p.intensity);
+        fmt::print(csv.get(), "{},{},{:.6f},{:.9f},{:.6f},{:.6f},{:.3f}\n", p.azimuth_index,
+                   p.timestamp_us, p.range_m, p.azimuth_rad, p.x_m, p.y_m, p.intensity);
       }
       total += cloud.size();
-      if (f == 0 && !image.empty()) {
+      if (f == 0 && image_file) {
         rx::io::cartesian_render_options render;
         render.extent_m = std::min(200.0, max_range.value_or(80.0) * 1.05);
         render.metres_per_pixel = render.extent_m / 500.0;
         render.contrast = rx::io::auto_contrast(scan.view(), 0.5, 0.999);
         auto img = rx::io::render_cartesian(scan.view(), render);
         rx::io::draw_point_cloud(img, cloud, render, {});
-        rx::io::write_png(image, img);
+        rx::io::write_png(image_file->path(), img);
       }
     }
-    csv.close();
+    csv.commit();
+    if (image_file) image_file->commit();
     fmt::print("{}: {} scan(s), {} points ({:.1f} per scan) -> {}\n", name, files.size(), total,
                static_cast<double>(total) / static_cast<double>(files.size()), out);
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "extract: {}\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

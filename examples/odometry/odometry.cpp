@@ -11,6 +11,7 @@
 // `io.KEY` (range_offset, range_resolution: override the Oxford reader's range of a bin).
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <numbers>
 #include <optional>
@@ -25,12 +26,17 @@
 #include <radar_extract/eval/trajectory_plot.hpp>
 #include <radar_extract/extractors/registry.hpp>
 #include <radar_extract/io/boreas_sequence.hpp>
+#include <radar_extract/io/output_paths.hpp>
 #include <radar_extract/io/oxford_sequence.hpp>
+#include <radar_extract/io/staged_file.hpp>
 #include <radar_extract/odometry/pipeline.hpp>
 #include <radar_extract/odometry/settings_parameters.hpp>
 #include <radar_extract/odometry/trajectory_output.hpp>
+#include <radar_extract/parse_value.hpp>
 #include <radar_extract/sim/dataset.hpp>
 #include <radar_extract/sim/sequence.hpp>
+
+#include "program.hpp"
 
 namespace re = radar_extract;
 namespace odo = radar_extract::odometry;
@@ -64,10 +70,10 @@ scan_source open_source(const std::string& spec, const sim_options& so) {
     auto i = std::make_shared<std::size_t>(0);
     src.next = [seq, i](re::polar_scan<std::uint8_t>& scan, std::optional<re::stamped_pose>& gt) {
       if (*i >= seq->size()) return false;
-      scan = seq->read_frame(*i);
+      const std::size_t at = (*i)++;  // advanced first, so a bad scan can be skipped
+      scan = seq->read_frame(at);
       gt.reset();
-      if (!seq->ground_truth().empty()) gt = seq->ground_truth()[*i];
-      ++*i;
+      if (!seq->ground_truth().empty()) gt = seq->ground_truth()[at];
       return true;
     };
     return src;
@@ -79,10 +85,9 @@ scan_source open_source(const std::string& spec, const sim_options& so) {
     auto i = std::make_shared<std::size_t>(0);
     src.next = [seq, i](re::polar_scan<std::uint8_t>& scan, std::optional<re::stamped_pose>& gt) {
       if (*i >= seq->size()) return false;
-      scan = seq->read_frame(*i);
+      scan = seq->read_frame((*i)++);  // advanced first, so a bad scan can be skipped
       gt.reset();
       if (const auto r = seq->ground_truth_at(scan.timestamp_us())) gt = r->to_stamped_pose(true);
-      ++*i;
       return true;
     };
     return src;
@@ -115,14 +120,24 @@ scan_source open_source(const std::string& spec, const sim_options& so) {
   return src;
 }
 
+/// sim.speed_mps: a road vehicle's speed; sim.length_m: the drive is generated in full.
+constexpr re::real_range sim_speed{
+    .min = 0.0, .max = 60.0, .min_open = true, .max_reason = "the drive model's road speeds"};
+constexpr re::real_range sim_length{.min = 0.0,
+                                    .max = 100000.0,
+                                    .min_open = true,
+                                    .max_reason =
+                                        "the whole drive is generated up front (100 km "
+                                        "of path and scene)"};
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Radar odometry: an extractor + continuous-time ICP over a sequence"};
   std::string dataset, extractor, preset, out, format = "tum", plot;
   std::vector<std::string> params;
-  double max_kitti_percent = 0.0;
-  bool quiet = false, per_scan = false;
+  std::optional<double> max_kitti_percent;
+  bool quiet = false, per_scan = false, skip_bad_scans = false;
   app.add_option("--dataset", dataset, "oxford:DIR | boreas:DIR | sim-F1 | sim-F2 | ...")
       ->required();
   app.add_option("--extractor", extractor, "registry name (kstrong, ca, cfear, ...)")->required();
@@ -132,14 +147,14 @@ int main(int argc, char** argv) {
   app.add_option("--format", format, "tum | kitti | boreas")
       ->check(CLI::IsMember({"tum", "kitti", "boreas"}));
   app.add_option("--plot", plot, "SVG of the estimate over the ground truth");
-  app.add_option("--max-kitti-percent", max_kitti_percent,
-                 "exit non-zero if the KITTI translational error exceeds this (checks)");
+  program::add_real(app, "--max-kitti-percent", max_kitti_percent, re::positive,
+                    "exit non-zero if the KITTI translational error exceeds this (checks)");
+  app.add_flag("--skip-bad-scans", skip_bad_scans,
+               "skip a scan that cannot be read (reported) instead of stopping");
   app.add_flag("--quiet", quiet, "no progress lines");
   app.add_flag("--per-scan", per_scan,
                "one line per scan: status, points, matches, iterations, twist, frame error");
-  CLI11_PARSE(app, argc, argv);
-
-  try {
+  return program::run("odometry", app, argc, argv, 2, [&] {
     re::extractors::parameter_map extractor_params;
     odo::ct_icp::settings icp;
     sim_options so;
@@ -150,22 +165,23 @@ int main(int argc, char** argv) {
       } else if (key.rfind("sim.", 0) == 0) {
         const std::string k = key.substr(4);
         if (k == "speed_mps")
-          so.speed_mps = std::stod(value);
+          so.speed_mps = re::parse_real(value, "--param " + key, sim_speed);
         else if (k == "length_m")
-          so.length_m = std::stod(value);
+          so.length_m = re::parse_real(value, "--param " + key, sim_length);
         else if (k == "max_frames")
-          so.max_frames = std::stoul(value);
+          so.max_frames = re::parse_count(value, "--param " + key, {.min = 1});
         else if (k == "sequence")
-          so.sequence = std::stoul(value);
+          so.sequence = re::parse_count(value, "--param " + key);
         else
           throw re::input_error("--param " + key,
                                 "valid sim keys: speed_mps, length_m, max_frames, sequence");
       } else if (key.rfind("io.", 0) == 0) {
         const std::string k = key.substr(3);
         if (k == "range_offset")
-          so.png.range_offset = std::stod(value);
+          so.png.range_offset = re::parse_real(value, "--param " + key, program::range_offset);
         else if (k == "range_resolution")
-          so.png.range_resolution = std::stod(value);
+          so.png.range_resolution =
+              re::parse_real(value, "--param " + key, program::range_resolution);
         else
           throw re::input_error("--param " + key, "valid io keys: range_offset, range_resolution");
       } else {
@@ -174,6 +190,14 @@ int main(int argc, char** argv) {
     }
     const auto fmt_out = odo::parse_trajectory_format(format, "--format");
     const auto x = re::extractors::make_extractor(extractor, preset, extractor_params);
+    // Outputs never overwrite the dataset or each other; both are opened (staged) before the
+    // run, so a bad output path fails at once, not after the last scan.
+    const auto colon = dataset.find(':');
+    const std::string dataset_dir = colon == std::string::npos ? "" : dataset.substr(colon + 1);
+    re::io::check_output_paths({{"--dataset", dataset_dir}}, {{"--out", out}, {"--plot", plot}});
+    re::io::staged_file out_file(out);
+    std::optional<re::io::staged_file> plot_file;
+    if (!plot.empty()) plot_file.emplace(plot);
     scan_source src = open_source(dataset, so);
     odo::pipeline<re::extractors::any_extractor> odometry(x, icp);
 
@@ -182,11 +206,47 @@ int main(int argc, char** argv) {
     re::polar_scan<std::uint8_t> scan;
     std::optional<re::stamped_pose> gt_pose;
     re::trajectory gt, est_with_gt;
-    std::size_t k = 0, flagged = 0;
+    std::size_t k = 0, flagged = 0, skipped = 0;
+    // Completed work survives a failure or an interrupted run: the trajectory so far is kept in
+    // OUT.partial (every 100 scans and on failure), removed once OUT is complete.
+    const std::string partial = out + ".partial";
+    const auto save_partial = [&] {
+      re::io::staged_file f(partial);
+      odo::write_trajectory(f.path(), odometry.results(), fmt_out);
+      f.commit();
+    };
     double total_ms = 0.0, extract_ms = 0.0, assoc_ms = 0.0, solve_ms = 0.0, search_ms = 0.0;
-    while (src.next(scan, gt_pose)) {
-      const auto r = odometry.process(scan.view());
+    // The error to stop with: it says how far the run got and where that work is.
+    const auto failure = [&](const std::exception& e, const std::string& hint) {
+      std::string note = " (after " + std::to_string(k) + " scans";
+      try {
+        if (!odometry.results().empty()) {
+          save_partial();
+          note += "; their trajectory is in " + partial;
+        }
+      } catch (const std::exception& also) {
+        note += std::string("; saving their trajectory failed: ") + also.what();
+      }
+      return re::input_error("", e.what() + note + hint + ")");
+    };
+    for (;;) {
+      try {
+        if (!src.next(scan, gt_pose)) break;
+      } catch (const re::input_error& e) {
+        if (!skip_bad_scans) throw failure(e, "; --skip-bad-scans skips unreadable scans");
+        ++skipped;
+        std::fprintf(stderr, "odometry: skipped: %s\n", e.what());
+        continue;
+      }
+      const auto r = [&] {
+        try {
+          return odometry.process(scan.view());
+        } catch (const std::exception& e) {
+          throw failure(e, "");
+        }
+      }();
       ++k;
+      if (k % 100 == 0) save_partial();
       if (r.status != odo::scan_status::ok && r.status != odo::scan_status::first_scan) ++flagged;
       total_ms += r.times.total_ms;
       extract_ms += r.times.extract_ms;
@@ -226,8 +286,12 @@ int main(int argc, char** argv) {
             assoc_ms / static_cast<double>(k), solve_ms / static_cast<double>(k), flagged);
     }
     const auto& results = odometry.results();
-    odo::write_trajectory(out, results, fmt_out);
+    odo::write_trajectory(out_file.path(), results, fmt_out);
+    out_file.commit();
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
     fmt::print("wrote {} ({} poses, {})\n", out, results.size(), format);
+    if (skipped > 0) fmt::print("skipped {} unreadable scan(s) (--skip-bad-scans)\n", skipped);
     fmt::print(
         "time per scan: {:.1f} ms (extract {:.1f}, association {:.1f}, solve {:.1f}); {} of {} "
         "scans flagged; second-scan overlap search {:.1f} ms once\n",
@@ -277,24 +341,22 @@ int main(int argc, char** argv) {
         fmt::print("KITTI rotational error: {:.5f} deg/m ({:.3f} deg/100m) over {} segments\n",
                    kitti.rotation_deg_per_m(), 100.0 * kitti.rotation_deg_per_m(),
                    kitti.segments.size());
-        if (max_kitti_percent > 0.0 && kitti.translation_percent() > max_kitti_percent) {
+        if (max_kitti_percent && kitti.translation_percent() > *max_kitti_percent) {
           fmt::print("FAILED: {:.3f} % > {:.3f} %\n", kitti.translation_percent(),
-                     max_kitti_percent);
+                     *max_kitti_percent);
           rc = 1;
         }
       }
       if (!plot.empty()) {
         re::eval::trajectory_plot(gt, {{extractor, est_with_gt}}, src.name + " - " + extractor)
-            .save(plot);
+            .save(plot_file->path());
+        plot_file->commit();
         fmt::print("wrote {}\n", plot);
       }
     } else {
       fmt::print("no ground truth: errors not computed\n");
-      if (max_kitti_percent > 0.0) rc = 1;
+      if (max_kitti_percent) rc = 1;
     }
     return rc;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "odometry: %s\n", e.what());
-    return 2;
-  }
+  });
 }

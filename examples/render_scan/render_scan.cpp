@@ -10,7 +10,11 @@
 
 #include <radar_extract/io/cartesian_render.hpp>
 #include <radar_extract/io/navtech_png.hpp>
+#include <radar_extract/io/output_paths.hpp>
 #include <radar_extract/io/png_image.hpp>
+#include <radar_extract/io/staged_file.hpp>
+
+#include "program.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -29,19 +33,21 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("--out,-o", output, "output PNG")->required();
-  app.add_option("--resolution", resolution,
-                 "range resolution in m per bin (default: from the layout)");
-  app.add_option("--offset", offset, "range offset in m (default: from the layout)");
-  app.add_option("--extent", extent, "half-width of the image in metres")->capture_default_str();
-  app.add_option("--mpp", mpp, "metres per pixel")->capture_default_str();
-  app.add_option("--gamma", gamma, "gamma applied after the contrast stretch")
-      ->capture_default_str();
+  program::add_real(app, "--resolution", resolution, program::range_resolution,
+                    "range resolution in m per bin (default: from the layout)");
+  program::add_real(app, "--offset", offset, program::range_offset,
+                    "range offset in m (default: from the layout)");
+  program::add_real(app, "--extent", extent, radar_extract::positive,
+                    "half-width of the image in metres (default 75)");
+  program::add_real(app, "--mpp", mpp, radar_extract::positive, "metres per pixel (default 0.25)");
+  program::add_real(app, "--gamma", gamma, radar_extract::positive,
+                    "gamma applied after the contrast stretch (default 1)");
   app.add_flag("--nearest", nearest, "nearest-neighbour lookup instead of bilinear");
   app.add_flag("--raw", raw_contrast, "map bytes 0..255 directly instead of the auto contrast");
   app.add_flag("--check", check, "re-read the written image and fail unless it is non-blank");
-  CLI11_PARSE(app, argc, argv);
-
-  try {
+  return program::run("render_scan", app, argc, argv, 1, [&] {
+    radar_extract::io::check_output_paths({{"INPUT", input}}, {{"--out", output}});
+    radar_extract::io::staged_file staged(output);
     radar_extract::io::navtech_png_options read_options;
     read_options.range_resolution = resolution;
     read_options.range_offset = offset;
@@ -56,7 +62,8 @@ int main(int argc, char** argv) {
                            ? radar_extract::io::render_contrast{0.0, 255.0, gamma}
                            : radar_extract::io::auto_contrast(scan.view(), 0.5, 0.999, gamma);
     const auto img = radar_extract::io::render_cartesian(scan.view(), options);
-    radar_extract::io::write_png(output, img);
+    radar_extract::io::write_png(staged.path(), img);
+    staged.commit();
     fmt::print("{}: {} azimuths x {} bins, {:.5f} m/bin -> {} ({}x{} px, {} m/px)\n", input,
                scan.azimuth_count(), scan.bin_count(), scan.range_resolution(), output, img.width,
                img.height, mpp);
@@ -69,9 +76,6 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "render_scan: {}\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

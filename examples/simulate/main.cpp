@@ -12,100 +12,63 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include <radar_extract/io/boreas_poses.hpp>
 #include <radar_extract/io/navtech_png.hpp>
+#include <radar_extract/parse_value.hpp>
 #include <radar_extract/sim/dataset.hpp>
 #include <radar_extract/sim/enu_frame.hpp>
 #include <radar_extract/sim/sequence.hpp>
+
+#include "program.hpp"
+#include "scene_json.hpp"
 
 namespace re = radar_extract;
 namespace sim = radar_extract::sim;
 
 namespace {
 
-Eigen::Vector2d vec2(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
-    throw re::input_error(where, "expected [x, y]");
-  return {j[0].get<double>(), j[1].get<double>()};
+/// Refuses a sequence folder that holds anything simulate does not write (radar/*.png,
+/// applanix/radar_poses.csv): replacing it would lose the user's files.
+void check_replaceable(const std::filesystem::path& root) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(root)) return;
+  if (!fs::is_directory(root)) throw re::input_error(root.string(), "exists and is not a folder");
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    const auto rel = e.path().lexically_relative(root);
+    const bool ours = rel == "radar" || rel == "applanix" ||
+                      rel == fs::path("applanix") / "radar_poses.csv" ||
+                      (rel.parent_path() == "radar" && rel.extension() == ".png");
+    if (!ours)
+      throw re::input_error(root.string(), "holds " + rel.string() +
+                                               ", which simulate did not write; choose another "
+                                               "--out or remove it");
+  }
 }
 
-/// A user scene and drive from JSON:
-/// {"walls": [{"a": [x,y], "b": [x,y], "reflectivity_db": 0, "roughness_m": 0.05, "occludes":
-/// true}],
-///  "boxes": [{"centre": [x,y], "heading_rad": 0, "length_m": 4.5, "width_m": 1.8,
-///             "reflectivity_db": 3, "travel": [dx,dy], "speed_mps": 0}],
-///  "poles": [{"centre": [x,y], "radius_m": 0.15, "reflectivity_db": 6}],
-///  "clusters": [{"centre": [x,y], "radius_m": 2, "count": 30, "reflectivity_db": -12, "seed": 0}],
-///  "drive": {"start": [x, y, heading], "start_us": 1640000000000000,
-///            "segments": [{"duration_s": 10, "forward_mps": 8, "yaw_rate_rps": 0}]}}
-sim::sequence load_scene(const std::string& file, const sim::sensor_profile& sensor,
-                         std::uint64_t seed, std::size_t frames) {
-  std::ifstream in(file);
-  if (!in) throw re::input_error(file, "cannot open");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw re::input_error(file, std::string("not valid JSON: ") + e.what());
+/// A folder written in full before it replaces the target (removed if never placed).
+struct staging_folder {
+  explicit staging_folder(std::filesystem::path p) : path(std::move(p)) {}
+  std::filesystem::path path;
+  bool placed = false;
+  staging_folder(const staging_folder&) = delete;
+  staging_folder& operator=(const staging_folder&) = delete;
+  ~staging_folder() {
+    std::error_code ec;
+    if (!placed) std::filesystem::remove_all(path, ec);
   }
-  sim::scene world;
-  try {
-    for (std::size_t i = 0; i < j.value("walls", nlohmann::json::array()).size(); ++i) {
-      const auto& w = j["walls"][i];
-      const std::string at = file + ": walls[" + std::to_string(i) + "]";
-      world.walls.push_back({vec2(w.at("a"), at + ".a"), vec2(w.at("b"), at + ".b"),
-                             w.value("reflectivity_db", 0.0), w.value("roughness_m", 0.05),
-                             w.value("occludes", true)});
-    }
-    for (std::size_t i = 0; i < j.value("boxes", nlohmann::json::array()).size(); ++i) {
-      const auto& b = j["boxes"][i];
-      const std::string at = file + ": boxes[" + std::to_string(i) + "]";
-      sim::box x;
-      x.centre = vec2(b.at("centre"), at + ".centre");
-      x.heading_rad = b.value("heading_rad", 0.0);
-      x.length_m = b.value("length_m", 4.5);
-      x.width_m = b.value("width_m", 1.8);
-      x.reflectivity_db = b.value("reflectivity_db", 3.0);
-      if (b.contains("travel")) x.travel = vec2(b["travel"], at + ".travel");
-      x.speed_mps = b.value("speed_mps", 0.0);
-      world.boxes.push_back(x);
-    }
-    for (std::size_t i = 0; i < j.value("poles", nlohmann::json::array()).size(); ++i) {
-      const auto& p = j["poles"][i];
-      world.poles.push_back(
-          {vec2(p.at("centre"), file + ": poles[" + std::to_string(i) + "].centre"),
-           p.value("radius_m", 0.15), p.value("reflectivity_db", 6.0)});
-    }
-    for (std::size_t i = 0; i < j.value("clusters", nlohmann::json::array()).size(); ++i) {
-      const auto& c = j["clusters"][i];
-      world.clusters.push_back(
-          {vec2(c.at("centre"), file + ": clusters[" + std::to_string(i) + "].centre"),
-           c.value("radius_m", 2.0), c.value("count", 30U), c.value("reflectivity_db", -12.0),
-           c.value("seed", std::uint64_t{0})});
-    }
-    if (!j.contains("drive")) throw re::input_error(file, "missing \"drive\"");
-    const auto& d = j["drive"];
-    const auto start = d.value("start", std::vector<double>{0.0, 0.0, 0.0});
-    if (start.size() != 3)
-      throw re::input_error(file + ": drive.start", "expected [x, y, heading]");
-    const double step = 0.005;
-    std::vector<sim::body_velocity> controls;
-    for (const auto& s : d.at("segments")) {
-      const double dur = s.at("duration_s").get<double>();
-      if (!(dur > 0.0)) throw re::input_error(file + ": drive.segments", "duration_s must be > 0");
-      const sim::body_velocity v{s.value("forward_mps", 0.0), s.value("yaw_rate_rps", 0.0)};
-      for (double t = 0.0; t < dur - 1e-12; t += step) controls.push_back(v);
-    }
-    sim::trajectory path({start[0], start[1], start[2]},
-                         d.value("start_us", std::int64_t{1640000000000000}), step,
-                         std::move(controls));
-    return sim::sequence(std::filesystem::path(file).stem().string(), world, std::move(path),
-                         sensor, seed, frames);
-  } catch (const nlohmann::json::exception& e) {
-    throw re::input_error(file, std::string("bad field: ") + e.what());
+  void replace(const std::filesystem::path& target) {
+    namespace fs = std::filesystem;
+    const fs::path old = target.parent_path() /
+                         ("." + target.filename().string() + ".old-" + std::to_string(::getpid()));
+    if (fs::exists(target)) fs::rename(target, old);
+    fs::rename(path, target);
+    placed = true;
+    std::error_code ec;
+    fs::remove_all(old, ec);
   }
-}
+};
 
 }  // namespace
 
@@ -118,15 +81,15 @@ int main(int argc, char** argv) {
   app.add_option("--dataset", dataset_name, "built-in dataset (sim-F1, sim-F2, sim-F1-short, ...)");
   app.add_option("--sequence", sequence_sel, "sequence index or name within the dataset");
   app.add_option("--out", out_dir, "output folder (a sub-folder per sequence)");
-  app.add_option("--frames", frames, "write at most this many scans (0 = all)");
+  program::add_count(app, "--frames", frames, radar_extract::any_count,
+                     "write at most this many scans (0 = all)");
   app.add_option("--scene", scene_file, "user scene and drive as JSON instead of a dataset");
   app.add_option("--profile", profile_name, "sensor profile for --scene (F1, F2, oxford)");
-  app.add_option("--seed", seed, "seed for --scene");
+  program::add_count(app, "--seed", seed, radar_extract::any_count, "seed for --scene");
   app.add_flag("--list", list, "list the datasets and their sequences");
   app.add_flag("--check", check, "read every written scan back and compare");
   app.add_flag("--quiet", quiet, "no progress output");
-  CLI11_PARSE(app, argc, argv);
-  try {
+  return program::run("simulate", app, argc, argv, 2, [&] {
     if (list) {
       for (const auto& name : sim::dataset_names()) {
         const auto d = sim::dataset(name);
@@ -142,7 +105,7 @@ int main(int argc, char** argv) {
     std::unique_ptr<sim::sequence> seq;
     if (!scene_file.empty()) {
       seq = std::make_unique<sim::sequence>(
-          load_scene(scene_file, sim::profile_by_name(profile_name), seed, frames));
+          scene_json::load_scene(scene_file, sim::profile_by_name(profile_name), seed, frames));
     } else {
       const auto d = sim::dataset(dataset_name);
       const sim::dataset_sequence* chosen = nullptr;
@@ -156,7 +119,13 @@ int main(int argc, char** argv) {
       spec.max_frames = frames;
       seq = std::make_unique<sim::sequence>(spec);
     }
-    const auto root = std::filesystem::path(out_dir) / seq->name();
+    // The sequence is written into a staging folder and replaces an earlier one only when
+    // complete, so a shorter run never leaves stale scans beside its pose file.
+    const auto final_root = std::filesystem::path(out_dir) / seq->name();
+    check_replaceable(final_root);
+    const auto root = std::filesystem::path(out_dir) /
+                      ("." + seq->name() + ".partial-" + std::to_string(::getpid()));
+    staging_folder staging{root};
     std::filesystem::create_directories(root / "radar");
     std::filesystem::create_directories(root / "applanix");
     std::vector<re::io::boreas_pose_record> poses;
@@ -186,14 +155,12 @@ int main(int argc, char** argv) {
       }
     }
     re::io::write_boreas_poses(root / "applanix" / "radar_poses.csv", poses);
-    if (!quiet) fmt::print("\nwrote {} scans to {}\n", poses.size(), root.string());
+    staging.replace(final_root);
+    if (!quiet) fmt::print("\nwrote {} scans to {}\n", poses.size(), final_root.string());
     if (check && mismatches > 0) {
       fmt::print(stderr, "{} scans did not read back equal\n", mismatches);
       return 1;
     }
     return 0;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "simulate: {}\n", e.what());
-    return 2;
-  }
+  });
 }
