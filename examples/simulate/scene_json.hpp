@@ -112,8 +112,12 @@ inline sim::sequence scene_from_json(const nlohmann::json& j, const std::string&
     sim::trajectory path({start[0], start[1], start[2]},
                          d.value("start_us", std::int64_t{1640000000000000}), step,
                          std::move(controls));
-    return sim::sequence(std::filesystem::path(file).stem().string(), world, std::move(path),
-                         sensor, seed, frames);
+    try {
+      return sim::sequence(std::filesystem::path(file).stem().string(), world, std::move(path),
+                           sensor, seed, frames);
+    } catch (const re::input_error& e) {
+      throw re::input_error(file, e.what());  // the simulator's checks, named by the file
+    }
   } catch (const nlohmann::json::exception& e) {
     throw re::input_error(file, std::string("bad field: ") + e.what());
   }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <radar_extract/io/navtech_png.hpp>
@@ -71,11 +72,51 @@ int main(int argc, char** argv) {
              "-0.000000,-0.000000,-0.000000,0.000011,1547131014603839,1547131014351772\n");
     put_text(text / "kitti.txt", '\2',
              "1 0 0 0 0 1 0 0 0 0 1 0\n0.99 -0.141067 0 1.5 0.141067 0.99 0 -2 0 0 1 0.25\n");
-    put_text(text / "tum.txt", '\3',
-             "# t x y z qx qy qz qw\n1547131046.353776 1 2 3 0 0 0.1 0.995\n2 0 0 0 0 0 0 1\n");
+    put_text(
+        text / "tum.txt", '\3',
+        "# t x y z qx qy qz qw\n1547131046.353776 1 2 3 0 0 0.1 0.995\n1547131047 0 0 0 0 0 0 1\n");
     put_text(text / "benchmark.txt", '\4', "1630597331027681 1 0 0 4.5 0 1 0 -1.25 0 0 1 0.5\n");
     put_text(text / "radiate.txt", '\5', "Frame: 000001 Time: 1574859771.744660272\n");
     put_text(text / "oxford_ts.txt", '\6', "1547131046353776 1\n1547131046606586 1\n");
+
+    // Parameter texts: the first byte picks the range (mod 6) and extractor (mod 13).
+    const auto params = root / "parameters";
+    std::filesystem::create_directories(params);
+    const std::pair<char, std::string> texts[] = {{'\0', "0.25"},
+                                                  {'\1', "-1"},
+                                                  {'\2', "nan"},
+                                                  {'\3', "4.32cm"},
+                                                  {'\4', "1e400"},
+                                                  {'\5', "18446744073709551616"},
+                                                  {'\11', "k=3\nz_min=0.2"},
+                                                  {'\0', "threshold=3.5\ncells=16\nguard=2"},
+                                                  {'\7', "k=75\nthreshold=0.001"},
+                                                  {'\12', "sigma=8\nzq=2.5\nmultipath=true"},
+                                                  {'\13', "l_max=400\nmax_range=60"},
+                                                  {'\14', "k=12\nr=3.5\nf=1"},
+                                                  {'\10', "offset_db=19\nfidelity=as_coded"}};
+    int n = 0;
+    for (const auto& [selector, body] : texts)
+      put_text(params / ("p" + std::to_string(n++) + ".txt"), selector, body);
+
+    // Scenes as simulate --scene reads them.
+    const auto scenes = root / "scene_json";
+    std::filesystem::create_directories(scenes);
+    const std::string scene_texts[] = {
+        R"({"walls": [{"a": [-20, 15], "b": [60, 15], "reflectivity_db": 2, "occludes": false}],
+            "boxes": [{"centre": [20, -6], "heading_rad": 0.3, "travel": [1, 0], "speed_mps": 2}],
+            "poles": [{"centre": [12, 4], "radius_m": 0.2}],
+            "clusters": [{"centre": [30, 10], "radius_m": 2, "count": 20, "seed": 3}],
+            "drive": {"start": [0, 0, 0.1], "start_us": 1640000000000000,
+                      "segments": [{"duration_s": 1.5, "forward_mps": 6, "yaw_rate_rps": 0.1}]}})",
+        R"({"drive": {"segments": [{"duration_s": 0.5}]}})",
+        R"({"clusters": [{"centre": [1, 1], "count": -1}], "drive": {"segments": [{"duration_s": 1}]}})",
+        R"({"drive": {"segments": [{"duration_s": 1e12, "forward_mps": 5}]}})"};
+    n = 0;
+    for (const auto& scene : scene_texts) {
+      std::ofstream out(scenes / ("s" + std::to_string(n++) + ".json"), std::ios::binary);
+      out << scene;
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fuzz_make_seeds: %s\n", e.what());
     return 1;

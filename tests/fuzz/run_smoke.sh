@@ -15,7 +15,7 @@ fuzz_dir="$build/tests/fuzz"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 status=0
-for name in navtech_png pose_text; do
+for name in navtech_png pose_text parameters scene_json; do
   exe="$fuzz_dir/fuzz_$name"
   seeds="$fuzz_dir/seeds/$name"
   [[ -x "$exe" ]] || { echo "missing fuzzer $exe" >&2; exit 1; }

@@ -1,0 +1,465 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The reliability case table: careless and hostile invocations of the seven programs.
+
+Placeholders: {C} the case's own scratch folder (the working directory), {RING} a synthetic
+Oxford-layout scan, {TRUNC}/{TEXTPNG}/{EMPTY}/{TINY} corrupt scans, {BADSEQ} five good scans
+and a truncated sixth, {GT_K}/{EST_K} KITTI trajectories (estimate 2 % long), {GT_T}/{EST_T}
+the same as TUM, {GT_DUP} TUM with a repeated time at line 11, {SCENE...} simulator scenes,
+{OX} a copy of ../shared/data/oxford_tiny, {S0} its first scan, {OXBAD} a copy whose sixth
+scan is truncated, {OXGT}/{OXTS} its ground truth and radar.timestamps (cases using these are
+skipped without the shared data).
+
+`before` is the verdict of the issue's probe (#16) for the cases it lists, "" for new ones.
+`rc`: 0 must succeed, "fail" any non-zero code, N exactly N. `msg`: a regex the output must
+contain. `watch`: files that must be byte-identical afterwards (every fixture always is).
+`absent`/`present`: files that must not / must exist afterwards. `setup`: (source, target)
+copies into {C} made first ("text:..." writes that text). `pre`: argument lists of the same
+program run first (to leave an earlier output behind).
+"""
+
+
+class Case:
+    def __init__(self, id, program, args, rc="fail", msg="", before="", watch=(), setup=(),
+                 absent=(), present=(), contains=(), timeout=30, prefix=True, pre=(),
+                 pending=""):
+        self.id, self.program, self.args = id, program, list(args)
+        self.rc, self.msg, self.before = rc, msg, before
+        self.watch, self.setup = list(watch), list(setup)
+        self.absent, self.present, self.contains = list(absent), list(present), list(contains)
+        self.timeout, self.prefix, self.pre = timeout, prefix, [list(p) for p in pre]
+        self.pending = pending  # why it is not fixed yet (run with --pending)
+
+
+CASES = []
+
+
+def add(*a, **k):
+    c = Case(*a, **k)
+    assert all(c.id != o.id for o in CASES), c.id
+    CASES.append(c)
+
+
+# CLI11's own usage errors keep CLI11's wording and exit codes (not `program: ...`).
+USAGE = dict(prefix=False)
+NUM = r"is not a number"
+RANGE = r"is out of range \(allowed: "
+NEG = r"is negative \(allowed: "
+
+# ---------------------------------------------------------------- extract
+X = "extract"
+K = ["--extractor", "kstrong"]
+add("x-ok-kstrong", X, K + ["--out", "{C}/p.csv", "{RING}"], rc=0, msg=r"1 scan\(s\)",
+    present=["{C}/p.csv"], contains=[("{C}/p.csv", r"^azimuth_index,")])
+for name in ["ca", "os", "cen2018", "cen2019", "cfear", "bfar"]:
+    add(f"x-ok-{name}", X, ["--extractor", name, "--preset", "paper-F2", "--out", "{C}/p.csv",
+                            "--image", "{C}/p.png", "{RING}"], rc=0, present=["{C}/p.csv", "{C}/p.png"])
+add("x-ok-list", X, ["--list"], rc=0, msg=r"kstrong: ")
+add("x-ok-oxford", X, K + ["--out", "{C}/p.csv", "{OX}"], rc=0, msg=r"11 scan\(s\)",
+    present=["{C}/p.csv"])
+add("x-ok-ranges", X, K + ["--resolution", "0.0432", "--range-offset", "0.5", "--min-range", "5",
+                           "--max-range", "60", "--out", "{C}/p.csv", "{RING}"], rc=0)
+add("x-devfull", X, K + ["--out", "/dev/full", "{RING}"], msg=r"extract: /dev/full: write failed: No space left",
+    before="crash")
+add("x-devfull-image", X, K + ["--out", "/dev/full", "--image", "{C}/i.png", "{RING}"],
+    msg=r"/dev/full: write failed", absent=["{C}/i.png"])
+add("x-devnull", X, K + ["--out", "/dev/null", "{RING}"], rc=0)
+add("x-out-is-input", X, K + ["--out", "{C}/s.png", "{C}/s.png"], setup=[("RING", "{C}/s.png")],
+    watch=["{C}/s.png"], msg=r"--out .*s\.png: is also the input INPUT", before="lost")
+add("x-out-is-input-real", X, K + ["--out", "{S0}", "{S0}"], watch=["{S0}"],
+    msg=r"is also the input", before="lost")
+add("x-image-is-input", X, K + ["--image", "{C}/s.png", "--out", "{C}/p.csv", "{C}/s.png"],
+    setup=[("RING", "{C}/s.png")], watch=["{C}/s.png"], msg=r"--image .*is also the input",
+    absent=["{C}/p.csv"], before="lost")
+add("x-out-is-image", X, K + ["--out", "{C}/a.png", "--image", "{C}/a.png", "{RING}"],
+    msg=r"--image .*is also the output --out", absent=["{C}/a.png"], before="lost")
+add("x-out-same-spelled", X, K + ["--out", "{C}/a.csv", "--image", "{C}/./a.csv", "{RING}"],
+    msg=r"is also the output --out")
+add("x-existing-out-corrupt-input", X, K + ["--out", "{C}/old.csv", "{TRUNC}"],
+    setup=[("text:precious\n", "{C}/old.csv")], watch=["{C}/old.csv"], msg=r"truncated\.png",
+    before="lost")
+add("x-existing-out-bad-folder", X, K + ["--out", "{C}/old.csv", "{BADSEQ}"],
+    setup=[("text:precious\n", "{C}/old.csv")], watch=["{C}/old.csv"], msg=r"5\.png", before="lost")
+add("x-partial-folder", X, K + ["--out", "{C}/p.csv", "{BADSEQ}"], absent=["{C}/p.csv"],
+    msg=r"5\.png", before="lost")
+add("x-partial-oxford", X, K + ["--out", "{C}/p.csv", "{OXBAD}"], absent=["{C}/p.csv"],
+    msg=r"\.png", before="lost")
+add("x-out-in-input-folder", X, K + ["--out", "{BADSEQ}/p.csv", "{BADSEQ}"],
+    msg=r"is inside the input folder", absent=["{BADSEQ}/p.csv"])
+add("x-out-over-scan", X, K + ["--out", "{OX}/radar.timestamps", "{OX}"],
+    msg=r"is inside the input folder", before="lost")
+add("x-out-no-folder", X, K + ["--out", "{C}/nodir/p.csv", "{RING}"], msg=r"does not exist")
+add("x-out-is-folder", X, K + ["--out", "{C}", "{RING}"], msg=r"is a folder")
+add("x-out-empty", X, K + ["--out", "", "{RING}"], msg=r"--out: required")
+add("x-no-input", X, K + ["--out", "{C}/p.csv"], msg=r"INPUT: required")
+add("x-input-missing", X, K + ["--out", "{C}/p.csv", "{C}/nope.png"], msg=r"no such file")
+add("x-input-empty-folder", X, K + ["--out", "{C}/p.csv", "{EMPTYDIR}"], msg=r"holds no \.png")
+add("x-input-text", X, K + ["--out", "{C}/p.csv", "{TEXTPNG}"], msg=r"text\.png: not a PNG")
+add("x-input-empty-file", X, K + ["--out", "{C}/p.csv", "{EMPTY}"], msg=r"empty\.png")
+add("x-input-tiny", X, K + ["--out", "{C}/p.csv", "{TINY}"], msg=r"tiny\.png")
+add("x-input-truncated", X, K + ["--out", "{C}/p.csv", "{TRUNC}"], msg=r"truncated\.png",
+    absent=["{C}/p.csv"])
+add("x-extractor-unknown", X, ["--extractor", "nope", "--out", "{C}/p.csv", "{RING}"],
+    msg=r"valid names: ca, cago")
+add("x-extractor-empty", X, ["--extractor", "", "--out", "{C}/p.csv", "{RING}"],
+    msg=r"--extractor: required")
+add("x-preset-unknown", X, K + ["--preset", "paper-F3", "--out", "{C}/p.csv", "{RING}"],
+    msg=r"valid presets")
+for i, (param, pattern, before) in enumerate([
+        ("k=x", r"kstrong\.k: 'x' is not a whole number", ""),
+        ("k=-1", r"kstrong\.k: '-1' " + NEG, ""),
+        ("k=1.5", r"'1\.5' is not a whole number", ""),
+        ("k=99999999999999999999999", r"is too large", ""),
+        ("k=", r"kstrong\.k: empty value", ""),
+        ("z_min=nan", r"kstrong\.z_min: 'nan' " + RANGE, ""),
+        ("z_min=0.2x", r"unexpected 'x' after '0\.2'", ""),
+        ("max_range=1e7", r"'1e7' is above the upper bound 100000", "unclear"),
+        ("min_range=-3", r"kstrong\.min_range: '-3' " + RANGE, ""),
+        ("bogus=1", r"unknown parameter", ""),
+        ("noequals", r"noequals", ""),
+]):
+    add(f"x-param-kstrong-{i}", X, K + ["--param", param, "--out", "{C}/p.csv", "{RING}"],
+        msg=pattern, before=before, absent=["{C}/p.csv"])
+for i, (name, param, pattern, before) in enumerate([
+        ("cfear", "r=1e9", r"cfear\.r: '1e9' is above the upper bound 100000", "unclear"),
+        ("cfear", "r=0", r"cfear\.r: '0' " + RANGE, ""),
+        ("cfear", "f=-1", r"cfear\.f: '-1' " + RANGE, ""),
+        ("cen2019", "l_max=1000000000", r"is above the upper bound 100000000", "unclear"),
+        ("cen2019", "l_max=1e9", r"cen2019\.l_max: '1e9' is not a whole number", "unclear"),
+        ("cen2019", "l_max=0", r"cen2019\.l_max: '0' " + RANGE, ""),
+        ("cen2018", "zq=0", r"cen2018\.zq: '0' " + RANGE, ""),
+        ("cen2018", "multipath=maybe", r"is not a boolean", ""),
+        ("ca", "threshold=0", r"ca\.threshold: '0' " + RANGE, "silent"),
+        ("ca", "threshold=-1", r"ca\.threshold: '-1' " + RANGE, "silent"),
+        ("bfar", "threshold=0", r"bfar\.threshold: '0' " + RANGE, "silent"),
+        ("os", "threshold=nan", r"os\.threshold: 'nan' " + RANGE, ""),
+        ("ca", "guard=-1", r"ca\.guard: '-1' " + NEG, ""),
+        ("os", "k=x", r"os\.k: 'x' is not a whole number", ""),
+        ("ca", "fidelity=exact", r"is not a fidelity", ""),
+        ("vi", "max_range=inf", r"vi\.max_range: 'inf' " + RANGE, ""),
+]):
+    add(f"x-param-{name}-{i}", X, ["--extractor", name, "--param", param, "--out", "{C}/p.csv",
+                                   "{RING}"], msg=pattern, before=before, absent=["{C}/p.csv"])
+for i, (opt, value, pattern, before) in enumerate([
+        ("--resolution", "0", RANGE, ""),
+        ("--resolution", "-1", RANGE, ""),
+        ("--resolution", "nan", RANGE, ""),
+        ("--resolution", "abc", NUM, ""),
+        ("--resolution", "4.32cm", r"unexpected 'cm' after '4\.32'", ""),
+        ("--resolution", "1e9", r"above the upper bound 2", "silent"),
+        ("--range-offset", "-1000", RANGE, "silent"),
+        ("--range-offset", "1e9", r"above the upper bound 10", "silent"),
+        ("--range-offset", "nan", RANGE, ""),
+        ("--min-range", "-1", RANGE, ""),
+        ("--min-range", "nan", RANGE, ""),
+        ("--max-range", "-0.5", RANGE, ""),
+        ("--max-range", "1e300", r"above the upper bound 100000", "unclear"),
+        ("--max-range", "-5", RANGE, ""),
+        ("--max-range", "", r"--max-range: empty value", ""),
+]):
+    add(f"x-opt-{i}", X, K + [opt, value, "--out", "{C}/p.csv", "{RING}"],
+        msg=("" if pattern.startswith("--") else opt + r": .*") + pattern, before=before,
+        absent=["{C}/p.csv"])
+add("x-min-above-max", X, K + ["--min-range", "50", "--max-range", "10", "--out", "{C}/p.csv",
+                               "{RING}"], msg=r"min_range")
+add("x-unknown-option", X, K + ["--bogus", "--out", "{C}/p.csv", "{RING}"], rc=109,
+    msg=r"not expected", **USAGE)
+
+# ---------------------------------------------------------------- cfar_curves
+F = "cfar_curves"
+add("f-ok", F, ["--trials", "200", "--out", "{C}/curves"], rc=0, msg=r"wrote .*pd_vs_snr\.svg",
+    present=["{C}/curves/pd_vs_snr.svg", "{C}/curves/pfa_vs_t.svg"], timeout=60)
+for i, (opt, value, pattern, before) in enumerate([
+        ("--pfa", "0", RANGE + r"a number in \(0, 1\)", "crash"),
+        ("--pfa", "1", RANGE, "crash"),
+        ("--pfa", "-1", RANGE, "crash"),
+        ("--pfa", "nan", RANGE, "crash"),
+        ("--pfa", "2", RANGE, "crash"),
+        ("--pfa", "1e-4x", r"unexpected 'x'", ""),
+        ("--os-k", "0", RANGE + r"an integer in \[1, 100\]", "crash"),
+        ("--os-k", "101", RANGE, "crash"),
+        ("--os-k", "-1", NEG, ""),
+        ("--trials", "-1", NEG, "crash"),
+        ("--trials", "0", RANGE + r"an integer in \[100, ", "silent"),
+        ("--trials", "99", RANGE, ""),
+        ("--trials", "1e5", r"is not a whole number", ""),
+        ("--trials", "100000000", r"is above the upper bound 10000000", ""),
+]):
+    add(f"f-opt-{i}", F, [opt, value, "--out", "{C}/curves"], msg=r"cfar_curves: " + opt + ": .*" + pattern,
+        before=before, absent=["{C}/curves"])
+add("f-out-file", F, ["--trials", "200", "--out", "{C}/file"], setup=[("text:keep\n", "{C}/file")],
+    watch=["{C}/file"], msg=r"--out .*file: is a file; expected a folder", before="crash")
+add("f-out-devfull", F, ["--trials", "200", "--out", "/dev/full"], msg=r"is a file; expected a folder",
+    before="crash")
+add("f-out-unwritable", F, ["--trials", "200", "--out", "/proc/radar_extract_curves"],
+    msg=r"cfar_curves: .*(denied|No such file|cannot)", before="crash")
+add("f-unknown-option", F, ["--nope"], rc=109, msg=r"not expected", **USAGE)
+
+# ---------------------------------------------------------------- odometry
+O = "odometry"
+SIM = ["--dataset", "sim-F2-short", "--extractor", "kstrong", "--preset", "paper-F2"]
+OXD = ["--dataset", "oxford:{OX}", "--extractor", "kstrong", "--quiet"]
+add("o-ok-sim", O, SIM + ["--out", "{C}/o.tum", "--param", "sim.max_frames=6", "--quiet"], rc=0,
+    msg=r"wrote .*o\.tum \(6 poses", present=["{C}/o.tum"], absent=["{C}/o.tum.partial"],
+    timeout=90)
+add("o-ok-oxford", O, OXD + ["--out", "{C}/o.tum", "--plot", "{C}/o.svg"], rc=0,
+    msg=r"wrote .*o\.tum \(11 poses", present=["{C}/o.tum", "{C}/o.svg"], timeout=90)
+add("o-out-is-gt", O, OXD + ["--out", "{OXGT}"], msg=r"--out .*: is inside the input folder",
+    before="lost")
+add("o-out-is-scan", O, OXD + ["--out", "{S0}"], msg=r"is inside the input folder", before="lost")
+add("o-plot-is-timestamps", O, OXD + ["--out", "{C}/o.tum", "--plot", "{OXTS}"],
+    msg=r"--plot .*radar\.timestamps: is inside the input folder", before="lost",
+    absent=["{C}/o.tum"])
+add("o-out-is-plot", O, SIM + ["--out", "{C}/t.tum", "--plot", "{C}/t.tum"],
+    msg=r"--plot .*: is also the output --out", before="lost", absent=["{C}/t.tum"])
+add("o-corrupt-mid", O, ["--dataset", "oxford:{OXBAD}", "--extractor", "kstrong", "--quiet",
+                         "--out", "{C}/o.tum"], rc=2,
+    msg=r"odometry: .*\.png.*after 5 scans; their trajectory is in .*o\.tum\.partial",
+    present=["{C}/o.tum.partial"], absent=["{C}/o.tum"], before="lost", timeout=90)
+add("o-skip-bad", O, ["--dataset", "oxford:{OXBAD}", "--extractor", "kstrong", "--quiet",
+                      "--out", "{C}/o.tum", "--skip-bad-scans"], rc=0,
+    msg=r"skipped 1 unreadable scan", present=["{C}/o.tum"], absent=["{C}/o.tum.partial"],
+    contains=[("{C}/o.tum", r"(?s)(\n.*){9}")], timeout=90)
+add("o-out-no-folder", O, OXD + ["--out", "{C}/nodir/o.tum"], msg=r"does not exist", before="lost",
+    timeout=10)
+add("o-plot-no-folder", O, OXD + ["--out", "{C}/o.tum", "--plot", "{C}/nodir/o.svg"],
+    msg=r"does not exist", before="lost", absent=["{C}/o.tum"], timeout=10)
+add("o-out-devfull", O, SIM + ["--out", "/dev/full", "--param", "sim.max_frames=3", "--quiet"],
+    msg=r"odometry: /dev/full: write failed", timeout=90)
+add("o-out-existing-kept-on-failure", O, OXD + ["--out", "{C}/o.tum", "--param", "k=-1"],
+    setup=[("text:precious\n", "{C}/o.tum")], watch=["{C}/o.tum"], msg=NEG)
+for i, (param, pattern, before) in enumerate([
+        ("io.range_resolution=4.32cm", r"--param io\.range_resolution: '4\.32cm' is not a number: unexpected 'cm'", "silent"),
+        ("io.range_resolution=abc", r"io\.range_resolution: 'abc' " + NUM, "unclear"),
+        ("io.range_resolution=0", RANGE, ""),
+        ("io.range_resolution=-1", RANGE, ""),
+        ("io.range_resolution=nan", RANGE, ""),
+        ("io.range_resolution=1e9", r"above the upper bound 2", ""),
+        ("io.range_offset=1e9", r"above the upper bound 10", ""),
+        ("io.range_offset=nan", RANGE, ""),
+        ("io.bogus=1", r"valid io keys: range_offset, range_resolution", ""),
+        ("icp.max_iterations=4294967297", r"'4294967297' " + RANGE + r"an integer in \[0, 2147483647\]", "silent"),
+        ("icp.max_iterations=-1", NEG, ""),
+        ("icp.max_iterations=abc", r"is not a whole number", ""),
+        ("icp.map_lifetime_scans=1e3", r"is not a whole number", ""),
+        ("icp.voxel_size_m=abc", NUM, ""),
+        ("icp.voxel_size_m=nan", RANGE, ""),
+        ("icp.voxel_size_m=1.5m", r"unexpected 'm' after '1\.5'", ""),
+        ("icp.bootstrap=maybe", r"'maybe' is not a boolean \(allowed: true, false", ""),
+        ("icp.loss=l3", r"valid: l2, cauchy, huber", ""),
+        ("icp.bogus=1", r"unknown; valid: voxel_size_m", ""),
+        ("sim.length_m=nan", r"sim\.length_m: 'nan' " + RANGE, "silent"),
+        ("sim.length_m=-5", r"sim\.length_m: '-5' " + RANGE, "silent"),
+        ("sim.length_m=0", RANGE, ""),
+        ("sim.length_m=1e12", r"sim\.length_m: '1e12' is above the upper bound 100000 \(the whole drive", "crash"),
+        ("sim.speed_mps=-1", RANGE, ""),
+        ("sim.speed_mps=nan", RANGE, ""),
+        ("sim.speed_mps=1000", r"above the upper bound 60", ""),
+        ("sim.max_frames=-1", r"sim\.max_frames: '-1' " + NEG, "silent"),
+        ("sim.max_frames=0", RANGE, ""),
+        ("sim.max_frames=abc", r"is not a whole number", "unclear"),
+        ("sim.sequence=99", r"only [0-9]+ testing sequences", ""),
+        ("sim.sequence=-1", NEG, ""),
+        ("sim.bogus=1", r"valid sim keys", ""),
+        ("k=-1", r"kstrong\.k: '-1' " + NEG, ""),
+        ("noequals", r"noequals", ""),
+]):
+    add(f"o-param-{i}", O, SIM + ["--out", "{C}/o.tum", "--param", param], msg=r"odometry: .*" + pattern,
+        before=before, absent=["{C}/o.tum"], timeout=20)
+for i, (opt, value, pattern, before) in enumerate([
+        ("--max-kitti-percent", "nan", RANGE + "a number > 0", "silent"),
+        ("--max-kitti-percent", "-1", RANGE, "silent"),
+        ("--max-kitti-percent", "0", RANGE, "silent"),
+        ("--max-kitti-percent", "abc", NUM, ""),
+        ("--max-kitti-percent", "1%", r"unexpected '%'", ""),
+]):
+    add(f"o-opt-{i}", O, SIM + ["--out", "{C}/o.tum", opt, value], msg=r"odometry: " + opt + ": .*" + pattern,
+        before=before, absent=["{C}/o.tum"], timeout=20)
+# The odometry layer's own limits (its engineer's, issue #16's UBSan findings); run with --pending.
+add("o-pending-voxel", O, SIM + ["--out", "{C}/o.tum", "--param", "sim.max_frames=3", "--param",
+                                 "icp.voxel_size_m=1e-300"], msg=r"voxel_size_m", before="crash",
+    absent=["{C}/o.tum"], timeout=60, pending="odometry layer: voxel_size_m lower bound")
+add("o-pending-search", O, SIM + ["--out", "{C}/o.tum", "--param", "sim.max_frames=3", "--param",
+                                  "icp.initial_search_m=1e9"], msg=r"initial_search_m", before="hang",
+    absent=["{C}/o.tum"], timeout=60, pending="odometry layer: initial_search_m upper bound")
+add("o-format-unknown", O, SIM + ["--out", "{C}/o.tum", "--format", "xml"], rc=105,
+    msg=r"--format", **USAGE)
+add("o-dataset-typo", O, ["--dataset", "oxfrd:{EMPTYDIR}", "--extractor", "kstrong", "--out",
+                          "{C}/o.tum"], msg=r"odometry: .*oxfrd.*oxford:.*boreas:", before="unclear",
+    absent=["{C}/o.tum"], timeout=20,
+    pending="consistency (#12): the one dataset-spec parser lists the valid forms")
+add("o-dataset-unknown-sim", O, ["--dataset", "sim-F9", "--extractor", "kstrong", "--out",
+                                 "{C}/o.tum"], msg=r"odometry: .*sim-F9", absent=["{C}/o.tum"])
+add("o-dataset-missing-dir", O, ["--dataset", "oxford:{C}/nope", "--extractor", "kstrong",
+                                 "--out", "{C}/o.tum"], msg=r"odometry: .*nope", absent=["{C}/o.tum"])
+add("o-dataset-boreas-empty", O, ["--dataset", "boreas:{EMPTYDIR}", "--extractor", "kstrong",
+                                  "--out", "{C}/o.tum"], msg=r"odometry: .*emptydir",
+    absent=["{C}/o.tum"])
+add("o-extractor-unknown", O, ["--dataset", "sim-F2-short", "--extractor", "nope", "--out",
+                               "{C}/o.tum"], msg=r"valid names", absent=["{C}/o.tum"])
+add("o-no-dataset", O, ["--extractor", "kstrong", "--out", "{C}/o.tum"], rc=106,
+    msg=r"--dataset is required", **USAGE)
+add("o-no-out", O, ["--dataset", "sim-F2-short", "--extractor", "kstrong"], rc=106,
+    msg=r"--out is required", **USAGE)
+
+# ---------------------------------------------------------------- evaluate
+V = "evaluate"
+
+
+def kitti_expected(step=10, frames=601, lengths=range(100, 900, 100)):
+    """The fixtures' exact KITTI t_err/L: 1 m per pose, the estimate 2 % long; the devkit's
+    segment ends one pose past L (its distance must exceed L), so each error is 0.02 (L+1)/L."""
+    e = [0.02 * (L + 1) / L for L in lengths for f in range(0, frames, step) if f + L + 1 < frames]
+    return f"{sum(e) / len(e):.9f}"
+
+
+KI = ["--gt", "{GT_K}", "--est", "{EST_K}"]
+TU = ["--format", "tum", "--gt", "{GT_T}", "--est", "{EST_T}"]
+add("v-ok-kitti", V, KI + ["--expect-t", kitti_expected(), "--tolerance", "1e-6"], rc=0,
+    msg=r"checks passed")
+add("v-ok-kitti-double", V, KI + ["--double", "--expect-t", kitti_expected(), "--tolerance", "1e-9"],
+    rc=0, msg=r"checks passed")
+add("v-ok-tum", V, TU + ["--expect-t", kitti_expected(), "--tolerance", "1e-6"], rc=0,
+    msg=r"checks passed")
+add("v-ok-plots", V, KI + ["--plot", "{C}/e.svg", "--trajectory-plot", "{C}/t.svg"], rc=0,
+    present=["{C}/e.svg", "{C}/t.svg"], contains=[("{C}/e.svg", r"</svg>")])
+add("v-ok-step", V, KI + ["--step", "1", "--expect-t", kitti_expected(1), "--tolerance", "1e-6"], rc=0,
+    msg=r"checks passed")
+add("v-check-fails", V, KI + ["--expect-t", "0.0201", "--tolerance", "1e-6"], rc=1,
+    msg=r"CHECK FAILED: t_err/L", prefix=False)
+for i, (opt, value, pattern, before) in enumerate([
+        ("--tolerance", "nan", RANGE + "a number >= 0", "silent"),
+        ("--tolerance", "-1", RANGE, "silent"),
+        ("--tolerance", "1e-4x", r"unexpected 'x'", ""),
+        ("--expect-t", "nan", RANGE, "silent"),
+        ("--expect-t", "inf", RANGE, ""),
+        ("--expect-t", "-0.5", RANGE, ""),
+        ("--expect-r", "nan", RANGE, "silent"),
+        ("--expect-r", "abc", NUM, ""),
+        ("--step", "-1", NEG, "silent"),
+        ("--step", "0", RANGE + r"an integer >= 1", ""),
+        ("--step", "2.5", r"is not a whole number", ""),
+        ("--step", "", r"empty value", ""),
+]):
+    args = KI + [opt, value] + (["--expect-t", "0.5"] if opt == "--tolerance" else [])
+    add(f"v-opt-{i}", V, args, msg=r"evaluate: " + opt + ": .*" + pattern, before=before)
+add("v-plot-is-est", V, KI + ["--plot", "{EST_K}"], msg=r"--plot .*est\.txt: is also the input --est",
+    before="lost")
+add("v-tplot-is-gt", V, KI + ["--trajectory-plot", "{GT_K}"], msg=r"is also the input --gt",
+    before="lost")
+add("v-plots-same", V, KI + ["--plot", "{C}/a.svg", "--trajectory-plot", "{C}/a.svg"],
+    msg=r"is also the output --plot", absent=["{C}/a.svg"])
+add("v-plot-no-folder", V, KI + ["--plot", "{C}/nodir/a.svg"], msg=r"does not exist")
+add("v-plot-devfull", V, KI + ["--plot", "/dev/full"], msg=r"evaluate: /dev/full: write failed")
+add("v-plot-existing-kept", V, ["--gt", "{GT_SHORT}", "--est", "{GT_SHORT}", "--plot", "{C}/a.svg"],
+    setup=[("text:precious\n", "{C}/a.svg")], watch=["{C}/a.svg"], rc=2, prefix=False,
+    msg=r"too short")
+add("v-tum-repeat", V, ["--format", "tum", "--gt", "{GT_DUP}", "--est", "{EST_T}"],
+    msg=r"evaluate: .*gt_repeat\.tum:11: time [0-9]+ us is not after", before="unclear")
+add("v-too-short", V, ["--gt", "{GT_SHORT}", "--est", "{GT_SHORT}"], rc=2, msg=r"too short",
+    prefix=False)
+add("v-gt-nan", V, ["--gt", "{GT_NAN}", "--est", "{GT_NAN}"], msg=r"nan\.txt:2: field")
+add("v-gt-badrot", V, ["--gt", "{GT_BADROT}", "--est", "{GT_BADROT}"], msg=r"badrot\.txt:1: .*rotation")
+add("v-gt-missing", V, ["--gt", "{C}/nope.txt", "--est", "{EST_K}"], msg=r"nope\.txt: (cannot open|file not found)")
+add("v-gt-binary", V, ["--gt", "{RING}", "--est", "{EST_K}"], msg=r"ring\.png:[0-9]+: ")
+add("v-count-mismatch", V, ["--gt", "{GT_K}", "--est", "{GT_SHORT}"], msg=r"evaluate: .*(pose|size|frames|count)")
+add("v-tum-on-kitti", V, ["--format", "tum", "--gt", "{GT_K}", "--est", "{EST_K}"], msg=r"gt\.txt:1: ")
+add("v-format-unknown", V, KI + ["--format", "xml"], rc=105, msg=r"--format", **USAGE)
+add("v-no-gt", V, ["--est", "{EST_K}"], rc=106, msg=r"--gt is required", **USAGE)
+
+# ---------------------------------------------------------------- simulate
+S = "simulate"
+SC = ["--scene", "{SCENE}", "--quiet"]
+add("s-ok-dataset", S, ["--dataset", "sim-F2-short", "--frames", "2", "--out", "{C}/s", "--quiet",
+                        "--check"], rc=0, timeout=90)
+add("s-ok-scene", S, SC + ["--frames", "3", "--out", "{C}/s"], rc=0,
+    present=["{C}/s/scene/applanix/radar_poses.csv"],
+    contains=[("{C}/s/scene/applanix/radar_poses.csv", r"^[^\n]*\n[^\n]*\n[^\n]*\n[^\n]*\n?$")])
+add("s-rerun-shorter", S, SC + ["--frames", "1", "--out", "{C}/s"], rc=0,
+    pre=[SC + ["--frames", "4", "--out", "{C}/s"]],
+    contains=[("{C}/s/scene/applanix/radar_poses.csv", r"^[^\n]*\n[^\n]*\n?$")], before="lost")
+add("s-foreign-file", S, SC + ["--frames", "1", "--out", "{C}/s"],
+    setup=[("text:my notes\n", "{C}/s/scene/notes.txt")], watch=["{C}/s/scene/notes.txt"],
+    msg=r"simulate: .*scene: holds notes\.txt, which simulate did not write")
+for i, (opt, value, pattern, before) in enumerate([
+        ("--frames", "-1", NEG, "silent"),
+        ("--frames", "abc", r"is not a whole number", ""),
+        ("--frames", "1.5", r"is not a whole number", ""),
+        ("--seed", "-1", NEG, ""),
+        ("--seed", "18446744073709551616", r"is too large", ""),
+]):
+    add(f"s-opt-{i}", S, SC + [opt, value, "--out", "{C}/s"], msg=r"simulate: " + opt + ": .*" + pattern,
+        before=before, absent=["{C}/s"])
+add("s-no-out", S, SC, msg=r"--out: an output folder is required")
+add("s-dataset-unknown", S, ["--dataset", "sim-F9", "--out", "{C}/s"], msg=r"sim-F9", absent=["{C}/s"])
+add("s-sequence-unknown", S, ["--dataset", "sim-F2-short", "--sequence", "99", "--out", "{C}/s"],
+    msg=r"no sequence '99'", absent=["{C}/s"])
+add("s-profile-unknown", S, ["--scene", "{SCENE}", "--profile", "F3", "--out", "{C}/s"],
+    msg=r"simulate: .*F3", absent=["{C}/s"])
+add("s-scene-missing", S, ["--scene", "{C}/nope.json", "--out", "{C}/s"], msg=r"nope\.json: cannot open")
+for i, (scene, pattern, before) in enumerate([
+        ("SCENE_NEGCOUNT", r"count", "crash"),
+        ("SCENE_HUGECOUNT", r"count", ""),
+        ("SCENE_LONG", r"duration", "crash"),
+        ("SCENE_NODRIVE", r"missing \"drive\"", ""),
+        ("SCENE_BADJSON", r"not valid JSON", ""),
+        ("SCENE_BADVEC", r"walls\[0\]\.a: expected \[x, y\]", ""),
+        ("SCENE_ZERODUR", r"duration_s must be > 0", ""),
+        ("SCENE_NANDUR", r"duration_s|bad field", ""),
+        ("SCENE_BADSTART", r"drive\.start: expected \[x, y, heading\]", ""),
+        ("SCENE_NOTOBJ", r"expected a JSON object", ""),
+        ("SCENE_NEGRADIUS", r"radius", ""),
+]):
+    add(f"s-scene-{i}", S, ["--scene", "{" + scene + "}", "--out", "{C}/s", "--quiet"],
+        msg=r"simulate: .*" + scene.lower() + r"\.json.*" + pattern, before=before, absent=["{C}/s"],
+        timeout=20)
+add("s-out-is-file", S, SC + ["--frames", "1", "--out", "{C}/f"], setup=[("text:keep\n", "{C}/f")],
+    watch=["{C}/f"], msg=r"simulate: ")
+add("s-unknown-option", S, ["--nope"], rc=109, msg=r"not expected", **USAGE)
+
+# ---------------------------------------------------------------- render_scan
+R = "render_scan"
+add("r-ok", R, ["{RING}", "--out", "{C}/r.png", "--check"], rc=0, present=["{C}/r.png"])
+add("r-ok-real", R, ["{S0}", "--out", "{C}/r.png", "--check"], rc=0, present=["{C}/r.png"])
+add("r-out-is-input", R, ["{C}/s.png", "--out", "{C}/s.png"], setup=[("RING", "{C}/s.png")],
+    watch=["{C}/s.png"], msg=r"render_scan: --out .*is also the input", before="lost")
+add("r-out-devfull", R, ["{RING}", "--out", "/dev/full"], msg=r"render_scan: /dev/full: write failed")
+add("r-out-no-folder", R, ["{RING}", "--out", "{C}/nodir/r.png"], msg=r"does not exist")
+add("r-out-folder", R, ["{RING}", "--out", "{C}"], msg=r"is a folder")
+add("r-existing-kept", R, ["{TRUNC}", "--out", "{C}/r.png"], setup=[("text:precious\n", "{C}/r.png")],
+    watch=["{C}/r.png"], msg=r"truncated\.png")
+for i, (opt, value, pattern) in enumerate([
+        ("--extent", "0", RANGE), ("--extent", "-1", RANGE), ("--extent", "nan", RANGE),
+        ("--extent", "1e9", r"extent_m / metres_per_pixel"),
+        ("--mpp", "0", RANGE), ("--mpp", "nan", RANGE), ("--mpp", "1e-9", r"extent_m / metres_per_pixel"),
+        ("--gamma", "0", RANGE), ("--gamma", "inf", RANGE),
+        ("--resolution", "0", RANGE), ("--resolution", "1e9", r"above the upper bound 2"),
+        ("--offset", "1e9", r"above the upper bound 10"), ("--offset", "x", NUM),
+]):
+    add(f"r-opt-{i}", R, ["{RING}", "--out", "{C}/r.png", opt, value],
+        msg=r"render_scan: .*" + pattern, absent=["{C}/r.png"])
+add("r-input-text", R, ["{TEXTPNG}", "--out", "{C}/r.png"], msg=r"text\.png: not a PNG",
+    absent=["{C}/r.png"])
+add("r-input-missing", R, ["{C}/nope.png", "--out", "{C}/r.png"], rc=105, msg=r"nope\.png", **USAGE)
+
+# ---------------------------------------------------------------- compare_extractors
+M = "compare_extractors"
+MS = ["--dataset", "sim-F2-short", "--out", "{C}/cmp", "--quiet"]
+add("m-ok", M, MS + ["--extractors", "kstrong", "--max-frames", "3", "--no-odometry"], rc=0,
+    present=["{C}/cmp/report.md"], timeout=90)
+add("m-extractors-empty", M, MS + ["--extractors", ""], msg=r"compare_extractors: --extractors '': names no extractor",
+    before="silent", absent=["{C}/cmp"])
+add("m-extractors-comma", M, MS + ["--extractors", ","], msg=r"names no extractor", absent=["{C}/cmp"])
+add("m-extractors-twice", M, MS + ["--extractors", "kstrong,kstrong"], msg=r"names 'kstrong' twice",
+    before="unclear", absent=["{C}/cmp"])
+add("m-extractors-unknown", M, MS + ["--extractors", "kstrong,nope"], msg=r"nope", absent=["{C}/cmp"])
+add("m-max-frames-neg", M, MS + ["--max-frames", "-1"], msg=r"--max-frames: '-1' " + NEG,
+    before="silent", absent=["{C}/cmp"])
+add("m-max-frames-text", M, MS + ["--max-frames", "ten"], msg=r"is not a whole number",
+    absent=["{C}/cmp"])
+add("m-dataset-unknown", M, ["--dataset", "sim-F9", "--out", "{C}/cmp"], msg=r"sim-F9", absent=["{C}/cmp"])
+add("m-param-form", M, MS + ["--param", "k=3"], msg=r"expected NAME\.KEY=VALUE", absent=["{C}/cmp"])
+add("m-param-not-run", M, MS + ["--extractors", "kstrong", "--param", "ca.threshold=1"],
+    msg=r"is not being run", absent=["{C}/cmp"])
+add("m-param-bad", M, MS + ["--extractors", "kstrong", "--param", "kstrong.k=-1"], msg=NEG,
+    absent=["{C}/cmp"])
+add("m-split-unknown", M, MS + ["--split", "validation"], rc=105, msg=r"--split", **USAGE)
