@@ -60,3 +60,34 @@ TEST_CASE("comparison_table: CSV quoting") {
   t.add(r);
   CHECK(t.to_csv().find("d,cfear,\"k=20,r=0.5\",s,") != std::string::npos);
 }
+
+TEST_CASE("comparison_table: per-sequence CSV rows carry each sequence's own runtime and points") {
+  eval::comparison_table t("sim-F2", {"s0", "s1"});
+  eval::comparison_row r;
+  r.extractor = "kstrong";
+  r.parameters = "paper-F2";
+  r.t_percent = {1.0, 2.0};
+  r.r_milli_deg_m = {3.0, 4.0};
+  r.runtime_ms_per_sequence = {eval::summarize(std::vector<double>{1.0, 3.0}),
+                               eval::summarize(std::vector<double>{10.0})};
+  r.points_per_sequence = {eval::summarize(std::vector<double>{1118.0}),
+                           eval::summarize(std::vector<double>{1151.0})};
+  r.flagged_per_sequence = {0, 2};
+  r.runtime_ms = eval::summarize(std::vector<double>{1.0, 3.0, 10.0});
+  r.points = eval::summarize(std::vector<double>{1118.0, 1151.0});
+  r.flagged_scans = 2;
+  t.add(r);
+  const std::string csv = t.to_csv();
+  CHECK(csv.find("sim-F2,kstrong,paper-F2,s0,1.000000,3.000000,2.0000,2.0000,2.9000,1118.00,0\n") !=
+        std::string::npos);
+  CHECK(csv.find(
+            "sim-F2,kstrong,paper-F2,s1,2.000000,4.000000,10.0000,10.0000,10.0000,1151.00,2\n") !=
+        std::string::npos);
+  CHECK(csv.find(
+            "sim-F2,kstrong,paper-F2,average,1.500000,3.500000,4.6667,3.0000,9.3000,1134.50,2\n") !=
+        std::string::npos);
+  CHECK(t.to_csv(false).rfind("sim-F2,", 0) == 0);  // no header line
+  eval::comparison_row bad = r;
+  bad.points_per_sequence.pop_back();
+  CHECK_THROWS_AS(t.add(bad), radar_extract::input_error);
+}

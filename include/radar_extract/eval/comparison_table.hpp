@@ -24,6 +24,11 @@ struct comparison_row {
   summary runtime_ms;                 ///< extraction time per scan
   summary points;                     ///< points per scan
   std::size_t flagged_scans = 0;      ///< scans the odometry flagged (prior only, diverged, ...)
+  /// Optional, one per sequence: each sequence's own runtime, points and flagged scans (the
+  /// CSV's per-sequence rows use them; the pooled figures above stay the average row's).
+  std::vector<summary> runtime_ms_per_sequence;
+  std::vector<summary> points_per_sequence;
+  std::vector<std::size_t> flagged_per_sequence;
 
   /// Mean over the evaluated sequences (pyboreas / the paper: a mean of sequence means).
   [[nodiscard]] double mean_t_percent() const { return mean_finite(t_percent); }
@@ -57,6 +62,12 @@ class comparison_table {
       throw input_error(
           "eval::comparison_table::add(" + row.extractor + ")",
           "needs one t and one r value per sequence (" + std::to_string(sequences_.size()) + ")");
+    const auto per_sequence_ok = [&](std::size_t n) { return n == 0 || n == sequences_.size(); };
+    if (!per_sequence_ok(row.runtime_ms_per_sequence.size()) ||
+        !per_sequence_ok(row.points_per_sequence.size()) ||
+        !per_sequence_ok(row.flagged_per_sequence.size()))
+      throw input_error("eval::comparison_table::add(" + row.extractor + ")",
+                        "per-sequence runtime, points and flagged need one entry per sequence");
     rows_.push_back(std::move(row));
   }
 
@@ -103,23 +114,35 @@ class comparison_table {
 
   /// CSV, one line per extractor and sequence plus an `average` line per extractor:
   /// `dataset,extractor,parameters,sequence,t_err_percent,r_err_1e-3deg_per_m,runtime_ms_mean,
-  /// runtime_ms_median,runtime_ms_p95,points_mean,flagged_scans`.
-  [[nodiscard]] std::string to_csv() const {
-    std::string s =
-        "dataset,extractor,parameters,sequence,t_err_percent,r_err_1e-3deg_per_m,runtime_ms_mean,"
-        "runtime_ms_median,runtime_ms_p95,points_mean,flagged_scans\n";
+  /// runtime_ms_median,runtime_ms_p95,points_mean,flagged_scans`. Per-sequence lines carry the
+  /// sequence's own runtime, points and flagged scans when the row has them.
+  /// `header = false` leaves out the header line (to append a second dataset's table).
+  [[nodiscard]] std::string to_csv(bool header = true) const {
+    std::string s = !header ? std::string()
+                            : std::string(
+                                  "dataset,extractor,parameters,sequence,t_err_percent,r_err_1e-"
+                                  "3deg_per_m,runtime_ms_mean,"
+                                  "runtime_ms_median,runtime_ms_p95,points_mean,flagged_scans\n");
     for (const auto& r : rows_) {
-      const std::string tail = "," + num(r.runtime_ms.mean, "%.4f") + "," +
-                               num(r.runtime_ms.median, "%.4f") + "," +
-                               num(r.runtime_ms.p95, "%.4f") + "," + num(r.points.mean, "%.2f") +
-                               "," + std::to_string(r.flagged_scans) + "\n";
+      const auto tail = [&](const summary& ms, const summary& pts, std::size_t flagged) {
+        return "," + num(ms.mean, "%.4f") + "," + num(ms.median, "%.4f") + "," +
+               num(ms.p95, "%.4f") + "," + num(pts.mean, "%.2f") + "," + std::to_string(flagged) +
+               "\n";
+      };
       const std::string head =
           csv_field(dataset_) + "," + csv_field(r.extractor) + "," + csv_field(r.parameters) + ",";
-      for (std::size_t q = 0; q < sequences_.size(); ++q)
+      for (std::size_t q = 0; q < sequences_.size(); ++q) {
+        // each sequence's own figures when the row has them, else the pooled ones
+        const summary& ms =
+            r.runtime_ms_per_sequence.empty() ? r.runtime_ms : r.runtime_ms_per_sequence[q];
+        const summary& pts = r.points_per_sequence.empty() ? r.points : r.points_per_sequence[q];
+        const std::size_t fl =
+            r.flagged_per_sequence.empty() ? r.flagged_scans : r.flagged_per_sequence[q];
         s += head + csv_field(sequences_[q]) + "," + num(r.t_percent[q], "%.6f") + "," +
-             num(r.r_milli_deg_m[q], "%.6f") + tail;
+             num(r.r_milli_deg_m[q], "%.6f") + tail(ms, pts, fl);
+      }
       s += head + "average," + num(r.mean_t_percent(), "%.6f") + "," +
-           num(r.mean_r_milli_deg_m(), "%.6f") + tail;
+           num(r.mean_r_milli_deg_m(), "%.6f") + tail(r.runtime_ms, r.points, r.flagged_scans);
     }
     return s;
   }
