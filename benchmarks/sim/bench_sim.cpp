@@ -17,7 +17,7 @@ namespace {
 
 sim::sequence& f2_sequence() {
   static sim::sequence seq([] {
-    auto spec = sim::dataset("sim-F2").sequences.at(1).spec;
+    auto spec = sim::dataset("sim-F2").of(sim::split::testing).at(0);
     spec.drive.length_m = 300.0;
     return spec;
   }());

@@ -13,9 +13,26 @@ TEST_CASE("sim dataset: built-in datasets with a split") {
   }
   const auto f1 = sim::dataset("sim-F1");
   const auto f2 = sim::dataset("sim-F2");
-  CHECK(f1.sequences.size() == 3);
-  CHECK(f1.of(sim::split::training).size() == 1);
-  CHECK(f1.of(sim::split::testing).size() == 2);
+  CHECK(f1.sequences.size() == 6);
+  CHECK(f1.of(sim::split::training).size() == 2);
+  CHECK(f1.of(sim::split::testing).size() == 4);
+  // The first testing sequence is the historical 1 km city drive (odometry targets).
+  CHECK(f2.of(sim::split::testing).at(0).seed == 0xF2001);
+  CHECK(f2.of(sim::split::testing).at(0).drive.length_m == 1000.0);
+  CHECK(f2.of(sim::split::testing).at(0).city.blocks_x == sim::urban_parameters{}.blocks_x);
+  // Every sequence is a different drive (seed), name and day.
+  for (std::size_t i = 0; i < f2.sequences.size(); ++i)
+    for (std::size_t j = i + 1; j < f2.sequences.size(); ++j) {
+      CHECK(f2.sequences[i].spec.seed != f2.sequences[j].spec.seed);
+      CHECK(f2.sequences[i].spec.name != f2.sequences[j].spec.name);
+      CHECK(f2.sequences[i].spec.drive.start_us != f2.sequences[j].spec.drive.start_us);
+    }
+  // Winter has snow banks and less foliage than summer.
+  const auto winter = f2.of(sim::split::testing).at(3).city;
+  const auto summer = f2.of(sim::split::testing).at(1).city;
+  CHECK(winter.snow_banks);
+  CHECK_FALSE(summer.snow_banks);
+  CHECK(winter.foliage_db < summer.foliage_db);
   CHECK(f1.sequences[0].spec.sensor.range_resolution_m == 0.0596);
   CHECK(f2.sequences[0].spec.sensor.range_resolution_m == 0.04381);
   CHECK(f1.sequences[0].spec.drive.length_m == 1000.0);

@@ -21,6 +21,7 @@ sim::sensor_profile clean_profile() {
   p.range_tail_db = -200.0;
   p.ghost_threshold_byte = 255.0;
   p.noise_floor = {{0.0, 6.0}};
+  p.vehicle_returns.clear();
   return p;
 }
 

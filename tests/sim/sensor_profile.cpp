@@ -16,7 +16,12 @@ TEST_CASE("sim sensor_profile: presets mirror the datasets") {
   CHECK(f1.range_offset_m == -0.31);
   CHECK(ox.range_offset_m == 0.0);
   // F2 has the higher noise floor at every range.
-  for (double r : {3.0, 10.0, 40.0, 100.0}) CHECK(f2.noise_level_byte(r) > f1.noise_level_byte(r));
+  for (double r : {3.0, 10.0, 40.0, 100.0}) {
+    CHECK(f2.noise_level_byte(r) > f1.noise_level_byte(r));
+    CHECK(sim::level_at(f2.clutter_floor, r) > sim::level_at(f1.clutter_floor, r));
+  }
+  // The paper's F1 BFAR static offset (0.15 = 38 bytes) sits above F1's thermal floor.
+  for (double r : {3.0, 10.0, 40.0, 100.0}) CHECK(f1.noise_level_byte(r) < 38.0);
   CHECK(sim::profile_by_name("F1").name == "F1");
   CHECK_THROWS_WITH_AS((void)sim::profile_by_name("f3"), doctest::Contains("f3"), input_error);
   for (const auto& p : {f1, f2, ox}) CHECK_NOTHROW(sim::validate(p));
@@ -41,4 +46,13 @@ TEST_CASE("sim sensor_profile: validate names the field") {
   p.interference_probability = 2.0;
   CHECK_THROWS_WITH_AS(sim::validate(p), doctest::Contains("interference_probability"),
                        input_error);
+  p = sim::profile_f2();
+  p.clutter_floor = {{5.0, 1.0}, {5.0, 2.0}};
+  CHECK_THROWS_WITH_AS(sim::validate(p), doctest::Contains("clutter_floor[1]"), input_error);
+  p = sim::profile_f2();
+  p.vehicle_returns = {{10.0, 5.0, 2.0, 100.0}};
+  CHECK_THROWS_WITH_AS(sim::validate(p), doctest::Contains("vehicle_returns[0]"), input_error);
+  p = sim::profile_f2();
+  p.saturation_byte = 300.0;
+  CHECK_THROWS_WITH_AS(sim::validate(p), doctest::Contains("saturation_byte"), input_error);
 }

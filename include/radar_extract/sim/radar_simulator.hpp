@@ -103,9 +103,12 @@ class radar_simulator {
     cast_occlusion();
     signal_.assign(n_az * n_bins, 0.0F);
     add_scatterers(scan_index);
+    add_vehicle_returns(scan_index);
     smeared_ = p.azimuth_smear_db > -100.0;
     if (smeared_) smear_azimuth();
     zeros_.assign(smeared_ ? 0 : n_bins, 0.0F);
+    scan_id_ = scan_index;
+    sample_clutter_field();
     render_rows(scan_index, out);
   }
 
@@ -248,6 +251,7 @@ class radar_simulator {
     const std::size_t n = p.bin_count;
     loss_.resize(n);
     noise_.resize(n);
+    clutter_.resize(n);
     const double ref = std::pow(10.0, p.reference_byte / 20.0);
     for (std::size_t j = 0; j < n; ++j) {
       const double r =
@@ -255,7 +259,27 @@ class radar_simulator {
       const double rolloff_db = std::max(0.0, r - p.rolloff_start_m) * p.rolloff_db_per_10m / 10.0;
       loss_[j] = ref * std::pow(10.0 / r, p.range_exponent) * std::pow(10.0, -rolloff_db / 10.0);
       noise_[j] = static_cast<float>(std::pow(10.0, p.noise_level_byte(r) / 20.0));
+      clutter_[j] = p.clutter_floor.empty()
+                        ? 0.0F
+                        : static_cast<float>(std::pow(10.0, level_at(p.clutter_floor, r) / 20.0));
     }
+    saturation_power_ = p.saturation_byte > 0.0
+                            ? static_cast<float>(std::pow(10.0, p.saturation_byte / 20.0))
+                            : 0.0F;
+    // The clutter field is sampled every `clutter_knot_bins_` bins (about a quarter cell).
+    clutter_knot_bins_ = std::max<std::size_t>(
+        4, static_cast<std::size_t>(p.clutter_cell_m / 4.0 / p.range_resolution_m));
+    row_mean_.resize(n);
+    // The field's mean linear factor, so that clutter_floor is the mean clutter level.
+    double sum = 0.0;
+    const std::size_t samples = 20000;
+    for (std::size_t k = 0; k < samples; ++k) {
+      const double t = static_cast<double>(k);
+      sum += std::pow(
+          10.0, p.clutter_spread_db / 10.0 *
+                    clutter_value(t * 0.377 * p.clutter_cell_m, t * 0.0131 * p.clutter_cell_m));
+    }
+    field_norm_ = static_cast<double>(samples) / sum;
     tail_decay_ = static_cast<float>(std::exp(-p.range_resolution_m / p.range_tail_m));
     tail_gain_ = static_cast<float>(std::pow(10.0, p.range_tail_db / 10.0) *
                                     (1.0 - static_cast<double>(tail_decay_)));
@@ -455,7 +479,81 @@ class radar_simulator {
     for (const auto& s : dynamic_) add_one(s, scan_index);
   }
 
-  void render_rows(std::uint64_t scan_index, polar_scan<std::uint8_t>& out) const {
+  /// Sensor-fixed returns (vehicle body): one speckled return per azimuth of each sector,
+  /// its strength fixed per azimuth (log-normal, the scatterer spread).
+  void add_vehicle_returns(std::uint64_t scan_index) {
+    const auto& p = profile_;
+    const auto& expo = detail::exponential_table();
+    for (std::size_t v = 0; v < p.vehicle_returns.size(); ++v) {
+      const auto& vr = p.vehicle_returns[v];
+      const double fb = (vr.range_m - p.range_offset_m) / p.range_resolution_m;
+      const double centre_bin = std::floor(fb + 0.5);
+      if (centre_bin < 0.0 || centre_bin >= static_cast<double>(p.bin_count)) continue;
+      const int phase = std::clamp(static_cast<int>((fb - centre_bin + 0.5) * kernel_.phases), 0,
+                                   kernel_.phases - 1);
+      const double level = std::pow(10.0, vr.level_byte / 20.0);
+      for (std::size_t a = 0; a < p.azimuth_count; ++a) {
+        double deg = az_[a] * 180.0 / std::numbers::pi;
+        deg -= 360.0 * std::floor((deg - vr.from_deg) / 360.0);
+        if (deg >= vr.to_deg) continue;
+        random_stream fixed(hash_counters(seed_, 0x7E41C1E, v, a));
+        const double strength = std::pow(10.0, fixed.normal(0.0, p.scatterer_spread_db) / 10.0);
+        const std::uint64_t h = hash_counters(seed_ ^ 0x5BEC1EULL, scan_index, 0x7E41C1E + v, a);
+        const double power = level * strength * static_cast<double>(expo[h >> 52U]);
+        deposit(a, static_cast<long>(centre_bin), static_cast<float>(power),
+                kernel_.at_phase(phase), kernel_.half);
+      }
+    }
+  }
+
+  /// World-fixed value noise in [-1, 1]: uniform values on a lattice of `clutter_cell_m`,
+  /// bilinearly interpolated.
+  [[nodiscard]] double clutter_value(double x, double y) const noexcept {
+    const double cx = x / profile_.clutter_cell_m, cy = y / profile_.clutter_cell_m;
+    const double fx = std::floor(cx), fy = std::floor(cy);
+    const double u = cx - fx, w = cy - fy;
+    const auto ix = static_cast<std::uint64_t>(static_cast<std::int64_t>(fx));
+    const auto iy = static_cast<std::uint64_t>(static_cast<std::int64_t>(fy));
+    const auto node = [&](std::uint64_t i, std::uint64_t j) {
+      return static_cast<double>(hash_counters(seed_, 0xC1077E4ULL, i, j) >> 11U) * 0x1.0p-52 - 1.0;
+    };
+    const double a = node(ix, iy) * (1.0 - u) + node(ix + 1, iy) * u;
+    const double b = node(ix, iy + 1) * (1.0 - u) + node(ix + 1, iy + 1) * u;
+    return a * (1.0 - w) + b * w;
+  }
+
+  /// Per azimuth and knot (every `clutter_knot_bins_` bins): the clutter field's linear
+  /// factor at that cell's world position (normalised to mean 1 over the field), and the
+  /// per-azimuth receiver gain.
+  void sample_clutter_field() {
+    const auto& p = profile_;
+    const std::size_t n_az = p.azimuth_count;
+    knots_per_row_ = p.clutter_floor.empty() ? 0 : p.bin_count / clutter_knot_bins_ + 2;
+    field_.resize(n_az * knots_per_row_);
+    gain_.assign(n_az, 1.0F);
+    if (p.noise_azimuth_spread_db > 0.0) {
+      for (std::size_t a = 0; a < n_az; ++a) {
+        random_stream g(hash_counters(seed_, 0x6A1, scan_id_, a));
+        gain_[a] =
+            static_cast<float>(std::pow(10.0, g.normal(0.0, p.noise_azimuth_spread_db) / 20.0));
+      }
+    }
+    if (knots_per_row_ == 0) return;
+    // Mean of 10^(s v / 10) for v the interpolated value noise: normalise empirically once.
+    const double s = p.clutter_spread_db / 10.0;
+    for (std::size_t a = 0; a < n_az; ++a) {
+      for (std::size_t k = 0; k < knots_per_row_; ++k) {
+        const double r =
+            static_cast<double>(k * clutter_knot_bins_) * p.range_resolution_m + p.range_offset_m;
+        const double x = poses_[a].x + r * beam_x_[a];
+        const double y = poses_[a].y + r * beam_y_[a];
+        field_[a * knots_per_row_ + k] =
+            static_cast<float>(std::pow(10.0, s * clutter_value(x, y)) * field_norm_);
+      }
+    }
+  }
+
+  void render_rows(std::uint64_t scan_index, polar_scan<std::uint8_t>& out) {
     const auto& p = profile_;
     const std::size_t n_bins = p.bin_count;
     const auto& expo = detail::exponential_table();
@@ -470,6 +568,18 @@ class radar_simulator {
         const double level = rng.uniform(p.interference_min_byte, p.interference_max_byte);
         extra = static_cast<float>(std::pow(10.0, level / 20.0));
       }
+      // This row's noise mean: thermal floor times the azimuth gain, plus clutter.
+      float* mean = row_mean_.data();
+      for (std::size_t j = 0; j < n_bins; ++j) mean[j] = noise_[j] * gain_[a] + extra;
+      if (knots_per_row_ > 0) {
+        const float* f = field_.data() + a * knots_per_row_;
+        const float inv = 1.0F / static_cast<float>(clutter_knot_bins_);
+        for (std::size_t j = 0; j < n_bins; ++j) {
+          const std::size_t k = j / clutter_knot_bins_;
+          const float u = static_cast<float>(j - k * clutter_knot_bins_) * inv;
+          mean[j] += clutter_[j] * (f[k] + u * (f[k + 1] - f[k]));
+        }
+      }
       float tail = 0.0F;
       std::size_t j = 0;
       while (j < n_bins) {
@@ -478,8 +588,11 @@ class radar_simulator {
           const float e = expo[static_cast<std::size_t>(bits & 0xFFFU)];
           bits >>= 12U;
           // Blooming: an exponential tail of earlier returns, fluctuating like noise.
-          const float power = (noise_[j] + extra + tail_gain_ * tail) * e + sig[j] + sm[j];
+          float power = (mean[j] + tail_gain_ * tail) * e + sig[j] + sm[j];
           tail = tail * tail_decay_ + sig[j];
+          // Receiver compression near full scale.
+          if (saturation_power_ > 0.0F && power > 0.01F * saturation_power_)
+            power = power * saturation_power_ / (power + saturation_power_);
           row[j] = q.byte_of(power);
         }
       }
@@ -502,6 +615,15 @@ class radar_simulator {
   std::vector<double> beam_;
   std::vector<double> loss_;
   std::vector<float> noise_;
+  std::vector<float> clutter_;  ///< mean clutter power per bin (before the field)
+  std::vector<float> field_;    ///< per scan: clutter field factor per (azimuth, knot)
+  std::vector<float> gain_;     ///< per scan: receiver gain per azimuth
+  std::vector<float> row_mean_;
+  std::size_t clutter_knot_bins_ = 8;
+  std::size_t knots_per_row_ = 0;
+  double field_norm_ = 1.0;
+  float saturation_power_ = 0.0F;
+  std::uint64_t scan_id_ = 0;
   double min_power_ = 0.05;  ///< contributions below this many counts are dropped
   double window_ = 0.0;
   double tan_window_ = 0.0;

@@ -20,6 +20,32 @@ struct noise_knot {
   double level_byte = 0.0;
 };
 
+/// Piecewise-linear level (byte scale) of `knots` at `range_m`, flat outside; 0 when empty.
+[[nodiscard]] inline double level_at(const std::vector<noise_knot>& knots,
+                                     double range_m) noexcept {
+  if (knots.empty()) return 0.0;
+  if (range_m <= knots.front().range_m) return knots.front().level_byte;
+  for (std::size_t k = 1; k < knots.size(); ++k) {
+    if (range_m <= knots[k].range_m) {
+      const auto& a = knots[k - 1];
+      const auto& b = knots[k];
+      const double u = (range_m - a.range_m) / (b.range_m - a.range_m);
+      return a.level_byte + u * (b.level_byte - a.level_byte);
+    }
+  }
+  return knots.back().level_byte;
+}
+
+/// A return fixed to the sensor (vehicle body, roof rack, mounting): seen on every scan in
+/// the azimuth sector [from_deg, to_deg) (sensor frame, counter-clockwise from forward) at
+/// `range_m`, with mean level `level_byte` (speckled per scan, fixed strength per azimuth).
+struct vehicle_return {
+  double from_deg = 0.0;
+  double to_deg = 0.0;
+  double range_m = 0.0;
+  double level_byte = 0.0;
+};
+
 /// @brief Everything the spinning-radar model needs. Start from a preset (`profile_f1()`,
 /// `profile_f2()`, `profile_oxford()`) and override any field.
 /// Power scale: the sensor works in linear "counts"; the output byte is
@@ -67,7 +93,17 @@ struct sensor_profile {
   double interference_min_byte = 40.0;
   double interference_max_byte = 90.0;
   double doppler_beta_s = 0.0;  ///< range shift = beta * radial speed (0 = off)
-  double max_range_m = 0.0;     ///< ignore the scene beyond this (0 = the last bin)
+  // Diffuse ground clutter (road texture, grass, verges, snow): mean power on the byte scale
+  // against range (empty = none), added to the thermal noise and modulated by a log-normal
+  // field fixed in the world (value noise on a lattice of `clutter_cell_m`), so it has the
+  // patchy spread per azimuth and range of real scans and stays put from scan to scan.
+  std::vector<noise_knot> clutter_floor;
+  double clutter_spread_db = 0.0;  ///< amplitude of the field at its lattice nodes (dB)
+  double clutter_cell_m = 4.0;
+  double noise_azimuth_spread_db = 0.0;  ///< per-azimuth receiver gain jitter (std, dB)
+  std::vector<vehicle_return> vehicle_returns;
+  double saturation_byte = 0.0;  ///< receiver compression: bytes approach this (0 = none)
+  double max_range_m = 0.0;      ///< ignore the scene beyond this (0 = the last bin)
 
   [[nodiscard]] double period_s() const noexcept { return 1.0 / rotation_hz; }
   [[nodiscard]] double last_range_m() const noexcept {
@@ -78,17 +114,7 @@ struct sensor_profile {
   }
   /// Mean noise power (byte scale) at a range.
   [[nodiscard]] double noise_level_byte(double range_m) const noexcept {
-    if (noise_floor.empty()) return 0.0;
-    if (range_m <= noise_floor.front().range_m) return noise_floor.front().level_byte;
-    for (std::size_t k = 1; k < noise_floor.size(); ++k) {
-      if (range_m <= noise_floor[k].range_m) {
-        const auto& a = noise_floor[k - 1];
-        const auto& b = noise_floor[k];
-        const double u = (range_m - a.range_m) / (b.range_m - a.range_m);
-        return a.level_byte + u * (b.level_byte - a.level_byte);
-      }
-    }
-    return noise_floor.back().level_byte;
+    return level_at(noise_floor, range_m);
   }
 };
 
@@ -133,11 +159,30 @@ inline void validate(const sensor_profile& p) {
   if (!(p.interference_max_byte >= p.interference_min_byte))
     bad("interference_max_byte", "must be >= min");
   if (!(p.max_range_m >= 0.0)) bad("max_range_m", "must be >= 0");
-  for (std::size_t k = 0; k < p.noise_floor.size(); ++k) {
-    if (!std::isfinite(p.noise_floor[k].level_byte) || !std::isfinite(p.noise_floor[k].range_m) ||
-        (k > 0 && !(p.noise_floor[k].range_m > p.noise_floor[k - 1].range_m)))
-      throw input_error("sensor_profile(" + p.name + ").noise_floor[" + std::to_string(k) + "]",
-                        "ranges must increase and levels be finite");
+  const auto check_knots = [&](const std::vector<noise_knot>& knots, const char* field) {
+    for (std::size_t k = 0; k < knots.size(); ++k) {
+      if (!std::isfinite(knots[k].level_byte) || !std::isfinite(knots[k].range_m) ||
+          (k > 0 && !(knots[k].range_m > knots[k - 1].range_m)))
+        throw input_error("sensor_profile(" + p.name + ")." + field + "[" + std::to_string(k) + "]",
+                          "ranges must increase and levels be finite");
+    }
+  };
+  check_knots(p.noise_floor, "noise_floor");
+  check_knots(p.clutter_floor, "clutter_floor");
+  if (!(p.clutter_spread_db >= 0.0 && p.clutter_spread_db <= 40.0))
+    bad("clutter_spread_db", "must be in [0, 40]");
+  if (!(p.clutter_cell_m >= 0.1) || !std::isfinite(p.clutter_cell_m))
+    bad("clutter_cell_m", "must be >= 0.1");
+  if (!(p.noise_azimuth_spread_db >= 0.0 && p.noise_azimuth_spread_db <= 20.0))
+    bad("noise_azimuth_spread_db", "must be in [0, 20]");
+  if (!(p.saturation_byte == 0.0 || (p.saturation_byte >= 20.0 && p.saturation_byte <= 255.0)))
+    bad("saturation_byte", "must be 0 (none) or in [20, 255]");
+  for (std::size_t k = 0; k < p.vehicle_returns.size(); ++k) {
+    const auto& v = p.vehicle_returns[k];
+    if (!std::isfinite(v.from_deg) || !std::isfinite(v.to_deg) || !(v.to_deg > v.from_deg) ||
+        !(v.range_m > 0.0) || !std::isfinite(v.range_m) || !std::isfinite(v.level_byte))
+      throw input_error("sensor_profile(" + p.name + ").vehicle_returns[" + std::to_string(k) + "]",
+                        "needs from_deg < to_deg, range_m > 0 and a finite level_byte");
   }
 }
 
@@ -149,6 +194,12 @@ inline void validate(const sensor_profile& p) {
   p.bin_count = 3768;
   p.range_resolution_m = 0.0432;
   p.range_offset_m = 0.0;
+  // Calibrated with `sim_statistics --dataset sim-oxford --real oxford_tiny` (docs/simulator.md):
+  // a quieter 2-15 m floor and one return off the vehicle behind the sensor (the real 2-10 m
+  // p99 of ~90 bytes).
+  p.noise_floor = {{0.0, 44.0}, {1.5, 30.0}, {2.5, 4.0},   {8.0, 4.5},  {15.0, 7.5},
+                   {30.0, 9.0}, {60.0, 9.5}, {120.0, 7.2}, {200.0, 7.2}};
+  p.vehicle_returns = {{172.0, 188.0, 2.6, 118.0}};
   return p;
 }
 
@@ -166,24 +217,51 @@ namespace detail {
 }  // namespace detail
 
 /// Boreas CIR204 firmware before 2021-09-21 (paper dataset F1): 0.0596 m x 3360 bins,
-/// offset -0.31 m, lower noise floor, uneven azimuth spacing.
+/// offset -0.31 m, uneven azimuth spacing, a lower noise floor than F2 (median 27-36 bytes in
+/// 2-80 m against F2's 37-56) and coarser, more diffuse returns (wider range lobe). No real
+/// F1 scan is available: levels follow the paper (F1's lower floor, K-strongest z_min 0.25
+/// "just above the noise"), the F2 model scaled down, and Table I's point counts
+/// (docs/simulator.md says which are met).
 [[nodiscard]] inline sensor_profile profile_f1() {
   sensor_profile p = detail::boreas_profile("F1", 0.0596);
   p.encoder_wobble_counts = 1.5;
-  // Boreas bytes sit higher than Oxford's: the paper's K-strongest floor is 63.75 (F1).
-  p.reference_byte = 112.0;
-  p.noise_floor = {{0.0, 70.0},  {1.5, 55.0},  {2.5, 34.0},   {6.0, 38.0},  {15.0, 42.0},
-                   {30.0, 40.0}, {60.0, 37.0}, {120.0, 35.0}, {200.0, 34.0}};
+  p.reference_byte = 100.0;
+  p.scatterer_spread_db = 8.0;
+  p.range_lobe_m = 0.4;
+  p.noise_floor = {{0.0, 70.0},  {1.0, 55.0},  {2.0, 28.0},   {6.0, 26.0},
+                   {30.0, 24.0}, {60.0, 22.0}, {120.0, 19.0}, {200.0, 17.0}};
+  p.clutter_floor = {{2.0, 18.0},  {8.0, 22.0},  {11.0, 34.0}, {20.0, 32.0},
+                     {30.0, 26.0}, {60.0, 24.0}, {120.0, 12.0}};
+  p.clutter_spread_db = 8.0;
+  p.clutter_cell_m = 4.0;
+  p.noise_azimuth_spread_db = 1.0;
+  p.vehicle_returns = {{160.0, 200.0, 2.4, 95.0}};
+  p.saturation_byte = 160.0;
   return p;
 }
 
 /// Boreas firmware after 2021-09-21 (paper dataset F2): 0.04381 m x 3360 bins, offset
-/// -0.31 m, higher noise floor (the paper's K-strongest floor is 89.25).
+/// -0.31 m, higher and wider noise floor. Calibrated against the real newer-firmware scan
+/// (../shared/data/boreas_rt_frame) with `sim_statistics` (docs/simulator.md): thermal floor
+/// ~27 bytes, strong patchy ground clutter peaking at 10-20 m, strong vehicle returns within
+/// 4 m behind and beside the sensor, a heavier tail of target strengths, compression near 160.
 [[nodiscard]] inline sensor_profile profile_f2() {
   sensor_profile p = detail::boreas_profile("F2", 0.04381);
-  p.reference_byte = 124.0;
-  p.noise_floor = {{0.0, 84.0},  {1.5, 70.0},  {2.5, 52.0},   {6.0, 58.0},  {15.0, 62.0},
-                   {30.0, 60.0}, {60.0, 57.0}, {120.0, 55.0}, {200.0, 54.0}};
+  p.reference_byte = 116.0;
+  p.scatterer_spread_db = 8.0;
+  p.noise_floor = {{0.0, 84.0},  {1.0, 70.0},   {2.0, 40.0},  {4.0, 30.0},
+                   {60.0, 27.0}, {120.0, 24.0}, {200.0, 22.0}};
+  p.clutter_floor = {{2.0, 30.0},  {8.0, 38.0},  {11.0, 70.0}, {20.0, 68.0},  {30.0, 50.0},
+                     {40.0, 45.0}, {60.0, 45.0}, {80.0, 38.0}, {120.0, 28.0}, {150.0, 23.0}};
+  p.clutter_spread_db = 24.0;
+  p.clutter_cell_m = 4.0;
+  p.noise_azimuth_spread_db = 1.0;
+  p.vehicle_returns = {{130.0, 230.0, 2.4, 140.0},
+                       {40.0, 95.0, 2.1, 130.0},
+                       {265.0, 320.0, 2.1, 130.0},
+                       {95.0, 135.0, 3.8, 125.0},
+                       {225.0, 265.0, 3.8, 125.0}};
+  p.saturation_byte = 160.0;
   return p;
 }
 

@@ -32,7 +32,50 @@ struct urban_parameters {
   double facade_reflectivity_db = 0.0;
   double car_reflectivity_db = 4.0;
   double kerb_reflectivity_db = -10.0;
+  // Building frontage (suburbs: narrower houses set further back, fenced front yards).
+  double building_width_min_m = 8.0;
+  double building_width_max_m = 30.0;
+  double setback_probability = 0.4;  ///< a building set back from the block edge by...
+  double setback_min_m = 0.5;        ///< ... this to ...
+  double setback_max_m = 4.0;        ///< ... this many metres
+  double fence_probability = 0.0;    ///< per building: a low fence at the block edge
+  // Seasons.
+  double foliage_db = 0.0;  ///< added to tree reflectivity (leafless winter: negative)
+  bool snow_banks = false;  ///< rough, non-occluding ploughed snow along every kerb
 };
+
+/// Seasons of the suburban presets.
+enum class season { summer, autumn, winter, spring };
+
+/// Boreas-like suburban route: wide streets, houses set back behind fenced yards, many trees,
+/// poles and parked cars, parks; `winter` drops the foliage and adds snow banks at the kerbs.
+[[nodiscard]] inline urban_parameters suburban_parameters(season s) {
+  urban_parameters p;
+  p.blocks_x = 5;
+  p.blocks_y = 5;
+  p.block_min_m = 70.0;
+  p.block_max_m = 130.0;
+  p.street_half_min_m = 11.0;
+  p.street_half_max_m = 16.0;
+  p.open_area_probability = 0.2;
+  p.gap_probability = 0.7;
+  p.parked_car_probability = 0.2;
+  p.pole_spacing_m = 30.0;
+  p.street_clutter_spacing_m = 8.0;
+  p.tree_probability = 0.8;
+  p.building_width_min_m = 9.0;
+  p.building_width_max_m = 16.0;
+  p.setback_probability = 0.9;
+  p.setback_min_m = 3.0;
+  p.setback_max_m = 8.0;
+  p.fence_probability = 0.5;
+  p.foliage_db = s == season::summer   ? 2.0
+                 : s == season::autumn ? 0.0
+                 : s == season::winter ? -5.0
+                                       : -2.0;
+  p.snow_banks = s == season::winter;
+  return p;
+}
 
 /// A generated city: the scene and the streets a drive may follow.
 struct urban_scene {
@@ -52,6 +95,17 @@ struct urban_scene {
       !(2.0 * p.street_half_max_m + 10.0 < p.block_min_m))
     throw input_error("urban_parameters.street_half_min_m/street_half_max_m",
                       "need 3 < min <= max and blocks wider than the streets");
+  if (!(p.building_width_min_m >= 2.0) || !(p.building_width_max_m >= p.building_width_min_m))
+    throw input_error("urban_parameters.building_width_min_m/building_width_max_m",
+                      "need 2 <= min <= max");
+  if (!(p.setback_min_m >= 0.0) || !(p.setback_max_m >= p.setback_min_m))
+    throw input_error("urban_parameters.setback_min_m/setback_max_m", "need 0 <= min <= max");
+  if (!(p.setback_probability >= 0.0 && p.setback_probability <= 1.0) ||
+      !(p.fence_probability >= 0.0 && p.fence_probability <= 1.0))
+    throw input_error("urban_parameters.setback_probability/fence_probability",
+                      "must be in [0, 1]");
+  if (!std::isfinite(p.foliage_db))
+    throw input_error("urban_parameters.foliage_db", "must be finite");
   random_stream rng(hash_counters(seed, 0x5CE7E));
   urban_scene out;
   auto& roads = out.roads;
@@ -89,6 +143,16 @@ struct urban_scene {
       sc.add_polygon({{x0 - 3, y0 - 3}, {x1 + 3, y0 - 3}, {x1 + 3, y1 + 3}, {x0 - 3, y1 + 3}},
                      p.kerb_reflectivity_db, 0.05);
       for (std::size_t k = first_kerb; k < sc.walls.size(); ++k) sc.walls[k].occludes = false;
+      if (p.snow_banks) {
+        // Ploughed snow: a rough, fairly strong ridge just off the kerb, on the road side.
+        const std::size_t first_bank = sc.walls.size();
+        sc.add_polygon({{x0 - 3.6, y0 - 3.6},
+                        {x1 + 3.6, y0 - 3.6},
+                        {x1 + 3.6, y1 + 3.6},
+                        {x0 - 3.6, y1 + 3.6}},
+                       -6.0, 0.25);
+        for (std::size_t k = first_bank; k < sc.walls.size(); ++k) sc.walls[k].occludes = false;
+      }
       if (rng.bernoulli(p.open_area_probability)) {
         // Park: trees, a low fence on part of the edge, a few poles.
         const auto trees = 4 + rng.below(10);
@@ -96,7 +160,7 @@ struct urban_scene {
           sc.clusters.push_back({{rng.uniform(x0 + 3, x1 - 3), rng.uniform(y0 + 3, y1 - 3)},
                                  rng.uniform(1.5, 4.0),
                                  static_cast<std::uint32_t>(20 + rng.below(40)),
-                                 rng.uniform(-16.0, -8.0),
+                                 rng.uniform(-16.0, -8.0) + p.foliage_db,
                                  rng.next_u64()});
         if (rng.bernoulli(0.5))
           sc.walls.push_back({{x0 + 2, y0 + 1}, {x1 - 2, y0 + 1}, -8.0, 0.03, false});
@@ -112,8 +176,15 @@ struct urban_scene {
         const v2 inward(-u.y(), u.x());
         double s = rng.uniform(0.0, 4.0);
         while (s < len - 6.0) {
-          const double w = std::min(rng.uniform(8.0, 30.0), len - s);
-          const double setback = rng.bernoulli(0.6) ? 0.0 : rng.uniform(0.5, 4.0);
+          const double w =
+              std::min(rng.uniform(p.building_width_min_m, p.building_width_max_m), len - s);
+          // Drawn as "not set back" first, so the default city is the historical one.
+          const double setback = rng.bernoulli(1.0 - p.setback_probability)
+                                     ? 0.0
+                                     : rng.uniform(p.setback_min_m, p.setback_max_m);
+          if (p.fence_probability > 0.0 && rng.bernoulli(p.fence_probability))
+            sc.walls.push_back(
+                {a + s * u + 0.3 * inward, a + (s + w) * u + 0.3 * inward, -9.0, 0.04, false});
           const double depth = rng.uniform(8.0, 16.0);
           const v2 c = a + (s + w / 2) * u + (setback + depth / 2) * inward;
           add_rect(c, u, w / 2, depth / 2, p.facade_reflectivity_db + rng.uniform(-4.0, 3.0),
@@ -157,7 +228,7 @@ struct urban_scene {
         if (rng.bernoulli(p.tree_probability))
           sc.clusters.push_back({a + (s + 4.0) * u + side * (kerb + 1.5) * n, rng.uniform(1.2, 2.5),
                                  static_cast<std::uint32_t>(15 + rng.below(25)),
-                                 rng.uniform(-14.0, -6.0), rng.next_u64()});
+                                 rng.uniform(-14.0, -6.0) + p.foliage_db, rng.next_u64()});
       }
     }
     // Small street clutter: a few scatterers each, scattered over the sidewalks.
