@@ -499,7 +499,8 @@ class radar_simulator {
         random_stream fixed(hash_counters(seed_, 0x7E41C1E, v, a));
         const double strength = std::pow(10.0, fixed.normal(0.0, p.scatterer_spread_db) / 10.0);
         const std::uint64_t h = hash_counters(seed_ ^ 0x5BEC1EULL, scan_index, 0x7E41C1E + v, a);
-        const double power = level * strength * static_cast<double>(expo[h >> 52U]);
+        const double power =
+            level * strength * (p.speckle ? static_cast<double>(expo[h >> 52U]) : 1.0);
         deposit(a, static_cast<long>(centre_bin), static_cast<float>(power),
                 kernel_.at_phase(phase), kernel_.half);
       }

@@ -195,11 +195,9 @@ inline void validate(const sensor_profile& p) {
   p.range_resolution_m = 0.0432;
   p.range_offset_m = 0.0;
   // Calibrated with `sim_statistics --dataset sim-oxford --real oxford_tiny` (docs/simulator.md):
-  // a quieter 2-15 m floor and one return off the vehicle behind the sensor (the real 2-10 m
-  // p99 of ~90 bytes).
-  p.noise_floor = {{0.0, 44.0}, {1.5, 30.0}, {2.5, 4.0},   {8.0, 4.5},  {15.0, 7.5},
+  // a quieter 2-15 m floor. No vehicle return: Oxford's 2-5 m band is quiet (p99 44 bytes).
+  p.noise_floor = {{0.0, 44.0}, {1.5, 30.0}, {2.5, 6.0},   {8.0, 6.0},  {15.0, 7.5},
                    {30.0, 9.0}, {60.0, 9.5}, {120.0, 7.2}, {200.0, 7.2}};
-  p.vehicle_returns = {{172.0, 188.0, 2.6, 118.0}};
   return p;
 }
 
