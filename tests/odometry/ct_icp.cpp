@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <numbers>
 #include <random>
+#include <string>
 
 #include <radar_extract/odometry/ct_icp.hpp>
 
@@ -359,4 +362,172 @@ TEST_CASE("ct_icp: the drop-out check compares with the mean of recent scans") {
     const bool flagged = has(icp.register_cloud(thinned(5, 3)).status, scan_status::too_few_points);
     CHECK(flagged == (reference == 4));
   }
+}
+
+namespace {
+
+/// A scan of uniform noise: `n` points at random ranges and azimuths within 80 m.
+point_cloud noise_scan(std::int64_t t_start, std::int64_t stamp, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> range(2.0, 80.0), unit(0.0, 1.0);
+  point_cloud c;
+  c.scan_timestamp_us = stamp;
+  for (int i = 0; i < n; ++i) {
+    const auto a = static_cast<int>(unit(rng) * azimuths) % azimuths;
+    const double bearing = 2 * std::numbers::pi * (a + 0.5) / azimuths, r = range(rng);
+    radar_point p;
+    p.x_m = r * std::cos(bearing);
+    p.y_m = r * std::sin(bearing);
+    p.range_m = r;
+    p.azimuth_rad = bearing;
+    p.timestamp_us = t_start + (scan_us * (a + 1)) / azimuths;
+    p.azimuth_index = static_cast<std::uint32_t>(a);
+    c.push_back(p);
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("ct_icp: injected bad scans are flagged and corrupt neither the map nor what follows") {
+  // K-strongest-like density: ~1 point per 1 m voxel on structure, sparse elsewhere.
+  const auto world = scatter(2500, 120.0, 21);
+  const auto elsewhere = scatter(2500, 120.0, 77);  // a different place
+  const vec3<double> v(12.0, 0.0, 0.1);
+  auto truth = [&](std::int64_t t) {
+    return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t));
+  };
+  auto good = [&](int k) {
+    const std::int64_t t_start = k * scan_us;
+    return observe(world, t_start, t_start + scan_us / 2, truth);
+  };
+  struct injected {
+    const char* name;
+    std::function<point_cloud(int)> make;
+  };
+  const std::vector<injected> cases = {
+      {"empty",
+       [&](int k) {
+         point_cloud c;
+         c.scan_timestamp_us = k * scan_us + scan_us / 2;
+         return c;
+       }},
+      {"noise only",
+       [&](int k) { return noise_scan(k * scan_us, k * scan_us + scan_us / 2, 1200, 5); }},
+      {"a scan from elsewhere",
+       [&](int k) {
+         const std::int64_t t_start = k * scan_us;
+         return observe(elsewhere, t_start, t_start + scan_us / 2, truth);
+       }},
+  };
+  for (const auto& bad : cases) {
+    CAPTURE(bad.name);
+    for (bool keep_out : {true, false}) {
+      CAPTURE(keep_out);
+      ct_icp::settings s;
+      s.keep_flagged_scans_out_of_map = keep_out;
+      ct_icp icp(s);
+      double worst_after = 0.0;
+      bool bad_flagged = false;
+      for (int k = 0; k < 12; ++k) {
+        const bool inject = (k == 5 || k == 6);  // two bad scans in a row
+        const auto map_before = icp.submap().points();
+        const scan_result r = icp.register_cloud(inject ? bad.make(k) : good(k));
+        CHECK(r.pose3.matrix().allFinite());
+        if (inject) {
+          bad_flagged = r.status != scan_status::ok;
+          CHECK(bad_flagged);
+          // The flagged scan is placed with the prediction.
+          if (keep_out) CHECK(icp.submap().points() == map_before);
+        }
+        const vec3<double> rel =
+            se2_between<double>(truth(scan_us / 2), truth(k * scan_us + scan_us / 2));
+        if (k > 6)
+          worst_after = std::max(worst_after, std::hypot(r.pose.x - rel[0], r.pose.y - rel[1]));
+      }
+      MESSAGE(bad.name << (keep_out ? ", kept out of the map" : ", inserted into the map")
+                       << ": worst position error after the bad scans " << worst_after << " m");
+      if (keep_out) CHECK(worst_after < 0.05);
+    }
+  }
+}
+
+TEST_CASE("ct_icp: a long outage reseeds the map from the prediction") {
+  const auto world = scatter(2500, 120.0, 21);
+  const vec3<double> v(12.0, 0.0, 0.0);
+  auto truth = [&](std::int64_t t) {
+    return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t));
+  };
+  ct_icp::settings s;
+  s.reseed_map_after = 3;
+  ct_icp icp(s);
+  icp.start(0, {}, v, {});  // an empty map: every scan is flagged until the map is reseeded
+  std::vector<scan_status> status;
+  for (int k = 1; k <= 5; ++k)
+    status.push_back(
+        icp.register_cloud(observe(world, k * scan_us, k * scan_us + scan_us / 2, truth)).status);
+  CHECK(has(status[0], scan_status::too_few_points));
+  CHECK(has(status[2], scan_status::map_reseeded));
+  CHECK(status[3] == scan_status::ok);
+  CHECK_FALSE(icp.submap().empty());
+}
+
+TEST_CASE("ct_icp: timestamps that would overflow are input errors that change nothing") {
+  const auto world = jittered_grid(3.0, 70.0, 2);
+  ct_icp icp;
+  icp.start(0, {}, Eigen::Vector3d(10.0, 0.0, 0.0), world);
+  point_cloud c = observe(world, 0, scan_us / 2, [](std::int64_t t) {
+    return cv_extrapolate_pose<double>(vec3<double>::Zero(), vec3<double>(10.0, 0.0, 0.0),
+                                       1e-6 * static_cast<double>(t));
+  });
+  point_cloud bad = c;
+  bad[bad.size() / 2].timestamp_us = std::numeric_limits<std::int64_t>::max();
+  try {
+    (void)icp.register_cloud(bad);
+    FAIL("no error for a row time of INT64_MAX");
+  } catch (const input_error& e) {
+    const std::string what = e.what();
+    CHECK(what.find("timestamp_us") != std::string::npos);
+    CHECK(what.find(std::to_string(std::numeric_limits<std::int64_t>::max())) != std::string::npos);
+  }
+  point_cloud far = c;
+  far.scan_timestamp_us = std::numeric_limits<std::int64_t>::max();
+  CHECK_THROWS_AS((void)icp.register_cloud(far), input_error);
+  // The next, valid scan is registered as if the bad ones never came.
+  const scan_result r = icp.register_cloud(c);
+  CHECK(r.status == scan_status::ok);
+}
+
+TEST_CASE("ct_icp: settings out of range name the field, the value and the range") {
+  auto message = [](const ct_icp::settings& s) {
+    try {
+      ct_icp icp(s);
+    } catch (const input_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  ct_icp::settings s;
+  s.voxel_size_m = 1e-300;
+  const std::string m = message(s);
+  CHECK(m.find("voxel_size_m") != std::string::npos);
+  CHECK(m.find("1e-300") != std::string::npos);
+  CHECK(m.find("[0.01, 100]") != std::string::npos);
+  s = {};
+  s.initial_search_m = 1e9;  // the coarse search is quadratic in it: bounded
+  CHECK(message(s).find("initial_search_m") != std::string::npos);
+  s = {};
+  s.initial_search_m = 32.0;
+  s.voxel_size_m = 0.25;  // 128 voxels: too many positions
+  CHECK(message(s).find("[0, 8]") != std::string::npos);
+  s = {};
+  s.max_pair_distance_m = 1e9;
+  CHECK(message(s).find("max_pair_distance_m") != std::string::npos);
+  s = {};
+  s.voxel_size_m = std::nan("");
+  CHECK(message(s).find("voxel_size_m") != std::string::npos);
+  s = {};
+  CHECK(message(s).empty());
+  // The map itself refuses a voxel whose inverse would overflow the voxel index.
+  CHECK_THROWS_AS(voxel_submap(1e-300), input_error);
 }

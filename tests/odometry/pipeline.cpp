@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -27,8 +28,14 @@ TEST_CASE("pipeline: real Oxford scans with K-strongest, frame-to-frame error vs
     CHECK(std::isfinite(r.pose.x));
     if (i > 0) CHECK(r.matches > 100);
   }
-  double sum_t = 0.0, sum_r = 0.0;
+  double sum_t = 0.0, sum_r = 0.0, min_inliers = 1.0, max_offset = 0.0;
   const auto& res = odo.results();
+  for (std::size_t k = 2; k < res.size(); ++k) {
+    min_inliers = std::min(min_inliers, res[k].inlier_ratio);
+    max_offset = std::max(max_offset, res[k].prior_offset_m);
+  }
+  MESSAGE("Oxford tiny: lowest inlier ratio " << min_inliers << ", largest prior offset "
+                                              << max_offset << " m");
   for (std::size_t k = 1; k < res.size(); ++k) {
     const se2 est = res[k - 1].pose.inverse() * res[k].pose;
     const se2 gt = se2::from_se3(seq.relative_ground_truth()[k - 1]);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -23,6 +24,7 @@
 #include <radar_extract/odometry/knot_prior.hpp>
 #include <radar_extract/odometry/point_to_point_cost.hpp>
 #include <radar_extract/odometry/pose_prior.hpp>
+#include <radar_extract/odometry/scan_points_cost.hpp>
 #include <radar_extract/odometry/scan_result.hpp>
 #include <radar_extract/odometry/se2_lie.hpp>
 #include <radar_extract/odometry/velocity_prior.hpp>
@@ -32,8 +34,23 @@
 
 namespace radar_extract::odometry {
 
+/// A setting's value for messages: shortest text that reads back as the same double.
+[[nodiscard]] inline std::string fmt_value(double v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::string("?");
+}
+
 /// Robust loss on the point-to-point distance (applied as IRLS weights per point).
 enum class robust_loss { l2, cauchy, huber };
+
+/// In which order a scan's points enter the sub-map. With the `first` map point rule the first
+/// point of a voxel stays, so the order decides which return represents the voxel. `azimuth`:
+/// in azimuth (time) order, so a target smeared over several azimuths by the beam width is
+/// kept at its earliest azimuth, a tangential bias that turns into a heading bias
+/// (docs/odometry.md, "The Oxford heading bias"); `strongest`: strongest return first, i.e.
+/// the beam's peak, with ties in azimuth order.
+enum class map_insert_order { azimuth, strongest };
 
 /// @brief Continuous-time point-to-point ICP against a sub-map of recent scans, with a WNOA
 /// motion prior (paper Sec. III-A). One window per scan: knot k at the end of the previous
@@ -52,6 +69,8 @@ class ct_icp {
     /// What a refreshed map point becomes: the first point kept (vtr3), the centroid of the
     /// merged points, of those in the life window, or the one nearest the voxel centre.
     map_point_rule map_rule = map_point_rule::first;
+    /// Which of a scan's returns in a voxel enters the map first (`map_insert_order`).
+    map_insert_order insert_order = map_insert_order::strongest;
     double max_pair_distance_m = 5.0;  ///< association gate
     robust_loss loss = robust_loss::cauchy;
     double loss_scale_m = 1.0;  ///< Cauchy / Huber k
@@ -117,18 +136,65 @@ class ct_icp {
     /// (and headings within `initial_search_rad`) for the best overlap first; 0 turns it off.
     double initial_search_m = 8.0;
     double initial_search_rad = 0.1;  ///< heading half-range of that search
+    /// A flagged scan (`too_few_points`, `too_few_matches`, `diverged`, `inconsistent`) is
+    /// placed with the prediction; true keeps its points out of the sub-map and does not age
+    /// the map, so a bad scan cannot corrupt what the next scans register against.
+    bool keep_flagged_scans_out_of_map = true;
+    /// After this many flagged scans in a row the map is rebuilt from the current scan placed
+    /// with the prediction (the old map may have gone out of view); 0: never.
+    int reseed_map_after = 4;
+    /// The solved end pose may differ from the constant-velocity prediction by at most this
+    /// much (m, deg) per scan; more is flagged `inconsistent` and the prediction is used.
+    double max_prior_offset_m = 2.0;
+    double max_prior_offset_deg = 20.0;
+    /// At least this fraction of the matched points must end within `loss_scale_m` of their
+    /// map point; fewer is flagged `inconsistent` (noise or a scan from elsewhere). 0: off.
+    double min_inlier_ratio = 0.0;
 
-    /// Throws input_error naming the first bad field.
+    /// Upper bounds of the settings that drive quadratic or memory-heavy work (and the lower
+    /// bound of the voxel, whose inverse scales every voxel index).
+    static constexpr double min_voxel_size_m = 0.01, max_voxel_size_m = 100.0;
+    /// The coarse search visits (2 r / half a voxel)^2 translations: at most 32 m and at most
+    /// 32 voxels (8 m with 0.25 m voxels, ~5 s); 0.3 rad of heading (61 steps).
+    static constexpr double max_initial_search_m = 32.0;
+    static constexpr double max_initial_search_voxels = 32.0;
+    static constexpr double max_initial_search_rad = 0.3;
+    /// A nearest-neighbour query walks up to (2 gate / voxel)^2 voxels: at most 50 m and at
+    /// most 100 voxels.
+    static constexpr double max_pair_distance_limit_m = 50.0;
+    static constexpr double max_pair_distance_voxels = 100.0;
+    static constexpr int max_lifetime_scans = 1000;
+    static constexpr std::size_t max_points_per_voxel_limit = 1000;
+    static constexpr int max_iteration_limit = 1000;
+
+    /// Throws input_error naming the first bad field, its value and the allowed range.
     void validate() const {
       auto bad = [](const char* field, const char* why) {
         throw input_error(std::string("ct_icp::settings.") + field, why);
       };
-      if (!(voxel_size_m > 0.0)) bad("voxel_size_m", "must be positive");
-      if (map_lifetime_scans < 1) bad("map_lifetime_scans", "must be >= 1");
-      if (max_points_per_voxel < 1) bad("max_points_per_voxel", "must be >= 1");
-      if (!(min_point_spacing_m >= 0.0) || !std::isfinite(min_point_spacing_m))
-        bad("min_point_spacing_m", "must be >= 0 and finite");
-      if (!(max_pair_distance_m > 0.0)) bad("max_pair_distance_m", "must be positive");
+      auto range = [](const char* field, double v, double lo, double hi) {
+        if (v >= lo && v <= hi) return;
+        throw input_error(std::string("ct_icp::settings.") + field,
+                          fmt_value(v) + " is outside the allowed range [" + fmt_value(lo) + ", " +
+                              fmt_value(hi) + "]");
+      };
+      range("voxel_size_m", voxel_size_m, min_voxel_size_m, max_voxel_size_m);
+      range("map_lifetime_scans", map_lifetime_scans, 1, max_lifetime_scans);
+      range("max_points_per_voxel", static_cast<double>(max_points_per_voxel), 1,
+            static_cast<double>(max_points_per_voxel_limit));
+      range("min_point_spacing_m", min_point_spacing_m, 0.0, max_voxel_size_m);
+      range("max_pair_distance_m", max_pair_distance_m, 1e-3, max_pair_distance_limit_m);
+      range("initial_search_m", initial_search_m, 0.0,
+            std::min(max_initial_search_m, max_initial_search_voxels * voxel_size_m));
+      range("max_pair_distance_m", max_pair_distance_m, 1e-3,
+            std::min(max_pair_distance_limit_m, max_pair_distance_voxels * voxel_size_m));
+      range("initial_search_rad", initial_search_rad, 0.0, max_initial_search_rad);
+      range("max_iterations", max_iterations, 1, max_iteration_limit);
+      range("solver_iterations", solver_iterations, 1, max_iteration_limit);
+      range("reseed_map_after", reseed_map_after, 0, max_iteration_limit);
+      range("max_prior_offset_m", max_prior_offset_m, 1e-3, 1e3);
+      range("max_prior_offset_deg", max_prior_offset_deg, 1e-3, 180.0);
+      range("min_inlier_ratio", min_inlier_ratio, 0.0, 1.0);
       if (!(loss_scale_m > 0.0)) bad("loss_scale_m", "must be positive");
       if (!(marginal_scale > 0.0) || !std::isfinite(marginal_scale))
         bad("marginal_scale", "must be positive and finite");
@@ -148,7 +214,6 @@ class ct_icp {
       if (points_reference_scans < 1) bad("points_reference_scans", "must be >= 1");
       if (min_iterations < 1 || max_iterations < min_iterations)
         bad("min_iterations/max_iterations", "need 1 <= min <= max");
-      if (solver_iterations < 1) bad("solver_iterations", "must be >= 1");
       if (!(converge_translation_m > 0.0) || !(converge_rotation_rad > 0.0))
         bad("converge_*", "thresholds must be positive");
       if (!(degeneracy_ratio >= 0.0) || degeneracy_ratio >= 1.0)
@@ -207,11 +272,11 @@ class ct_icp {
       return out;
     }
 
-    const std::int64_t t_end = std::max({cloud.scan_timestamp_us, prep.t_max, prev_->t_us + 1});
     if (cloud.scan_timestamp_us < prev_->t_us - max_overlap_us)
       throw input_error("ct_icp::register_cloud: scan_timestamp_us",
                         "time went backwards (" + std::to_string(cloud.scan_timestamp_us) +
                             " after a scan ending at " + std::to_string(prev_->t_us) + ")");
+    const std::int64_t t_end = std::max({cloud.scan_timestamp_us, prep.t_max, prev_->t_us + 1});
     window w;
     if (scans_ == 1 && s_.bootstrap) {
       // The first scan entered the map distorted by its unknown motion. Scan 2 is distorted
@@ -282,10 +347,22 @@ class ct_icp {
     out.converged = w.converged;
     out.status = w.status;
     fallbacks_in_row_ = w.fallback ? fallbacks_in_row_ + 1 : 0;
-    remember_points(prep.q.size());
+    out.inlier_ratio = w.inlier_ratio;
+    out.prior_offset_m = w.prior_offset_m;
+    out.prior_offset_rad = w.prior_offset_rad;
 
     const auto tm = clock::now();
-    update_map(prep, *prev_, w, true);
+    if (!w.fallback || !s_.keep_flagged_scans_out_of_map) {
+      remember_points(prep.q.size());
+      update_map(prep, *prev_, w, true);
+    } else if (s_.reseed_map_after > 0 && fallbacks_in_row_ >= s_.reseed_map_after) {
+      // The old map has not matched for several scans: start again from this scan.
+      remember_points(prep.q.size());
+      map_.clear();
+      update_map(prep, *prev_, w, false);
+      out.status = out.status | scan_status::map_reseeded;
+      fallbacks_in_row_ = 0;
+    }
     out.times.map_ms = ms_since(tm);
     *prev_ = knot{t_end, w.pose1, w.vel1};
     ++scans_;
@@ -317,6 +394,10 @@ class ct_icp {
  private:
   using clock = std::chrono::steady_clock;
   static constexpr std::int64_t max_overlap_us = 1'000'000;
+  /// Row times farther than this from their scan's stamp are an input error.
+  static constexpr std::int64_t max_point_offset_us = 10'000'000;
+  /// Scan stamps beyond +-2^62 us (146 000 years) are an input error: differences stay exact.
+  static constexpr std::int64_t max_timestamp_us = std::int64_t{1} << 62;
   static constexpr double locked_information = 1e12;  ///< a locked pose, as information
 
   struct knot {
@@ -333,6 +414,8 @@ class ct_icp {
     int iterations = 0;
     bool converged = false;
     bool fallback = false;
+    double inlier_ratio = 0.0;
+    double prior_offset_m = 0.0, prior_offset_rad = 0.0;
     scan_status status = scan_status::ok;
     std::optional<knot_matrix> marginal;  ///< information of knot k1 (marginalize_previous)
   };
@@ -347,6 +430,7 @@ class ct_icp {
   struct prepared {
     std::vector<Eigen::Vector2d> q;        ///< sensor-frame points
     std::vector<Eigen::Vector2d> ray;      ///< unit rays (Doppler)
+    std::vector<float> intensity;          ///< per point (map insertion order)
     std::vector<std::int64_t> group_t;     ///< per group: time
     std::vector<std::size_t> group_begin;  ///< per group: first point; size groups+1
     std::int64_t t_max = 0;
@@ -370,6 +454,22 @@ class ct_icp {
       pts.push_back(&p);
     }
     const std::int64_t t_scan = cloud.scan_timestamp_us;
+    // A point's azimuth time must lie near its scan's stamp; checked before any arithmetic on
+    // it (a row stamp of INT64_MAX would overflow) and before the state changes.
+    if (t_scan < -max_timestamp_us || t_scan > max_timestamp_us)
+      throw input_error("ct_icp::register_cloud: scan_timestamp_us",
+                        std::to_string(t_scan) + " is outside the allowed range [" +
+                            std::to_string(-max_timestamp_us) + ", " +
+                            std::to_string(max_timestamp_us) + "] us");
+    for (const radar_point* p : pts)
+      if (p->timestamp_us < t_scan - max_point_offset_us ||
+          p->timestamp_us > t_scan + max_point_offset_us)
+        throw input_error("ct_icp::register_cloud: point timestamp_us",
+                          "azimuth row " + std::to_string(p->azimuth_index) + " of the scan at " +
+                              std::to_string(t_scan) + " us has time " +
+                              std::to_string(p->timestamp_us) + " us, more than " +
+                              std::to_string(max_point_offset_us / 1'000'000) +
+                              " s from the scan's stamp");
     // Without motion compensation every point takes one time: the middle of the scan's
     // azimuth times, not the stamp (an Oxford stamp is the first azimuth, where knot k sits
     // locked, so a rigid scan placed there could not move the solution at all).
@@ -391,10 +491,12 @@ class ct_icp {
     out.t_max = t_scan;
     out.q.reserve(pts.size());
     out.ray.reserve(pts.size());
+    out.intensity.reserve(pts.size());
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const Eigen::Vector2d q(pts[i]->x_m, pts[i]->y_m);
       out.q.push_back(q);
       out.ray.push_back(q.normalized());
+      out.intensity.push_back(pts[i]->intensity);
       const std::int64_t t = time_of(pts[i]);
       out.t_max = std::max(out.t_max, pts[i]->timestamp_us);
       if (out.group_t.empty() || out.group_t.back() != t) {
@@ -551,15 +653,17 @@ class ct_icp {
     options.minimizer_progress_to_stdout = false;
     options.num_threads = 1;
     const double gate = s_.max_pair_distance_m;
-    std::vector<std::vector<point_match>> matches(groups);
+    const double inlier_sq = s_.loss_scale_m * s_.loss_scale_m;
+    std::vector<point_match> matches;
     std::vector<Eigen::Vector2d> matched_map;
     for (int it = 1; it <= s_.max_iterations; ++it) {
       // Association: undistort every point with the current trajectory and find its neighbour.
       auto ta = clock::now();
-      std::size_t count = 0;
+      std::size_t count = 0, inliers = 0;
       matched_map.clear();
+      auto cost = std::make_unique<scan_points_cost>();
       for (std::size_t g = 0; g < groups; ++g) {
-        matches[g].clear();
+        matches.clear();
         const vec3<double> pose = when[g].pose<double>(w.pose0, w.vel0, w.pose1, w.vel1);
         const vec3<double> vel = s_.doppler_beta == 0.0
                                      ? vec3<double>::Zero()
@@ -571,14 +675,17 @@ class ct_icp {
                                       pose[1] + s * q.x() + c * q.y());
           const auto nb = map_.nearest(world, gate);
           if (!nb) continue;
-          matches[g].push_back(
+          matches.push_back(
               {q.x(), q.y(), nb->point.x(), nb->point.y(), std::sqrt(weight_of(nb->distance_sq))});
           matched_map.push_back(nb->point);
           ++count;
+          if (nb->distance_sq < inlier_sq) ++inliers;
         }
+        cost->add_azimuth(when[g], matches);
       }
       times.association_ms += ms_since(ta);
       w.matches = count;
+      w.inlier_ratio = count > 0 ? static_cast<double>(inliers) / static_cast<double>(count) : 0.0;
       w.iterations = it;
       if (count < s_.min_matches ||
           static_cast<double>(count) < s_.min_matched_ratio * static_cast<double>(n)) {
@@ -606,11 +713,7 @@ class ct_icp {
         problem.AddResidualBlock(
             velocity_prior::make_cost({k0.vel[0], k0.vel[1], k0.vel[2]}, s_.velocity_prior_sigma),
             nullptr, v0);
-        for (std::size_t g = 0; g < groups; ++g) {
-          if (matches[g].empty()) continue;
-          problem.AddResidualBlock(azimuth_points_cost::make_cost(when[g], std::move(matches[g])),
-                                   nullptr, p0, v0, p1, v1);
-        }
+        problem.AddResidualBlock(cost.release(), nullptr, p0, v0, p1, v1);
         ceres::Solver::Summary summary;
         ceres::Solve(options, &problem, &summary);
         times.solve_ms += ms_since(ts);
@@ -644,6 +747,17 @@ class ct_icp {
     if ((s_.gate_reset_after == 0 || fallbacks_in_row_ < s_.gate_reset_after) &&
         (jumped(w.vel1, k0.vel) || jumped(w.vel0, k0.vel))) {
       fall_back(scan_status::diverged);
+      return w;
+    }
+    // Against the motion prior: how far the solution moved the predicted end pose, and how
+    // many points it explains. Not during the bootstrap (no velocity to predict with yet).
+    const vec3<double> off = se2_between<double>(pred_pose, w.pose1);
+    w.prior_offset_m = off.head<2>().norm();
+    w.prior_offset_rad = std::abs(wrap(off[2]));
+    if (scans_ >= 2 && (w.prior_offset_m > s_.max_prior_offset_m ||
+                        w.prior_offset_rad > s_.max_prior_offset_deg * std::numbers::pi / 180.0 ||
+                        w.inlier_ratio < s_.min_inlier_ratio)) {
+      fall_back(scan_status::inconsistent);
       return w;
     }
     if (!w.converged) w.status = w.status | scan_status::not_converged;
@@ -736,6 +850,17 @@ class ct_icp {
         const Eigen::Vector2d q = corrected(prep, i, vel);
         world.emplace_back(pose[0] + c * q.x() - s * q.y(), pose[1] + s * q.x() + c * q.y());
       }
+    }
+    if (s_.insert_order == map_insert_order::strongest) {
+      std::vector<std::size_t> order(world.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return prep.intensity[a] > prep.intensity[b];
+      });
+      std::vector<Eigen::Vector2d> sorted;
+      sorted.reserve(world.size());
+      for (std::size_t i : order) sorted.push_back(world[i]);
+      world = std::move(sorted);
     }
     map_.insert(world);
   }

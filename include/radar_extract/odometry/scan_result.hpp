@@ -20,7 +20,10 @@ enum class scan_status : std::uint32_t {
   too_few_matches = 1U << 2U,  ///< fewer matches than `min_matches`/ratio: prior only
   degenerate = 1U << 3U,       ///< geometry leaves a direction unobserved: prior fills it
   diverged = 1U << 4U,         ///< the solve failed, went non-finite or jumped: prior only
-  not_converged = 1U << 5U     ///< the ICP loop hit its iteration cap (result kept)
+  not_converged = 1U << 5U,    ///< the ICP loop hit its iteration cap (result kept)
+  /// the solution moved the predicted pose too far or explains too few points: prior only
+  inconsistent = 1U << 6U,
+  map_reseeded = 1U << 7U  ///< flagged too long: the sub-map was rebuilt from this scan
 };
 
 /// Combines flags.
@@ -36,10 +39,11 @@ enum class scan_status : std::uint32_t {
 
 /// A readable list of the flags, e.g. "degenerate|not_converged", or "ok".
 [[nodiscard]] inline std::string to_string(scan_status s) {
-  static constexpr const char* names[] = {"first_scan", "too_few_points", "too_few_matches",
-                                          "degenerate", "diverged",       "not_converged"};
+  static constexpr const char* names[] = {"first_scan",   "too_few_points", "too_few_matches",
+                                          "degenerate",   "diverged",       "not_converged",
+                                          "inconsistent", "map_reseeded"};
   std::string out;
-  for (std::uint32_t i = 0; i < 6; ++i)
+  for (std::uint32_t i = 0; i < 8; ++i)
     if ((static_cast<std::uint32_t>(s) >> i) & 1U)
       out += (out.empty() ? "" : "|") + std::string(names[i]);
   return out.empty() ? "ok" : out;
@@ -66,6 +70,10 @@ struct scan_result {
   std::size_t matches = 0;      ///< associations in the last ICP step
   int iterations = 0;           ///< ICP steps (association + solve)
   bool converged = false;       ///< the pose change fell below the thresholds
+  /// Of the last association's matches, the fraction within `loss_scale_m` of their map point.
+  double inlier_ratio = 0.0;
+  double prior_offset_m = 0.0;    ///< solved end pose vs the constant-velocity prediction
+  double prior_offset_rad = 0.0;  ///< the same in heading (absolute)
   scan_status status = scan_status::ok;
   stage_times times;
 };

@@ -53,12 +53,19 @@ namespace radar_extract::odometry {
           "max_points_per_voxel",
           "min_point_spacing_m",
           "points_reference_scans",
-          "map_point_rule"};
+          "map_point_rule",
+          "map_insert_order",
+          "initial_search_rad",
+          "keep_flagged_scans_out_of_map",
+          "reseed_map_after",
+          "max_prior_offset_m",
+          "max_prior_offset_deg",
+          "min_inlier_ratio"};
 }
 
 /// @brief Sets one `ct_icp::settings` field from text (`loss`: l2|cauchy|huber,
-/// `interpolation`: gp|cv, `map_point_rule`: first|centroid|window_centroid|closest_to_centre|
-/// first_scan_centroid,
+/// `interpolation`: gp|cv, `map_insert_order`: azimuth|latest_azimuth|strongest,
+/// `map_point_rule`: first|centroid|window_centroid|closest_to_centre|first_scan_centroid,
 /// booleans: true|false|1|0|on|off|yes|no; integers must fit an int). Throws input_error
 /// naming the key.
 inline void apply_parameter(ct_icp::settings& s, std::string_view key, std::string_view value) {
@@ -168,8 +175,27 @@ inline void apply_parameter(ct_icp::settings& s, std::string_view key, std::stri
       throw input_error(
           where, "not first|centroid|window_centroid|closest_to_centre|first_scan_centroid: '" +
                      std::string(value) + "'");
+  } else if (key == "map_insert_order") {
+    if (value == "azimuth")
+      s.insert_order = map_insert_order::azimuth;
+    else if (value == "strongest")
+      s.insert_order = map_insert_order::strongest;
+    else
+      throw input_error(where, "not azimuth|strongest: '" + std::string(value) + "'");
   } else if (key == "converge_rotation_deg")
     s.converge_rotation_rad = real() * std::numbers::pi / 180.0;
+  else if (key == "initial_search_rad")
+    s.initial_search_rad = real();
+  else if (key == "keep_flagged_scans_out_of_map")
+    s.keep_flagged_scans_out_of_map = boolean();
+  else if (key == "reseed_map_after")
+    s.reseed_map_after = static_cast<int>(whole());
+  else if (key == "max_prior_offset_m")
+    s.max_prior_offset_m = real();
+  else if (key == "max_prior_offset_deg")
+    s.max_prior_offset_deg = real();
+  else if (key == "min_inlier_ratio")
+    s.min_inlier_ratio = real();
   else {
     std::string names;
     for (const auto& n : settings_parameter_names()) names += (names.empty() ? "" : ", ") + n;

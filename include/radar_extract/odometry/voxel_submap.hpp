@@ -47,6 +47,8 @@ struct neighbor {
 /// as no farther ring can hold a closer point, so it is exact within the gate.
 class voxel_submap {
  public:
+  static constexpr double min_voxel_m = 0.01;   ///< smallest voxel edge accepted
+  static constexpr double max_voxel_m = 100.0;  ///< largest voxel edge accepted
   /// @param voxel_size_m voxel edge (> 0), 1 m by default
   /// @param lifetime_scans scans a point survives without being refreshed (>= 1), 3 by default
   /// @param max_points_per_voxel points kept per voxel (>= 1)
@@ -61,8 +63,9 @@ class voxel_submap {
         max_points_(max_points_per_voxel),
         min_spacing_sq_(min_spacing_m * min_spacing_m),
         rule_(rule) {
-    if (!(voxel_size_m > 0.0) || !std::isfinite(voxel_size_m))
-      throw input_error("voxel_submap: voxel_size_m", "must be positive and finite");
+    if (!(voxel_size_m >= min_voxel_m) || !(voxel_size_m <= max_voxel_m))
+      throw input_error("voxel_submap: voxel_size_m",
+                        std::to_string(voxel_size_m) + " is outside the allowed range [0.01, 100]");
     if (lifetime_scans < 1) throw input_error("voxel_submap: lifetime_scans", "must be >= 1");
     if (max_points_per_voxel < 1)
       throw input_error("voxel_submap: max_points_per_voxel", "must be >= 1");
@@ -294,9 +297,14 @@ class voxel_submap {
     }
   };
 
-  // floor, not truncation: the voxel at the origin must not be twice as wide.
+  // floor, not truncation: the voxel at the origin must not be twice as wide. Clamped so
+  // that a far (or huge) coordinate cannot overflow the conversion; keys wrap at 2^32 voxels.
   [[nodiscard]] std::int64_t index_of(double v) const noexcept {
-    return static_cast<std::int64_t>(std::floor(v * inv_voxel_));
+    const double f = std::floor(v * inv_voxel_);
+    constexpr double limit = 4.0e18;
+    if (!(f > -limit)) return static_cast<std::int64_t>(-limit);
+    if (!(f < limit)) return static_cast<std::int64_t>(limit);
+    return static_cast<std::int64_t>(f);
   }
   [[nodiscard]] static std::uint64_t pack(std::int64_t ix, std::int64_t iy) noexcept {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32U) |

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include <ceres/cost_function.h>
+#include <ceres/jet.h>
+
+#include <radar_extract/odometry/gp_interpolation.hpp>
+#include <radar_extract/odometry/point_to_point_cost.hpp>
+#include <radar_extract/odometry/se2_lie.hpp>
+
+namespace radar_extract::odometry {
+
+/// @brief The point-to-point residuals of a whole scan in one Ceres cost: the same residuals
+/// as one `azimuth_points_cost` per azimuth, r_i = sqrt(w_i) (m_i - T(t_a) q_i), but evaluated
+/// faster. The knot terms shared by every azimuth (xi_21 = log(T_k^-1 T_k1) and
+/// J_r^-1(xi_21) V_k1) are formed once per evaluation, the azimuth pose once per azimuth with
+/// Jets of 12, and each point's Jacobian is chained by hand from the pose's 3x12 Jacobian
+/// (no Jets per point); residual-only evaluations use plain doubles. One residual block
+/// instead of one per azimuth also removes Ceres' per-block overhead.
+/// Blocks: pose_k[3], vel_k[3], pose_k1[3], vel_k1[3].
+class scan_points_cost final : public ceres::CostFunction {
+ public:
+  /// Collects the azimuths; call `add_azimuth` for each, then hand it to Ceres.
+  scan_points_cost() {
+    mutable_parameter_block_sizes()->assign({3, 3, 3, 3});
+    set_num_residuals(0);
+  }
+
+  /// Adds one azimuth's matched points (nothing is added for an empty list).
+  void add_azimuth(const window_time& when, const std::vector<point_match>& matches) {
+    if (matches.empty()) return;
+    groups_.push_back({when, matches_.size(), matches_.size() + matches.size()});
+    matches_.insert(matches_.end(), matches.begin(), matches.end());
+    set_num_residuals(static_cast<int>(2 * matches_.size()));
+  }
+
+  /// Number of matched points.
+  [[nodiscard]] std::size_t size() const noexcept { return matches_.size(); }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const bool want_jacobians =
+        jacobians != nullptr && (jacobians[0] != nullptr || jacobians[1] != nullptr ||
+                                 jacobians[2] != nullptr || jacobians[3] != nullptr);
+    if (!want_jacobians) {
+      evaluate_values(parameters, residuals);
+      return true;
+    }
+    using jet = ceres::Jet<double, 12>;
+    vec3<jet> p0, v0, p1, v1;
+    for (int k = 0; k < 3; ++k) {
+      p0[k] = jet(parameters[0][k], k);
+      v0[k] = jet(parameters[1][k], 3 + k);
+      p1[k] = jet(parameters[2][k], 6 + k);
+      v1[k] = jet(parameters[3][k], 9 + k);
+    }
+    const shared_terms<jet> shared = shared_of(p0, p1, v1);
+    for (const group& g : groups_) {
+      const vec3<jet> pose = pose_of(g.when, p0, v0, p1, v1, shared);
+      const double c = std::cos(pose[2].a), s = std::sin(pose[2].a);
+      for (std::size_t i = g.begin; i < g.end; ++i) {
+        const point_match& m = matches_[i];
+        const double wx = pose[0].a + c * m.qx - s * m.qy;
+        const double wy = pose[1].a + s * m.qx + c * m.qy;
+        residuals[2 * i] = m.sqrt_weight * (m.mx - wx);
+        residuals[2 * i + 1] = m.sqrt_weight * (m.my - wy);
+        // d(world)/d(theta) of this point; d(world)/d(x, y) is the identity.
+        const double dx_dth = -s * m.qx - c * m.qy;
+        const double dy_dth = c * m.qx - s * m.qy;
+        for (int b = 0; b < 4; ++b) {
+          double* jb = jacobians[b];
+          if (jb == nullptr) continue;
+          for (std::size_t k = 0; k < 3; ++k) {
+            const auto j = static_cast<Eigen::Index>(3 * static_cast<std::size_t>(b) + k);
+            const double dth = pose[2].v[j];
+            jb[(2 * i) * 3 + k] = -m.sqrt_weight * (pose[0].v[j] + dx_dth * dth);
+            jb[(2 * i + 1) * 3 + k] = -m.sqrt_weight * (pose[1].v[j] + dy_dth * dth);
+          }
+        }
+      }
+    }
+    return true;
+  }
+
+ private:
+  struct group {
+    window_time when;
+    std::size_t begin = 0, end = 0;  ///< range in matches_
+  };
+  template <class T>
+  struct shared_terms {
+    vec3<T> xi21;
+    vec3<T> jinv_v1;
+  };
+
+  template <class T>
+  [[nodiscard]] static shared_terms<T> shared_of(const vec3<T>& p0, const vec3<T>& p1,
+                                                 const vec3<T>& v1) {
+    shared_terms<T> out;
+    out.xi21 = se2_log<T>(se2_between<T>(p0, p1));
+    out.jinv_v1 = se2_right_jacobian_inverse<T>(out.xi21) * v1;
+    return out;
+  }
+
+  // The same pose as window_time::pose (gp_interpolate_pose) with the shared terms reused.
+  template <class T>
+  [[nodiscard]] static vec3<T> pose_of(const window_time& when, const vec3<T>& p0,
+                                       const vec3<T>& v0, const vec3<T>& p1, const vec3<T>& v1,
+                                       const shared_terms<T>& shared) {
+    if (when.how != window_time::kind::gp) return when.pose<T>(p0, v0, p1, v1);
+    return se2_compose<T>(p0,
+                          se2_exp<T>(gp_local<T>(shared.xi21, shared.jinv_v1, v0, when.weights)));
+  }
+
+  void evaluate_values(double const* const* parameters, double* residuals) const {
+    const vec3<double> p0(parameters[0][0], parameters[0][1], parameters[0][2]);
+    const vec3<double> v0(parameters[1][0], parameters[1][1], parameters[1][2]);
+    const vec3<double> p1(parameters[2][0], parameters[2][1], parameters[2][2]);
+    const vec3<double> v1(parameters[3][0], parameters[3][1], parameters[3][2]);
+    const shared_terms<double> shared = shared_of(p0, p1, v1);
+    for (const group& g : groups_) {
+      const vec3<double> pose = pose_of(g.when, p0, v0, p1, v1, shared);
+      const double c = std::cos(pose[2]), s = std::sin(pose[2]);
+      for (std::size_t i = g.begin; i < g.end; ++i) {
+        const point_match& m = matches_[i];
+        residuals[2 * i] = m.sqrt_weight * (m.mx - (pose[0] + c * m.qx - s * m.qy));
+        residuals[2 * i + 1] = m.sqrt_weight * (m.my - (pose[1] + s * m.qx + c * m.qy));
+      }
+    }
+  }
+
+  std::vector<group> groups_;
+  std::vector<point_match> matches_;
+};
+
+}  // namespace radar_extract::odometry
