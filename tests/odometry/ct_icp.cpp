@@ -402,7 +402,7 @@ TEST_CASE("ct_icp: injected bad scans are flagged and corrupt neither the map no
     return observe(world, t_start, t_start + scan_us / 2, truth);
   };
   struct injected {
-    const char* name;
+    std::string name;
     std::function<point_cloud(int)> make;
   };
   const std::vector<injected> cases = {
@@ -434,6 +434,9 @@ TEST_CASE("ct_icp: injected bad scans are flagged and corrupt neither the map no
         const auto map_before = icp.submap().points();
         const scan_result r = icp.register_cloud(inject ? bad.make(k) : good(k));
         CHECK(r.pose3.matrix().allFinite());
+        if (inject)
+          MESSAGE(bad.name << " at scan " << k << ": " << to_string(r.status) << ", inliers "
+                           << r.inlier_ratio << ", offset " << r.prior_offset_m << " m");
         if (inject) {
           bad_flagged = r.status != scan_status::ok;
           CHECK(bad_flagged);

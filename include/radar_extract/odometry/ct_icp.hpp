@@ -48,9 +48,10 @@ enum class robust_loss { l2, cauchy, huber };
 /// point of a voxel stays, so the order decides which return represents the voxel. `azimuth`:
 /// in azimuth (time) order, so a target smeared over several azimuths by the beam width is
 /// kept at its earliest azimuth, a tangential bias that turns into a heading bias
-/// (docs/odometry.md, "The Oxford heading bias"); `strongest`: strongest return first, i.e.
-/// the beam's peak, with ties in azimuth order.
-enum class map_insert_order { azimuth, strongest };
+/// (docs/odometry.md, "The Oxford heading bias"); `latest_azimuth`: the reverse (the latest
+/// azimuth is kept; a diagnosis of that bias); `strongest`: strongest return first, i.e. the
+/// beam's peak, with ties in azimuth order.
+enum class map_insert_order { azimuth, latest_azimuth, strongest };
 
 /// @brief Continuous-time point-to-point ICP against a sub-map of recent scans, with a WNOA
 /// motion prior (paper Sec. III-A). One window per scan: knot k at the end of the previous
@@ -70,7 +71,7 @@ class ct_icp {
     /// merged points, of those in the life window, or the one nearest the voxel centre.
     map_point_rule map_rule = map_point_rule::first;
     /// Which of a scan's returns in a voxel enters the map first (`map_insert_order`).
-    map_insert_order insert_order = map_insert_order::strongest;
+    map_insert_order insert_order = map_insert_order::azimuth;
     double max_pair_distance_m = 5.0;  ///< association gate
     robust_loss loss = robust_loss::cauchy;
     double loss_scale_m = 1.0;  ///< Cauchy / Huber k
@@ -149,7 +150,8 @@ class ct_icp {
     double max_prior_offset_deg = 20.0;
     /// At least this fraction of the matched points must end within `loss_scale_m` of their
     /// map point; fewer is flagged `inconsistent` (noise or a scan from elsewhere). 0: off.
-    double min_inlier_ratio = 0.0;
+    /// Real scans stay above 0.8 (Oxford K-strongest), noise and other places fall below.
+    double min_inlier_ratio = 0.4;
 
     /// Upper bounds of the settings that drive quadratic or memory-heavy work (and the lower
     /// bound of the voxel, whose inverse scales every voxel index).
@@ -351,13 +353,13 @@ class ct_icp {
     out.prior_offset_m = w.prior_offset_m;
     out.prior_offset_rad = w.prior_offset_rad;
 
+    remember_points(prep.q.size());
+
     const auto tm = clock::now();
     if (!w.fallback || !s_.keep_flagged_scans_out_of_map) {
-      remember_points(prep.q.size());
       update_map(prep, *prev_, w, true);
     } else if (s_.reseed_map_after > 0 && fallbacks_in_row_ >= s_.reseed_map_after) {
       // The old map has not matched for several scans: start again from this scan.
-      remember_points(prep.q.size());
       map_.clear();
       update_map(prep, *prev_, w, false);
       out.status = out.status | scan_status::map_reseeded;
@@ -861,6 +863,8 @@ class ct_icp {
       sorted.reserve(world.size());
       for (std::size_t i : order) sorted.push_back(world[i]);
       world = std::move(sorted);
+    } else if (s_.insert_order == map_insert_order::latest_azimuth) {
+      std::reverse(world.begin(), world.end());
     }
     map_.insert(world);
   }

@@ -178,10 +178,13 @@ inline void apply_parameter(ct_icp::settings& s, std::string_view key, std::stri
   } else if (key == "map_insert_order") {
     if (value == "azimuth")
       s.insert_order = map_insert_order::azimuth;
+    else if (value == "latest_azimuth")
+      s.insert_order = map_insert_order::latest_azimuth;
     else if (value == "strongest")
       s.insert_order = map_insert_order::strongest;
     else
-      throw input_error(where, "not azimuth|strongest: '" + std::string(value) + "'");
+      throw input_error(where,
+                        "not azimuth|latest_azimuth|strongest: '" + std::string(value) + "'");
   } else if (key == "converge_rotation_deg")
     s.converge_rotation_rad = real() * std::numbers::pi / 180.0;
   else if (key == "initial_search_rad")
