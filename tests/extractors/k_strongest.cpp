@@ -27,16 +27,18 @@ std::map<std::uint32_t, std::vector<float>> intensities_by_azimuth(const rx::poi
 
 }  // namespace
 
-TEST_CASE("k_strongest equals the stable reference and matches the authors' sort up to ties") {
+TEST_CASE("k_strongest as coded equals the authors' std::sort, paper the nearer-bin rule") {
   for (unsigned seed = 1; seed <= 6; ++seed) {
     const auto scan = rx::test::random_scan(24, 900, seed, 0.0596, -0.31);
     for (const auto mode : {fidelity::as_coded, fidelity::paper}) {
       const k_strongest ks{seed % 3 == 0 ? 1U : 3U + seed, 0.30, 2.0, 40.0, mode};
       const auto fast = rx::extract(ks, scan.view());
-      rx::test::check_same_points(fast, rx::test::reference::k_strongest(scan.view(), ks, true));
-      const auto authors = rx::test::reference::k_strongest(scan.view(), ks, false);
-      CHECK(fast.size() == authors.size());
-      CHECK(intensities_by_azimuth(fast) == intensities_by_azimuth(authors));
+      const bool coded = mode == fidelity::as_coded;
+      rx::test::check_same_points(fast, rx::test::reference::k_strongest(scan.view(), ks, !coded));
+      // Any tie order keeps the count and the intensities.
+      const auto other = rx::test::reference::k_strongest(scan.view(), ks, coded);
+      CHECK(fast.size() == other.size());
+      CHECK(intensities_by_azimuth(fast) == intensities_by_azimuth(other));
     }
   }
 }
@@ -46,13 +48,16 @@ TEST_CASE("k_strongest on float scans equals the reference") {
   const k_strongest ks{7, 0.3, 1.0, 30.0, fidelity::as_coded};
   const auto fast = rx::extract(ks, scan.view());
   CHECK(fast.size() > 16);
-  rx::test::check_same_points(fast, rx::test::reference::k_strongest(scan.view(), ks, true));
+  rx::test::check_same_points(fast, rx::test::reference::k_strongest(scan.view(), ks, false));
 }
 
-TEST_CASE("k_strongest tie-break: the nearer bin wins") {
+TEST_CASE("k_strongest tie-break: as coded the authors' std::sort order, paper the nearer bin") {
   rx::polar_scan<std::uint8_t> scan(1, 400, 0.1);
-  for (std::size_t j = 100; j < 110; ++j) scan.at(0, j) = 200;
-  const k_strongest ks{3, 0.1, 0.0, 100.0, fidelity::as_coded};
+  for (std::size_t j = 100; j < 140; ++j) scan.at(0, j) = 200;  // 40 ties: introsort partitions
+  const k_strongest coded{3, 0.1, 0.0, 100.0, fidelity::as_coded};
+  rx::test::check_same_points(rx::extract(coded, scan.view()),
+                              rx::test::reference::k_strongest(scan.view(), coded, false));
+  const k_strongest ks{3, 0.1, 0.0, 100.0, fidelity::paper};
   const auto cloud = rx::extract(ks, scan.view());
   REQUIRE(cloud.size() == 3);
   CHECK(cloud[0].range_m == doctest::Approx(10.0));
@@ -79,9 +84,7 @@ TEST_CASE("k_strongest equals the references on real Oxford scans") {
       const k_strongest ks{k, 0.35, 2.0, 80.0, fidelity::as_coded};
       const auto fast = rx::extract(ks, scan.view());
       CHECK(fast.size() > 200);
-      rx::test::check_same_points(fast, rx::test::reference::k_strongest(scan.view(), ks, true));
-      const auto authors = rx::test::reference::k_strongest(scan.view(), ks, false);
-      CHECK(intensities_by_azimuth(fast) == intensities_by_azimuth(authors));
+      rx::test::check_same_points(fast, rx::test::reference::k_strongest(scan.view(), ks, false));
     }
   }
 }

@@ -24,7 +24,9 @@
 namespace radar_extract::extractors {
 
 /// @brief CFEAR feature filtering (paper §III-13; vtr3 `CFEAR_KStrong`):
-/// 1. K-strongest (`k`, `z_min` on z = b/255; nearer bin wins ties) to Cartesian points P_f;
+/// 1. K-strongest (`k`, `z_min` on z = b/255) to Cartesian points P_f; as coded in the authors'
+///    order and with their tie-break (their unstable std::sort, see k_strongest), in paper
+///    fidelity the nearer bin wins ties;
 /// 2. a Cartesian grid; for each occupied cell centre, the P_f within `r` of it;
 /// 3. reject neighbourhoods of fewer than 6 points and degenerate ones
 ///    (`lambda_max / lambda_min > 1e6` of the unbiased 2x2 covariance);
@@ -133,6 +135,8 @@ struct cfear_workspace {
   std::vector<std::uint32_t> members;
   std::vector<ranked_bin<std::uint8_t>> top8;
   std::vector<ranked_bin<float>> topf;
+  std::vector<ranked_bin<std::uint8_t>> all8;  ///< a row's passing bins (the authors' sort)
+  std::vector<ranked_bin<float>> allf;
 };
 
 /// This thread's CFEAR workspace.
@@ -174,11 +178,30 @@ void cfear::extract(const polar_scan_view<Sample>& scan, point_cloud& out) const
       }
     }
     ();
+    auto& all = [&]() -> auto& {
+      if constexpr (std::is_same_v<Sample, std::uint8_t>) {
+        return ws.all8;
+      } else {
+        return ws.allf;
+      }
+    }
+    ();
     top.reserve(k + 1);
     const auto res_f = static_cast<float>(scan.range_resolution);
+    const auto key = [](Sample v) { return static_cast<float>(static_cast<double>(v) / 255.0); };
     for (std::size_t a = 0; a < scan.azimuth_count; ++a) {
-      detail::top_k_row(
-          scan.row(a).data(), cols, k, byte_floor, [this](double v) { return passes(v); }, top);
+      const Sample* row = scan.row(a).data();
+      const bool tied = detail::top_k_row(
+          row, cols, k, byte_floor, [this](double v) { return passes(v); }, top);
+      // As coded, P_f is in the authors' order (their float sums follow it): a row with equal
+      // values among its selection, or a tied cut, takes their own sort (see k_strongest);
+      // elsewhere (value desc) is that order.
+      bool equal_values = false;
+      for (std::size_t i = 1; i < top.size() && !equal_values; ++i)
+        equal_values = top[i].value == top[i - 1].value;
+      if (coded && (tied || equal_values || !std::is_same_v<Sample, std::uint8_t>))
+        detail::authors_top_k_row(row, cols, k, byte_floor, key, static_cast<float>(z_min), all,
+                                  top);
       const double az = scan.azimuths_rad[a];
       const double c = std::cos(az);
       const double s = std::sin(az);

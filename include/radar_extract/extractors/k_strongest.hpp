@@ -23,9 +23,12 @@ namespace radar_extract::extractors {
 /// whose normalised value `z = b/255` is at least `z_min`, each emitted as its own point at
 /// `range = j*res + offset` (no peak grouping).
 ///
-/// Tie-break (documented, deterministic): among bins of equal intensity the nearer one (lower
-/// bin index) wins. The authors' `std::sort` leaves tie order unspecified; any tie order gives
-/// the same count and the same multiset of intensities, which is what the as-coded tests check.
+/// Ties at the cut (the k-th and (k+1)-th strongest equal, common with 8-bit data):
+/// `as_coded` keeps the bins the authors' code keeps — their unstable `std::sort` (comparator on
+/// z only) run on their exact sequence, on the rows where the cut is tied (a fast selection
+/// finds those rows; elsewhere the set is determined by the values). This reproduces the
+/// authors' output with libstdc++ (which they used); libc++ may break ties otherwise.
+/// `paper`: the nearer bin (lower index) wins, deterministic on any standard library.
 /// Points come out per azimuth in ascending range. `intensity` is the sample on the byte scale.
 ///
 /// Fidelity: `as_coded` tests bins `[int(minr/res), maxr/res)` ignoring the range offset, as
@@ -63,10 +66,17 @@ struct k_strongest {
     const auto byte_floor = static_cast<std::uint8_t>(floor_byte > 255 ? 255 : floor_byte);
     using entry = detail::ranked_bin<Sample>;
     std::vector<entry> top;
+    std::vector<entry> all;
     top.reserve(k + 1);
+    const auto key = [](Sample v) { return static_cast<float>(static_cast<double>(v) / 255.0); };
     for (std::size_t a = 0; a < scan.azimuth_count; ++a) {
-      detail::top_k_row(
-          scan.row(a).data(), cols, k, byte_floor, [this](double v) { return passes(v); }, top);
+      const Sample* row = scan.row(a).data();
+      const bool tied = detail::top_k_row(
+          row, cols, k, byte_floor, [this](double v) { return passes(v); }, top);
+      // Float rows: distinct samples may share the authors' z, so always take their sort.
+      if (mode == fidelity::as_coded && (tied || !std::is_same_v<Sample, std::uint8_t>))
+        detail::authors_top_k_row(row, cols, k, byte_floor, key, static_cast<float>(z_min), all,
+                                  top);
       std::sort(top.begin(), top.end(),
                 [](const entry& x, const entry& y) { return x.bin < y.bin; });
       for (const entry& e : top) {

@@ -43,8 +43,9 @@ point_cloud cfear(const polar_scan_view<Sample>& scan, const extractors::cfear& 
           255.0);
       if (z >= thres) intens.emplace_back(z, j);
     }
-    std::stable_sort(intens.begin(), intens.end(),
-                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    // As the authors: std::sort, unstable, comparator on z only.
+    std::sort(intens.begin(), intens.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
     for (int j = 0; j < static_cast<int>(x.k); ++j) {
       if (j >= static_cast<int>(intens.size())) break;
       const double az = scan.azimuths_rad[static_cast<std::size_t>(i)];

@@ -22,20 +22,35 @@ struct ranked_bin {
 /// The k strongest bins of `row` in `cols` passing `passes`, best first by (value desc, bin
 /// asc): the nearer bin wins a tie. For 8-bit rows `byte_floor` is the smallest passing byte
 /// and whole SIMD blocks below it are skipped. `top` is reused scratch (capacity k + 1).
+/// Returns whether the cut is tied: `top` holds k bins and a passing bin left out has the
+/// value of the weakest kept one (then another tie-break would select other bins).
 template <class Sample, class Passes>
-void top_k_row(const Sample* row, cfar::bin_span cols, std::size_t k, std::uint8_t byte_floor,
+bool top_k_row(const Sample* row, cfar::bin_span cols, std::size_t k, std::uint8_t byte_floor,
                Passes&& passes, std::vector<ranked_bin<Sample>>& top) {
   top.clear();
+  bool left_out = false;  // a passing bin is not in `top`
+  Sample left_out_max{};  // the strongest of them (<= the weakest kept one)
+  const auto leave_out = [&](Sample v) {
+    if (!left_out || v > left_out_max) left_out_max = v;
+    left_out = true;
+  };
   auto offer = [&](std::size_t j) {
     const Sample v = row[j];
     // Bins arrive in ascending order: a later equal value never displaces an earlier one.
-    if (top.size() == k && !(v > top.back().value)) return;
+    if (top.size() == k && !(v > top.back().value)) {
+      leave_out(v);
+      return;
+    }
     std::size_t pos = top.size();
     while (pos > 0 && v > top[pos - 1].value) --pos;
     top.insert(top.begin() + static_cast<std::ptrdiff_t>(pos),
                ranked_bin<Sample>{v, static_cast<std::uint32_t>(j)});
-    if (top.size() > k) top.pop_back();
+    if (top.size() > k) {
+      leave_out(top.back().value);
+      top.pop_back();
+    }
   };
+  const auto tied = [&] { return top.size() == k && left_out && left_out_max == top.back().value; };
   if constexpr (std::is_same_v<Sample, std::uint8_t>) {
     std::size_t j = cols.first;
     std::uint8_t skip_below = byte_floor;
@@ -44,10 +59,13 @@ void top_k_row(const Sample* row, cfar::bin_span cols, std::size_t k, std::uint8
       if (j >= cols.last) break;
       offer(j);
       ++j;
-      // Once full, only a strictly stronger bin can enter: skip everything else.
+      // Once full, only a stronger bin can enter; an equal one only tells that the cut is
+      // tied, so it is looked for until one is seen.
       if (top.size() == k) {
-        if (top.back().value == 255) break;
-        skip_below = std::max(byte_floor, static_cast<std::uint8_t>(top.back().value + 1));
+        const std::uint8_t weakest = top.back().value;
+        if (weakest == 255 && tied()) break;
+        skip_below =
+            std::max(byte_floor, tied() ? static_cast<std::uint8_t>(weakest + 1) : weakest);
       }
     }
   } else {
@@ -55,6 +73,40 @@ void top_k_row(const Sample* row, cfar::bin_span cols, std::size_t k, std::uint8
       if (passes(static_cast<double>(row[j]))) offer(j);
     }
   }
+  return tied();
+}
+
+/// The authors' selection (vtr3 KStrongest, CFEAR_KStrong): every passing bin of `cols` in bin
+/// order as (z, bin), `std::sort` by z descending with a comparator on z only, the first k.
+/// The sort is not stable, so among equal z the bins it keeps, and their order, are those of
+/// the standard library's introsort on that exact sequence: the same algorithm on the same
+/// sequence gives the authors' result on the same standard library (libstdc++, which they
+/// used; libc++ may order ties differently). `key(v)` is the authors' z of a sample (any
+/// strictly increasing map of the bytes gives the same comparisons). `all` is scratch.
+template <class Sample, class Key>
+void authors_top_k_row(const Sample* row, cfar::bin_span cols, std::size_t k,
+                       std::uint8_t byte_floor, Key&& key, float z_min,
+                       std::vector<ranked_bin<Sample>>& all, std::vector<ranked_bin<Sample>>& top) {
+  all.clear();
+  if constexpr (std::is_same_v<Sample, std::uint8_t>) {
+    for (std::size_t j = cols.first; j < cols.last; ++j) {
+      j += first_at_least(row + j, cols.last - j, byte_floor);
+      if (j >= cols.last) break;
+      all.push_back({row[j], static_cast<std::uint32_t>(j)});
+    }
+    std::sort(all.begin(), all.end(), [](const ranked_bin<Sample>& a, const ranked_bin<Sample>& b) {
+      return a.value > b.value;
+    });
+  } else {
+    for (std::size_t j = cols.first; j < cols.last; ++j) {
+      if (key(row[j]) >= z_min) all.push_back({row[j], static_cast<std::uint32_t>(j)});
+    }
+    std::sort(all.begin(), all.end(),
+              [&key](const ranked_bin<Sample>& a, const ranked_bin<Sample>& b) {
+                return key(a.value) > key(b.value);
+              });
+  }
+  top.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(std::min(k, all.size())));
 }
 
 /// Smallest byte passing `passes`, or nullopt-like 256 when none does.
