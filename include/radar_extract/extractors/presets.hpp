@@ -11,7 +11,9 @@
 /// Boreas firmware, 0.0596 m/bin) and F2 (new firmware, 0.04381 m/bin) datasets, as coded,
 /// gate 2-80 m, next to the CFAR ones in `cfar::presets`. Parameters Table I does not list come
 /// from the released vtr_testing_radar configs: z_min 0.35 (F2; "try 0.25 for older firmware"
-/// gives F1's 0.25), CFEAR f = 24 (unused as coded), Cen 2019 width 101 / guard 5.
+/// gives F1's 0.25), Cen 2019 width 101 / guard 5. CFEAR f = 1, so the paper fidelity's grid is
+/// the paper's fixed r/f = 0.5 m (Section IV-B); as coded the grid is 0.5 m whatever f (the
+/// released config's f = 24 would make a 0.02 m grid in the paper fidelity).
 namespace radar_extract::extractors::presets {
 
 using cfar::dataset;
@@ -35,9 +37,9 @@ using cfar::dataset;
           80.0,
           fidelity::as_coded};
 }
-/// CFEAR: k = 20, r = 0.5 m on both (z_min 0.25 / 0.35).
+/// CFEAR: k = 20, r = 0.5 m on both (z_min 0.25 / 0.35), f = 1 (grid r/f = 0.5 m).
 [[nodiscard]] constexpr cfear cfear_filter(dataset d) noexcept {
-  return {20, d == dataset::f1 ? 0.25 : 0.35, 0.5, 24.0, 2.0, 80.0, fidelity::as_coded};
+  return {20, d == dataset::f1 ? 0.25 : 0.35, 0.5, 1.0, 2.0, 80.0, fidelity::as_coded};
 }
 
 }  // namespace radar_extract::extractors::presets
