@@ -50,6 +50,22 @@ if(TARGET radar_extract::odometry)
   radar_extract_add_test_layer(odometry ${_common_libs} radar_extract::odometry)
 endif()
 
+# The authors' code computes with OpenCV; tests/oracle checks the library's reimplementations
+# of those numerics against OpenCV itself on the same inputs. Tests only: the library does not
+# depend on OpenCV.
+find_package(OpenCV QUIET COMPONENTS core)
+if(OpenCV_FOUND)
+  add_executable(radar_extract_oracle_tests ${CMAKE_CURRENT_SOURCE_DIR}/oracle/opencv_numerics.cpp)
+  target_include_directories(radar_extract_oracle_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(radar_extract_oracle_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(radar_extract_oracle_tests PRIVATE radar_extract_test_main
+                        radar_extract::radar_extract radar_extract_warnings opencv_core)
+  doctest_discover_tests(radar_extract_oracle_tests TEST_PREFIX "oracle: "
+                         PROPERTIES LABELS "oracle")
+else()
+  message(STATUS "OpenCV not found: tests/oracle (the OpenCV numerics oracle) is skipped")
+endif()
+
 # Concept checks: compiling is passing.
 file(GLOB _static_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/static/*.cpp")
 if(_static_sources)
