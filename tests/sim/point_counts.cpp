@@ -56,7 +56,7 @@ TEST_CASE("sim point counts: Table I values are looked up by registry name") {
 // variants. The bounds hold today's state so that a regression fails; tighten them as the
 // model improves.
 constexpr double point_tolerance_f2 = 0.70;
-constexpr std::size_t point_within_f2 = 8;
+constexpr std::size_t point_within_f2 = 4;
 constexpr double point_tolerance_f1 = 1.70;
 constexpr std::size_t point_within_f1 = 2;
 

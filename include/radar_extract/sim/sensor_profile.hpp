@@ -233,7 +233,7 @@ namespace detail {
   p.clutter_spread_db = 8.0;
   p.clutter_cell_m = 4.0;
   p.noise_azimuth_spread_db = 1.0;
-  p.vehicle_returns = {{160.0, 200.0, 2.4, 95.0}};
+  p.vehicle_returns = {{160.0, 200.0, 1.4, 95.0}};
   p.saturation_byte = 160.0;
   return p;
 }
@@ -254,11 +254,13 @@ namespace detail {
   p.clutter_spread_db = 24.0;
   p.clutter_cell_m = 4.0;
   p.noise_azimuth_spread_db = 1.0;
-  p.vehicle_returns = {{130.0, 230.0, 2.4, 140.0},
-                       {40.0, 95.0, 2.1, 130.0},
-                       {265.0, 320.0, 2.1, 130.0},
-                       {95.0, 135.0, 3.8, 125.0},
-                       {225.0, 265.0, 3.8, 125.0}};
+  // Inside the paper's 2 m gate: sensor-fixed returns the extractors keep make odometry
+  // believe the vehicle stands still (54 % KITTI error on test-0 with them at 2.1-3.8 m).
+  p.vehicle_returns = {{130.0, 230.0, 1.4, 140.0},
+                       {40.0, 95.0, 1.4, 130.0},
+                       {265.0, 320.0, 1.4, 130.0},
+                       {95.0, 135.0, 1.4, 125.0},
+                       {225.0, 265.0, 1.4, 125.0}};
   p.saturation_byte = 160.0;
   return p;
 }
