@@ -48,6 +48,8 @@ radar_extract_add_test_layer(sim ${_common_libs})
 radar_extract_add_test_layer(eval ${_common_libs})
 if(TARGET radar_extract::odometry)
   radar_extract_add_test_layer(odometry ${_common_libs} radar_extract::odometry)
+  # The same scans through every program path and file format (issue #12).
+  radar_extract_add_test_layer(consistency ${_common_libs} radar_extract::odometry)
 endif()
 
 # The authors' code computes with OpenCV; tests/oracle checks the library's reimplementations
