@@ -9,6 +9,7 @@ packages=(
   doctest-dev libfmt-dev libcli11-dev nlohmann-json3-dev libnanoflann-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   libopencv-dev  # tests only: the oracle for the authors' OpenCV numerics (tests/oracle)
+  chromium  # tests only: report.html in headless Chromium (tests/study)
 )
 
 missing=()

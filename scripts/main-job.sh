@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# The main job on its embedded default: installs what is missing, builds the programs
-# (Release) and runs continuous-time ICP odometry with K-strongest over the built-in
-# simulated dataset sim-F2, printing the KITTI errors against the simulator's ground truth.
-# Extra arguments are passed to the odometry program (e.g. --extractor cfear).
-# Usage: bash scripts/main-job.sh [odometry options]
+# The main job: the paper's study ("The Finer Points", Table I) on the built-in simulated
+# datasets. Installs what is missing, builds only compare_extractors (Release) and runs it
+# with no arguments: all 13 extractors with their paper presets over the testing sequences of
+# sim-F1 and sim-F2, on every core, printing one table per firmware with the paper's figures
+# beside ours and writing the report (md, csv, json, html and pictures) to out/study.
+# An interrupted run resumes: finished units are kept in out/study/units.
+# Extra arguments go to compare_extractors (e.g. --threads 1, --extractors kstrong,ca).
+# Usage: bash scripts/main-job.sh [compare_extractors options]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${RADAR_EXTRACT_JOBS:-$(nproc)}
@@ -13,7 +16,6 @@ mkdir -p build out
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DRADAR_EXTRACT_BUILD_TESTS=OFF \
   -DRADAR_EXTRACT_BUILD_BENCHMARKS=OFF > build/release-configure.log \
   || { cat build/release-configure.log; exit 1; }
-cmake --build build/release -j "$jobs" --target odometry
-./build/release/examples/odometry/odometry --dataset sim-F2 --extractor kstrong --preset paper-F2 \
-  --out out/sim-F2_kstrong.tum --format tum --plot out/sim-F2_kstrong.svg "$@"
-echo "main-job: trajectory in out/sim-F2_kstrong.tum, plot in out/sim-F2_kstrong.svg"
+cmake --build build/release -j "$jobs" --target compare_extractors
+./build/release/examples/compare_extractors/compare_extractors "$@"
+echo "main-job: report in out/study/report.html (and report.md, report.csv, report.json)"

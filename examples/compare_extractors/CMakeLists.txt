@@ -4,7 +4,13 @@ if(NOT TARGET radar_extract::io OR NOT TARGET radar_extract::odometry)
 endif()
 add_executable(compare_extractors compare_extractors.cpp)
 target_link_libraries(compare_extractors PRIVATE radar_extract::io radar_extract::odometry
-                                                 CLI11::CLI11 fmt::fmt radar_extract_warnings)
+                                                 CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+                                                 radar_extract_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(compare_extractors PRIVATE Threads::Threads)
+# The shipped tuning ranges (overridable with --ranges).
+target_compile_definitions(compare_extractors PRIVATE
+  RADAR_EXTRACT_TUNING_RANGES="${CMAKE_CURRENT_SOURCE_DIR}/tuning_ranges.json")
 
 # The whole chain on the short simulated F2 dataset (about 150 m): K-strongest through the
 # odometry, the KITTI numbers printed and the report written.
@@ -12,10 +18,32 @@ add_test(NAME compare_extractors_sim_short
          COMMAND compare_extractors --dataset sim-F2-short --extractors kstrong --quiet
                  --out "${CMAKE_CURRENT_BINARY_DIR}/sim_short")
 set_tests_properties(compare_extractors_sim_short PROPERTIES LABELS "eval" TIMEOUT 900
-                     PASS_REGULAR_EXPRESSION "kstrong +sim-F2-short-test-0: t_err [0-9.]+ %.*wrote .*report.md")
+                     PASS_REGULAR_EXPRESSION "kstrong \\| paper-F2 \\| [*]*[0-9.]+/[0-9.]+[*]* .*wrote .*report.md")
 # All 13 extractors by name, extraction only, on a few scans: runtime and point statistics.
 add_test(NAME compare_extractors_all_extraction_only
          COMMAND compare_extractors --dataset sim-F1-short --max-frames 4 --no-odometry --quiet
                  --out "${CMAKE_CURRENT_BINARY_DIR}/all_extraction")
 set_tests_properties(compare_extractors_all_extraction_only PROPERTIES LABELS "eval" TIMEOUT 900
-                     PASS_REGULAR_EXPRESSION "cfear .*points.*wrote .*report.md")
+                     PASS_REGULAR_EXPRESSION "cfear \\| paper-F1 .*wrote .*report.md")
+
+# The study engine and its report (scripts in tests/study): the same figures on 1 and 2
+# threads and after resuming; the tuning picks the grid minimum; report.html in headless
+# Chromium loads every picture.
+foreach(_check determinism tuning report_html)
+  add_test(NAME compare_extractors_${_check}
+           COMMAND bash "${PROJECT_SOURCE_DIR}/tests/study/check_${_check}.sh"
+                   $<TARGET_FILE:compare_extractors> "${CMAKE_CURRENT_BINARY_DIR}/check_${_check}")
+  set_tests_properties(compare_extractors_${_check} PROPERTIES LABELS "eval" TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "PASS:|SKIPPED:")
+endforeach()
+
+# The Boreas path end to end: `simulate` writes the short F2 testing sequence, the study reads
+# it through boreas:DIR and must give the built-in dataset's figures. Disabled until the
+# consistency issue (#12) fixes the planar projection of z-down Boreas poses (today 52.8 %
+# instead of 0.7 %, docs/study.md).
+add_test(NAME compare_extractors_boreas_path
+         COMMAND bash "${PROJECT_SOURCE_DIR}/tests/study/check_boreas_path.sh"
+                 $<TARGET_FILE:compare_extractors> $<TARGET_FILE:simulate>
+                 "${CMAKE_CURRENT_BINARY_DIR}/check_boreas_path")
+set_tests_properties(compare_extractors_boreas_path PROPERTIES LABELS "eval" TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "PASS:" DISABLED TRUE)

@@ -1,332 +1,579 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// compare_extractors: the paper's Table I on simulated or real data.
+// compare_extractors: the paper's study ("The Finer Points", Table I) as one job.
 //
-//   compare_extractors [--dataset sim-F2|sim-F1|...|boreas:DIR] [--extractors all|a,b,...]
+//   compare_extractors [--dataset sim-F1,sim-F2|boreas:DIR,...] [--extractors all|a,b,...]
 //                      [--preset auto|paper-F1|paper-F2|defaults] [--param NAME.KEY=VALUE ...]
-//                      [--split testing|training|all] [--max-frames N] [--out DIR]
+//                      [--split testing|training|all] [--max-frames N] [--threads N]
+//                      [--tune [--ranges FILE] [--train-dataset D,...]] [--out DIR]
 //
-// Every scan is produced (or read) once and fed to every extractor, each with its own
-// continuous-time ICP odometry. Per extractor and sequence: KITTI t_err (%) and r_err
-// (1e-3 deg/m) with pyboreas' planar radar metric (step 4 scans, lengths 100..800 m), the
-// extraction runtime per scan and the points per scan. Writes DIR/report.md, DIR/report.csv,
-// DIR/t_err.svg, DIR/runtime.svg, DIR/<sequence>_paths.svg and one TUM file per run.
+// With no arguments: all 13 extractors with the paper's presets over the testing sequences
+// of sim-F1 and sim-F2, one table per firmware with Table I beside ours. Work units
+// (extractor, parameters, sequence) run in parallel on every core; each sequence's scans are
+// produced once and shared; every finished unit is stored in DIR/units, so an interrupted
+// run resumes. Writes DIR/report.{md,csv,json,html} and the pictures (docs/study.md).
 #include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
-#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
-#include <radar_extract/eval/comparison_table.hpp>
-#include <radar_extract/eval/pyboreas_metrics.hpp>
-#include <radar_extract/eval/runtime_statistics.hpp>
-#include <radar_extract/eval/summary_statistics.hpp>
-#include <radar_extract/eval/trajectory_plot.hpp>
+#include <radar_extract/eval/coarse_to_fine.hpp>
+#include <radar_extract/eval/detail/svg.hpp>
+#include <radar_extract/eval/result_store.hpp>
+#include <radar_extract/eval/tuning_sweep.hpp>
 #include <radar_extract/extractors/registry.hpp>
-#include <radar_extract/io/boreas_sequence.hpp>
-#include <radar_extract/io/tum_poses.hpp>
-#include <radar_extract/odometry/pipeline.hpp>
-#include <radar_extract/sim/dataset.hpp>
-#include <radar_extract/sim/sequence.hpp>
 
-#include "program.hpp"
+#include "study_report.hpp"
+#include "study_run.hpp"
+#include "study_sources.hpp"
+
+#ifndef RADAR_EXTRACT_TUNING_RANGES
+#define RADAR_EXTRACT_TUNING_RANGES "tuning_ranges.json"
+#endif
 
 namespace eval = radar_extract::eval;
 namespace ex = radar_extract::extractors;
-namespace io = radar_extract::io;
-namespace odo = radar_extract::odometry;
-namespace sim = radar_extract::sim;
-using radar_extract::point_cloud;
-using radar_extract::polar_scan;
-using radar_extract::se2;
-using radar_extract::stamped_pose;
-using radar_extract::trajectory;
+using json = nlohmann::json;
 
 namespace {
-
-/// One scan from any source: the scan and, when known, its ground-truth planar pose.
-struct frame {
-  polar_scan<std::uint8_t> scan;
-  std::optional<se2> truth;
-};
-
-/// A source of frames: a simulated sequence or a Boreas folder.
-class frame_source {
- public:
-  virtual ~frame_source() = default;
-  [[nodiscard]] virtual std::string name() const = 0;
-  [[nodiscard]] virtual std::size_t size() const = 0;
-  virtual bool next(frame& f) = 0;
-};
-
-class sim_source final : public frame_source {
- public:
-  explicit sim_source(sim::sequence_spec spec) : seq_(std::move(spec)) {}
-  [[nodiscard]] std::string name() const override { return seq_.spec().name; }
-  [[nodiscard]] std::size_t size() const override { return seq_.size(); }
-  bool next(frame& f) override {
-    if (!seq_.next(buf_)) return false;
-    std::swap(f.scan, buf_.scan);
-    f.truth = buf_.truth.pose;
-    return true;
-  }
-
- private:
-  sim::sequence seq_;
-  sim::simulated_scan buf_;
-};
-
-class boreas_source final : public frame_source {
- public:
-  explicit boreas_source(const std::filesystem::path& dir)
-      : seq_(dir), name_(dir.filename().string()) {}
-  [[nodiscard]] std::string name() const override { return name_; }
-  [[nodiscard]] std::size_t size() const override { return seq_.size(); }
-  bool next(frame& f) override {
-    if (!seq_.next(f.scan)) return false;
-    const auto gt = seq_.ground_truth_at(f.scan.timestamp_us());
-    f.truth.reset();
-    if (gt) f.truth = se2::from_se3(gt->planar_pose());
-    return true;
-  }
-  [[nodiscard]] double resolution() const noexcept { return seq_.date_range_resolution(); }
-
- private:
-  io::boreas_sequence seq_;
-  std::string name_;
-};
-
-/// One extractor's run over one sequence.
-struct run {
-  std::string extractor;
-  ex::any_extractor x;                                         // extraction-only mode
-  std::unique_ptr<odo::pipeline<ex::any_extractor>> odometry;  // extractor -> ct_icp
-  eval::runtime_statistics extract_time;
-  std::vector<double> points;
-  std::size_t flagged = 0;
-  trajectory estimate, truth;  // at the frames that have ground truth
-};
 
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;
   std::size_t start = 0;
   while (start <= s.size()) {
     const std::size_t end = s.find(',', start);
-    const std::string item =
-        s.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    if (!item.empty()) out.push_back(item);
+    std::string item = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (!item.empty()) out.push_back(std::move(item));
     if (end == std::string::npos) break;
     start = end + 1;
   }
   return out;
 }
 
+std::string join(const ex::parameter_map& kv) {
+  std::string s;
+  for (const auto& [k, v] : kv) s += (s.empty() ? "" : ",") + k + "=" + v;
+  return s;
+}
+
+/// The study's settings shared by every unit.
+struct options {
+  std::string preset = "auto";
+  std::map<std::string, ex::parameter_map> params;  ///< --param, per extractor
+  std::size_t max_frames = 0;
+  bool extraction_only = false;
+};
+
+/// The unit of `extractor` on `source` with extra parameters `extra` (tuning) after --param.
+study::unit_plan make_plan(const std::string& extractor, const study::sequence_source& source,
+                           const options& opt, const ex::parameter_map& extra,
+                           std::map<const study::sequence_source*, std::string>& fingerprints) {
+  study::unit_plan p;
+  p.preset = opt.preset == "auto" ? source.auto_preset() : opt.preset;
+  p.parameters = opt.params.count(extractor) ? opt.params.at(extractor) : ex::parameter_map{};
+  p.parameters.insert(p.parameters.end(), extra.begin(), extra.end());
+  p.source = &source;
+  p.frames = opt.max_frames ? std::min(opt.max_frames, source.size()) : source.size();
+  p.extraction_only = opt.extraction_only;
+  p.unit.extractor = extractor;
+  p.unit.parameters = join(ex::registry::builtin().resolve(extractor, p.preset, p.parameters));
+  p.unit.sequence = source.name();
+  auto& fp = fingerprints[&source];
+  if (fp.empty()) fp = source.fingerprint(p.frames);
+  p.unit.dataset_version =
+      fp + (opt.extraction_only ? ";extraction-only" : ";odometry=ct_icp-defaults");
+  return p;
+}
+
+/// What the report shows as "Parameters": the preset plus any override.
+std::string shown_parameters(const std::string& preset, const ex::parameter_map& params) {
+  std::string s = preset;
+  for (const auto& [k, v] : params) s += " " + k + "=" + v;
+  return s;
+}
+
+/// One extractor's tuning ranges: axes over its Table I parameters.
+struct extractor_ranges {
+  std::string extractor;
+  std::vector<eval::tuning_axis> axes;
+};
+
+/// Reads the ranges file: { "F1": { "ca": { "threshold": {"coarse": [...], "fine": 5,
+/// "integer": false} , ... }, ... }, "F2": {...} }.
+std::vector<extractor_ranges> read_ranges(const std::filesystem::path& file,
+                                          const std::string& firmware,
+                                          const std::vector<std::string>& extractors) {
+  std::ifstream in(file);
+  if (!in) throw radar_extract::input_error(file.string(), "cannot open the tuning ranges");
+  json j;
+  try {
+    in >> j;
+  } catch (const std::exception& e) {
+    throw radar_extract::input_error(file.string(), std::string("not valid JSON: ") + e.what());
+  }
+  const std::string fw = firmware.empty() ? "F2" : firmware;
+  if (!j.contains(fw))
+    throw radar_extract::input_error(file.string(), "no ranges for firmware " + fw);
+  std::vector<extractor_ranges> out;
+  for (const auto& name : extractors) {
+    if (!j[fw].contains(name))
+      throw radar_extract::input_error(file.string() + ": " + fw + "." + name, "no ranges");
+    extractor_ranges r{name, {}};
+    for (const auto& [param, spec] : j[fw][name].items()) {
+      const std::string where = file.string() + ": " + fw + "." + name + "." + param;
+      if (!spec.contains("coarse") || !spec["coarse"].is_array() || spec["coarse"].empty())
+        throw radar_extract::input_error(where, "needs a non-empty 'coarse' array");
+      eval::tuning_axis a;
+      a.name = param;
+      for (const auto& v : spec["coarse"]) {
+        if (!v.is_number())
+          throw radar_extract::input_error(where, "coarse values must be numbers");
+        a.coarse.push_back(v.get<double>());
+      }
+      if (!std::is_sorted(a.coarse.begin(), a.coarse.end()))
+        throw radar_extract::input_error(where, "coarse values must be ascending");
+      a.fine_count = spec.value("fine", std::size_t{5});
+      a.integer = spec.value("integer", false);
+      r.axes.push_back(std::move(a));
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+ex::parameter_map to_parameters(const eval::parameter_point& p,
+                                std::span<const eval::tuning_axis> axes) {
+  ex::parameter_map m;
+  for (std::size_t i = 0; i < p.names.size(); ++i) {
+    char buf[32];
+    const bool integer = i < axes.size() && axes[i].integer;
+    if (integer)
+      std::snprintf(buf, sizeof buf, "%lld", static_cast<long long>(std::llround(p.values[i])));
+    else
+      std::snprintf(buf, sizeof buf, "%.6g", p.values[i]);
+    m.emplace_back(p.names[i], buf);
+  }
+  return m;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Compare point-cloud extractors through radar odometry (the paper's Table I)"};
-  std::string dataset = "sim-F2", extractor_list = "all", preset = "auto", split = "testing";
-  std::string out_dir = "compare_extractors_out";
+  CLI::App app{"The paper's extractor study (Table I) through radar odometry, on every core"};
+  std::string datasets = "sim-F1,sim-F2", extractor_list = "all", split = "testing";
+  std::string out_dir = "out/study", ranges_file = RADAR_EXTRACT_TUNING_RANGES, train_datasets;
   std::vector<std::string> params;
-  std::size_t max_frames = 0;
-  bool quiet = false, no_odometry = false;
-  app.add_option("--dataset", dataset,
-                 "sim-F1, sim-F2, sim-F1-short, sim-F2-short, sim-oxford, or boreas:DIR (a "
-                 "sequence folder or a folder of them)");
+  std::size_t threads = 0, figure_scan = 20;
+  bool quiet = false, tune = false;
+  options opt;
+  app.add_option("--dataset", datasets,
+                 "comma-separated: sim-F1, sim-F2, sim-F1-short, sim-F2-short, sim-oxford, or "
+                 "boreas:DIR (a sequence folder or a folder of them)");
   app.add_option("--extractors", extractor_list, "comma-separated registry names, or 'all'");
-  app.add_option("--preset", preset,
-                 "auto (paper-F1/F2 from the dataset), paper-F1, paper-F2, defaults");
+  app.add_option("--preset", opt.preset,
+                 "auto (paper-F1/F2 from each sequence's firmware), paper-F1, paper-F2, defaults");
   app.add_option("--param", params, "NAME.KEY=VALUE: a parameter of one extractor (repeatable)");
   app.add_option("--split", split, "simulated datasets: testing, training or all")
       ->check(CLI::IsMember({"testing", "training", "all"}));
-  program::add_count(app, "--max-frames", max_frames, radar_extract::any_count,
-                     "stop each sequence after this many scans (0 = all)");
-  app.add_option("--out", out_dir, "output folder");
-  app.add_flag("--quiet", quiet, "no progress lines");
-  app.add_flag("--no-odometry", no_odometry, "extraction only: runtime and points, no drift");
-  return program::run("compare_extractors", app, argc, argv, 1, [&] {
-    // ---- sources
-    std::vector<std::unique_ptr<frame_source>> sources;
-    std::string dataset_preset = "defaults";
-    if (dataset.rfind("boreas:", 0) == 0) {
-      const std::filesystem::path dir = dataset.substr(7);
-      std::vector<std::filesystem::path> folders;
-      if (std::filesystem::is_directory(dir / "radar")) {
-        folders.push_back(dir);
-      } else if (std::filesystem::is_directory(dir)) {
-        for (const auto& e : std::filesystem::directory_iterator(dir))
-          if (std::filesystem::is_directory(e.path() / "radar")) folders.push_back(e.path());
-        std::sort(folders.begin(), folders.end());
-      }
-      if (folders.empty())
-        throw radar_extract::input_error(dir.string(), "no Boreas sequence folder (radar/) found");
-      for (const auto& f : folders) {
-        auto s = std::make_unique<boreas_source>(f);
-        dataset_preset = s->resolution() > 0.05 ? "paper-F1" : "paper-F2";  // firmware by date
-        sources.push_back(std::move(s));
-      }
-    } else {
-      const sim::dataset_info info = sim::dataset(dataset);
-      dataset_preset = dataset.find("F1") != std::string::npos   ? "paper-F1"
-                       : dataset.find("F2") != std::string::npos ? "paper-F2"
-                                                                 : "defaults";
-      for (const auto& q : info.sequences) {
-        const bool want = split == "all" ||
-                          (split == "testing" && q.split == sim::split::testing) ||
-                          (split == "training" && q.split == sim::split::training);
-        if (want) sources.push_back(std::make_unique<sim_source>(q.spec));
-      }
-      if (sources.empty())
-        throw radar_extract::input_error("--split " + split, "no such sequences in " + dataset);
-    }
-    const std::string used_preset = preset == "auto" ? dataset_preset : preset;
+  app.add_option("--max-frames", opt.max_frames,
+                 "stop each sequence after this many scans (0 = all)");
+  app.add_option("--threads", threads, "worker threads (0 = every core)");
+  app.add_option("--out", out_dir, "report folder (unit results in DIR/units)");
+  app.add_option("--figure-scan", figure_scan, "scan index shown in the Figure 1 pictures");
+  app.add_flag("--tune", tune,
+               "the paper's tuning: coarse then fine grid on the training sequences, scored by "
+               "mean ATE; the chosen parameters then run on the testing sequences");
+  app.add_option("--ranges", ranges_file, "tuning ranges (JSON)");
+  app.add_option("--train-dataset", train_datasets,
+                 "tuning sequences, one entry per --dataset entry (default: each built-in "
+                 "dataset's training split)");
+  app.add_flag("--quiet", quiet, "no progress bar");
+  app.add_flag("--no-odometry", opt.extraction_only,
+               "extraction only: runtime and points, no drift");
+  CLI11_PARSE(app, argc, argv);
 
-    // ---- extractors and their parameters
+  try {
     const auto& reg = ex::registry::builtin();
     const std::vector<std::string> names =
         extractor_list == "all" ? reg.names() : split_list(extractor_list);
-    if (names.empty())
-      throw radar_extract::input_error(
-          "--extractors '" + extractor_list + "'",
-          "names no extractor; give 'all' or some of: " + ex::join_names(reg.names()));
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), names[i]) !=
-          names.begin() + static_cast<std::ptrdiff_t>(i))
-        throw radar_extract::input_error("--extractors " + extractor_list,
-                                         "names '" + names[i] + "' twice");
-    std::map<std::string, ex::parameter_map> per_extractor;
+    for (const auto& n : names) (void)reg.entry(n);
     for (const auto& p : params) {
       const auto dot = p.find('.'), eq = p.find('=');
       if (dot == std::string::npos || eq == std::string::npos || dot > eq)
         throw radar_extract::input_error("--param " + p, "expected NAME.KEY=VALUE");
-      per_extractor[p.substr(0, dot)].emplace_back(p.substr(dot + 1, eq - dot - 1),
-                                                   p.substr(eq + 1));
+      opt.params[p.substr(0, dot)].emplace_back(p.substr(dot + 1, eq - dot - 1), p.substr(eq + 1));
     }
-    for (const auto& [n, kv] : per_extractor)
+    for (const auto& [n, kv] : opt.params)
       if (std::find(names.begin(), names.end(), n) == names.end())
         throw radar_extract::input_error("--param " + n + ".*",
                                          "extractor '" + n + "' is not being run");
-    for (const auto& n : names) (void)reg.make(n, used_preset, per_extractor[n]);  // validate early
+    if (tune && opt.extraction_only)
+      throw radar_extract::input_error("--tune", "needs the odometry (drop --no-odometry)");
+
+    // ---- sequences, grouped into one table per (dataset, firmware)
+    const auto dataset_list = split_list(datasets);
+    std::vector<std::unique_ptr<study::sequence_source>> sources;
+    for (const auto& d : dataset_list)
+      for (auto& s : study::open_dataset(d, split)) sources.push_back(std::move(s));
+    std::vector<std::unique_ptr<study::sequence_source>> training;
+    if (tune) {
+      const auto train_list = train_datasets.empty() ? dataset_list : split_list(train_datasets);
+      for (const auto& d : train_list) {
+        if (d.rfind("boreas:", 0) == 0 && train_datasets.empty())
+          throw radar_extract::input_error("--tune on " + d,
+                                           "give the training sequences with --train-dataset");
+        for (auto& s : study::open_dataset(d, d.rfind("boreas:", 0) == 0 ? "all" : "training"))
+          training.push_back(std::move(s));
+      }
+    }
+    for (const auto& n : names)
+      for (const auto& s : sources)
+        (void)reg.make(n, opt.preset == "auto" ? s->auto_preset() : opt.preset,
+                       opt.params.count(n) ? opt.params.at(n) : ex::parameter_map{});
 
     std::filesystem::create_directories(out_dir);
-    fmt::print("compare_extractors: dataset {}, preset {}, {} sequence(s), {} extractor(s)\n",
-               dataset, used_preset, sources.size(), names.size());
-
-    std::vector<std::string> seq_names;
-    for (const auto& s : sources) seq_names.push_back(s->name());
-    std::map<std::string, eval::comparison_row> rows;
-    std::map<std::string, std::vector<double>> all_ms, all_points;
-    for (const auto& n : names) {
-      auto& r = rows[n];
-      r.extractor = n;
-      r.parameters = used_preset;
-      for (const auto& [k, v] : per_extractor[n]) r.parameters += " " + k + "=" + v;
-    }
-
-    for (std::size_t si = 0; si < sources.size(); ++si) {
-      auto& src = *sources[si];
-      const std::size_t total = max_frames ? std::min(max_frames, src.size()) : src.size();
-      std::vector<run> runs(names.size());
-      for (std::size_t e = 0; e < names.size(); ++e) {
-        runs[e].extractor = names[e];
-        runs[e].x = reg.make(names[e], used_preset, per_extractor[names[e]]);
-        runs[e].odometry = std::make_unique<odo::pipeline<ex::any_extractor>>(runs[e].x);
-      }
-      frame f;
-      point_cloud cloud;
-      const auto t0 = std::chrono::steady_clock::now();
-      for (std::size_t k = 0; k < total && src.next(f); ++k) {
-        for (auto& r : runs) {
-          if (no_odometry) {
-            cloud.clear();
-            cloud.scan_timestamp_us = f.scan.timestamp_us();
-            r.extract_time.time([&] { r.x.extract(f.scan.view(), cloud); });
-            r.points.push_back(static_cast<double>(cloud.size()));
-            continue;
-          }
-          const odo::scan_result res = r.odometry->process(f.scan.view());
-          r.extract_time.add_ms(res.times.extract_ms);
-          r.points.push_back(static_cast<double>(r.odometry->last_cloud().size()));
-          if (res.status != odo::scan_status::ok && res.status != odo::scan_status::first_scan)
-            ++r.flagged;
-          if (f.truth) {
-            r.estimate.push_back(stamped_pose{res.timestamp_us, res.pose.to_se3()});
-            r.truth.push_back(stamped_pose{res.timestamp_us, f.truth->to_se3()});
-          }
-        }
-        if (!quiet && ((k + 1) % 25 == 0 || k + 1 == total)) {
-          const double s =
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          fmt::print(stderr, "[{}] scan {}/{}  {:.1f} s\n", src.name(), k + 1, total, s);
-        }
-      }
-      // ---- per-sequence metrics
-      std::vector<std::pair<std::string, trajectory>> paths;
-      for (auto& r : runs) {
-        auto& row = rows[r.extractor];
-        const eval::kitti_result m = eval::pyboreas_errors(r.truth, r.estimate);
-        const double nan = std::numeric_limits<double>::quiet_NaN();
-        row.t_percent.push_back(m.empty() ? nan : m.translation_percent());
-        row.r_milli_deg_m.push_back(m.empty() ? nan : 1000.0 * m.rotation_deg_per_m());
-        row.flagged_scans += r.flagged;
-        all_ms[r.extractor].insert(all_ms[r.extractor].end(), r.extract_time.durations_ms().begin(),
-                                   r.extract_time.durations_ms().end());
-        all_points[r.extractor].insert(all_points[r.extractor].end(), r.points.begin(),
-                                       r.points.end());
-        if (no_odometry)
-          fmt::print("  {:<8} {}: {:.3f} ms/scan (median {:.3f}, p95 {:.3f})  {:.0f} points\n",
-                     r.extractor, src.name(), r.extract_time.summary_ms().mean,
-                     r.extract_time.summary_ms().median, r.extract_time.summary_ms().p95,
-                     eval::summarize(r.points).mean);
-        else if (m.empty())
-          fmt::print("  {:<8} {}: too short for a 100 m segment ({} scans with ground truth)\n",
-                     r.extractor, src.name(), r.truth.size());
-        else
-          fmt::print(
-              "  {:<8} {}: t_err {:.3f} %  r_err {:.3f} 1e-3 deg/m  {:.3f} ms/scan  {:.0f} points  "
-              "{} flagged\n",
-              r.extractor, src.name(), m.translation_percent(), 1000.0 * m.rotation_deg_per_m(),
-              r.extract_time.summary_ms().mean, eval::summarize(r.points).mean, r.flagged);
-        if (no_odometry) continue;
-        io::write_tum_poses(
-            std::filesystem::path(out_dir) / (src.name() + "_" + r.extractor + ".tum"), r.estimate);
-        paths.emplace_back(r.extractor, r.estimate);
-      }
-      if (!runs.empty() && !runs.front().truth.empty())
-        eval::trajectory_plot(runs.front().truth, paths, src.name())
-            .save(std::filesystem::path(out_dir) / (src.name() + "_paths.svg"));
-    }
-
-    eval::comparison_table table(dataset, seq_names);
-    for (const auto& n : names) {
-      auto row = rows[n];
-      row.runtime_ms = eval::summarize(all_ms[n]);
-      row.points = eval::summarize(all_points[n]);
-      table.add(std::move(row));
-    }
     const std::filesystem::path out = out_dir;
-    const std::string md =
-        "# Extractor comparison: " + dataset + "\n\nPreset `" + used_preset +
-        "`; KITTI metric, pyboreas planar flavour (lengths 100..800 m, step 4 scans), "
-        "mean over sequences. Runtime: extraction only, single thread, ms per scan.\n\n" +
-        table.to_markdown();
+    const eval::result_store store(out / "units");
+    std::map<const study::sequence_source*, std::string> fingerprints;
+    fmt::print("compare_extractors: {} extractor(s), {} testing sequence(s) of {}{}\n",
+               names.size(), sources.size(), datasets, tune ? ", tuning on the training ones" : "");
+    std::fflush(stdout);  // before the progress bar on stderr
+
+    // ---- tuning: per (firmware, extractor) the chosen parameters
+    std::map<std::pair<std::string, std::string>, ex::parameter_map> tuned;
+    struct tuning_row {
+      std::string firmware, extractor, parameters;
+      double training_ate;
+      std::size_t points;
+    };
+    std::vector<tuning_row> tuning_rows;
+    if (tune) {
+      std::vector<std::string> firmwares;
+      for (const auto& s : training)
+        if (std::find(firmwares.begin(), firmwares.end(), s->firmware()) == firmwares.end())
+          firmwares.push_back(s->firmware());
+      for (const auto& fw : firmwares) {
+        std::vector<const study::sequence_source*> train;
+        for (const auto& s : training)
+          if (s->firmware() == fw) train.push_back(s.get());
+        const auto ranges = read_ranges(ranges_file, fw, names);
+        for (const auto& r : ranges) {
+          eval::sweep_result best_stage;
+          std::vector<eval::parameter_point> tried;
+          std::vector<double> tried_scores;
+          for (int stage = 0; stage < 2; ++stage) {
+            const auto axes = stage == 0 ? eval::coarse_axes(r.axes)
+                                         : eval::fine_axes(r.axes, best_stage.best_point());
+            const auto points = eval::grid_points(axes);
+            std::vector<study::unit_plan> plans;
+            for (const auto& p : points)
+              for (const auto* s : train)
+                plans.push_back(
+                    make_plan(r.extractor, *s, opt, to_parameters(p, r.axes), fingerprints));
+            const auto results = study::run_study(
+                plans, store, threads, quiet,
+                fmt::format("tune {} {} {}", fw, r.extractor, stage == 0 ? "coarse" : "fine"));
+            std::map<std::string, double> score;  // mean ATE over the training sequences
+            for (std::size_t k = 0; k < points.size(); ++k) {
+              std::vector<double> ate;
+              for (std::size_t q = 0; q < train.size(); ++q) {
+                const auto f = study::figures_of(results[k * train.size() + q], true);
+                ate.push_back(f.kitti.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                              : f.kitti.translation_percent());
+              }
+              double sum = 0;
+              bool ok = true;
+              for (const double a : ate) {
+                ok = ok && std::isfinite(a);
+                sum += a;
+              }
+              score[points[k].to_string()] = ok ? sum / static_cast<double>(ate.size())
+                                                : std::numeric_limits<double>::quiet_NaN();
+            }
+            best_stage = eval::grid_sweep(
+                axes, [&](const eval::parameter_point& p) { return score.at(p.to_string()); });
+            for (std::size_t k = 0; k < best_stage.points.size(); ++k) {
+              tried.push_back(best_stage.points[k]);
+              tried_scores.push_back(best_stage.scores[k]);
+            }
+            const std::string csv_name =
+                fw + "_" + r.extractor + (stage == 0 ? "_coarse" : "_fine") + ".csv";
+            eval::detail::write_text_file(out / ("tuning_" + csv_name),
+                                          best_stage.to_csv("mean_ate_percent"));
+          }
+          // the chosen point: the lowest mean ATE over both stages (ties: the first tried)
+          std::size_t pick = tried.size();
+          for (std::size_t k = 0; k < tried.size(); ++k)
+            if (std::isfinite(tried_scores[k]) &&
+                (pick == tried.size() || tried_scores[k] < tried_scores[pick]))
+              pick = k;
+          if (pick == tried.size())
+            throw radar_extract::input_error("--tune " + r.extractor,
+                                             "no grid point gave a finite ATE on " + fw);
+          tuned[{fw, r.extractor}] = to_parameters(tried[pick], r.axes);
+          tuning_rows.push_back(
+              {fw, r.extractor, join(tuned[{fw, r.extractor}]), tried_scores[pick], tried.size()});
+          fmt::print("tuned {} {}: {} (mean training ATE {:.3f} %, {} grid points)\n", fw,
+                     r.extractor, join(tuned[{fw, r.extractor}]), tried_scores[pick], tried.size());
+        }
+      }
+    }
+
+    // ---- the testing units: paper presets, and the tuned parameters when tuning
+    std::vector<study::unit_plan> plans;
+    std::vector<std::string> variants{"paper"};
+    if (tune) variants.push_back("tuned");
+    for (const auto& variant : variants)
+      for (const auto& s : sources)
+        for (const auto& n : names) {
+          ex::parameter_map extra;
+          if (variant == "tuned") {
+            const auto it = tuned.find({s->firmware(), n});
+            if (it == tuned.end())
+              throw radar_extract::input_error(
+                  "--tune", "no tuned parameters for " + n + " on firmware " + s->firmware());
+            extra = it->second;
+          }
+          plans.push_back(make_plan(n, *s, opt, extra, fingerprints));
+        }
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto results = study::run_study(plans, store, threads, quiet, "study");
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    // ---- tables, one per (variant, dataset, firmware)
+    std::string md =
+        "# Extractor study\n\nKITTI metric, pyboreas planar flavour (lengths 100..800 m, "
+        "step 4 scans), mean over the testing sequences; runtime: extraction only, ms "
+        "per scan (measured while the units ran in parallel); points per scan as "
+        "extracted (before the odometry's own gating). \"Paper\": Table I of The Finer "
+        "Points (Boreas).\n\n";
+    std::string csv;
+    json report = json::object();
+    report["datasets"] = json::array();
+    eval::html_report html("Extractor study: " + datasets);
+    std::size_t unit = 0;
+    std::map<std::tuple<std::string, std::string, std::string>, double> test_ate;
+    for (const auto& variant : variants) {
+      std::vector<study::firmware_table> tables;
+      for (const auto& s : sources) {
+        const std::string tname =
+            s->dataset() + (s->dataset().rfind("boreas:", 0) == 0 ? " " + s->firmware() : "");
+        auto it = std::find_if(tables.begin(), tables.end(),
+                               [&](const study::firmware_table& t) { return t.name == tname; });
+        if (it == tables.end()) {
+          tables.push_back({tname, s->firmware(), {}, names, {}, {}, !opt.extraction_only});
+          it = tables.end() - 1;
+          it->figures.resize(names.size());
+          for (const auto& n : names) {
+            const std::string preset = opt.preset == "auto" ? s->auto_preset() : opt.preset;
+            ex::parameter_map shown = opt.params.count(n) ? opt.params.at(n) : ex::parameter_map{};
+            if (variant == "tuned") {
+              const auto& t = tuned.at({s->firmware(), n});
+              shown.insert(shown.end(), t.begin(), t.end());
+            }
+            it->parameters.push_back(variant == "tuned" ? "tuned: " + join(shown)
+                                                        : shown_parameters(preset, shown));
+          }
+        }
+        it->sequences.push_back(s.get());
+        for (std::size_t e = 0; e < names.size(); ++e, ++unit)
+          it->figures[e].push_back(study::figures_of(results[unit], !opt.extraction_only));
+      }
+      for (const auto& ft : tables) {
+        const auto table = ft.table();
+        for (const auto& row : table.rows())
+          test_ate[{variant, ft.firmware, row.extractor}] = row.mean_t_percent();
+        const std::string title = ft.name + (variant == "tuned" ? " (tuned parameters)" : "");
+        const std::string tmd = study::paper_markdown(ft, table);
+        const std::string rho = study::spearman_line(ft, table);
+        fmt::print("\n## {}\n\n{}\n{}", title, tmd, rho);
+        md += "## " + title + "\n\n" + tmd + "\n" + rho + "\n";
+        csv += table.to_csv(csv.empty());
+        html.heading(title).markdown_table(tmd);
+        if (!rho.empty()) html.paragraph(rho);
+
+        // pictures
+        const std::string stem = (variant == "tuned" ? "tuned_" : "") + [&] {
+          std::string n = ft.name;
+          for (char& c : n)
+            if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
+          return n;
+        }();
+        json jt;
+        jt["name"] = title;
+        jt["firmware"] = ft.firmware;
+        jt["parameters"] = variant;
+        jt["spearman_ate_vs_paper"] = ft.spearman_ate(table);
+        jt["extractors"] = json::array();
+        for (std::size_t e = 0; e < names.size(); ++e) {
+          const auto& row = table.rows()[e];
+          json je;
+          je["extractor"] = names[e];
+          je["parameters"] = ft.parameters[e];
+          je["translation_error_percent"] = row.mean_t_percent();
+          je["rotation_error_deg_per_m"] = row.mean_r_milli_deg_m() / 1000.0;
+          je["runtime_ms"] = row.runtime_ms.mean;
+          je["points_per_scan"] = row.points.mean;
+          je["flagged_scans"] = row.flagged_scans;
+          if (const auto p = eval::paper_result_of(ft.firmware, names[e]))
+            je["paper"] = {{"parameters", std::string(p->parameters)},
+                           {"translation_error_percent", p->ate_percent},
+                           {"rotation_error_deg_per_m", p->are_milli_deg_m / 1000.0},
+                           {"runtime_ms", p->runtime_ms},
+                           {"points_per_scan", p->points}};
+          je["sequences"] = json::array();
+          for (std::size_t q = 0; q < ft.sequences.size(); ++q) {
+            const auto& f = ft.figures[e][q];
+            je["sequences"].push_back({{"sequence", ft.sequences[q]->name()},
+                                       {"translation_error_percent", row.t_percent[q]},
+                                       {"rotation_error_deg_per_m", row.r_milli_deg_m[q] / 1000.0},
+                                       {"runtime_ms", f.runtime_ms.mean},
+                                       {"points_per_scan", f.points.mean},
+                                       {"flagged_scans", f.flagged}});
+          }
+          jt["extractors"].push_back(je);
+        }
+        report["datasets"].push_back(jt);
+
+        if (!eval::paper_table_one(ft.firmware).empty() && ft.odometry) {
+          eval::bar_chart c;
+          std::vector<double> ours, paper;
+          for (const auto& r : table.rows()) {
+            ours.push_back(r.mean_t_percent());
+            const auto p = eval::paper_result_of(ft.firmware, r.extractor);
+            paper.push_back(p ? p->ate_percent : std::numeric_limits<double>::quiet_NaN());
+          }
+          c.title(title + ": ATE, ours beside the paper's Table I")
+              .y_label("ATE [%]")
+              .categories(names);
+          c.add({.label = "ours (" + ft.name + ")", .values = ours, .errors = {}, .colour = {}});
+          c.add({.label = "paper (Boreas " + ft.firmware + ")",
+                 .values = paper,
+                 .errors = {},
+                 .colour = {}});
+          c.save(out / (stem + "_ate.svg"));
+          html.image(stem + "_ate.svg", title + ": ATE per extractor, ours and the paper's");
+        }
+        table.runtime_chart().save(out / (stem + "_runtime.svg"));
+        html.image(stem + "_runtime.svg", title + ": extraction runtime per scan");
+        if (ft.odometry) {
+          // error against segment length, segments pooled over the sequences
+          eval::line_plot lp;
+          lp.title(title + ": translational error against segment length")
+              .x_label("segment length [m]")
+              .y_label("t_err [%]");
+          bool any = false;
+          for (std::size_t e = 0; e < names.size(); ++e) {
+            std::vector<eval::kitti_result> per;
+            for (const auto& f : ft.figures[e]) per.push_back(f.kitti);
+            const auto bins = eval::errors_by_length(eval::pool(per));
+            std::vector<double> x, y;
+            for (const auto& b : bins) {
+              x.push_back(b.key);
+              y.push_back(100.0 * b.translation_error);
+            }
+            if (!x.empty()) {
+              eval::plot_series ps;
+              ps.label = names[e];
+              ps.x = x;
+              ps.y = y;
+              ps.markers = true;
+              lp.add(std::move(ps));
+              any = true;
+            }
+          }
+          if (any) {
+            lp.save(out / (stem + "_error_vs_length.svg"));
+            html.image(stem + "_error_vs_length.svg", title + ": t_err against segment length");
+          }
+          for (std::size_t q = 0; q < ft.sequences.size(); ++q) {
+            std::vector<std::pair<std::string, radar_extract::trajectory>> paths;
+            for (std::size_t e = 0; e < names.size(); ++e) {
+              paths.emplace_back(names[e], ft.figures[e][q].estimate);
+              radar_extract::io::write_tum_poses(
+                  out / ((variant == "tuned" ? "tuned_" : "") + ft.sequences[q]->name() + "_" +
+                         names[e] + ".tum"),
+                  ft.figures[e][q].estimate);
+            }
+            if (ft.figures.empty() || ft.figures[0][q].truth.size() < 2) continue;
+            const std::string file =
+                (variant == "tuned" ? "tuned_" : "") + ft.sequences[q]->name() + "_paths.svg";
+            eval::trajectory_plot(ft.figures[0][q].truth, paths,
+                                  ft.sequences[q]->name() + ": estimates over the ground truth")
+                .save(out / file);
+            html.image(file, ft.sequences[q]->name() + ": estimated paths over the ground truth");
+          }
+        }
+        if (variant == "paper" && !ft.sequences.empty()) {
+          const auto& first = *ft.sequences.front();
+          const std::size_t k = std::min(figure_scan, first.size() - 1);
+          std::vector<std::string> presets;
+          std::vector<ex::parameter_map> pm;
+          for (const auto& n : names) {
+            presets.push_back(opt.preset == "auto" ? first.auto_preset() : opt.preset);
+            pm.push_back(opt.params.count(n) ? opt.params.at(n) : ex::parameter_map{});
+          }
+          study::save_figure_one(out / (stem + "_figure1.png"), first.frame_at(k), names, presets,
+                                 pm);
+          std::string order;
+          for (const auto& n : names) order += (order.empty() ? "" : ", ") + n;
+          html.image(stem + "_figure1.png",
+                     title + ": Figure 1, each extractor's points (red) over scan " +
+                         std::to_string(k) + " of " + first.name() +
+                         "; panels left to right, top to bottom: " + order);
+        }
+      }
+    }
+    if (tune) {
+      std::string tmd =
+          "| Firmware | Extractor | Paper parameters | Tuned parameters | Mean training ATE (%) | "
+          "Grid points | Test ATE (%), paper | Test ATE (%), tuned |\n"
+          "|---|---|---|---|---|---|---|---|\n";
+      const auto ate_of = [&](const std::string& v, const tuning_row& t) {
+        const auto it = test_ate.find({v, t.firmware, t.extractor});
+        return it == test_ate.end() ? std::string("-") : study::cell(it->second, "%.2f");
+      };
+      for (const auto& t : tuning_rows) {
+        const auto p = eval::paper_result_of(t.firmware, t.extractor);
+        tmd += "| " + t.firmware + " | " + t.extractor + " | " +
+               (p ? std::string(p->parameters) : std::string("-")) + " | " + t.parameters + " | " +
+               study::cell(t.training_ate, "%.3f") + " | " + std::to_string(t.points) + " | " +
+               ate_of("paper", t) + " | " + ate_of("tuned", t) + " |\n";
+      }
+      md += "## Tuning (coarse then fine grid, scored by mean ATE on the training sequences)\n\n" +
+            tmd;
+      html.heading("Tuning").markdown_table(tmd);
+      fmt::print("\n## Tuning\n\n{}", tmd);
+    }
     eval::detail::write_text_file(out / "report.md", md);
-    eval::detail::write_text_file(out / "report.csv", table.to_csv());
-    table.t_err_chart().save(out / "t_err.svg");
-    table.runtime_chart().save(out / "runtime.svg");
-    fmt::print("\n{}\nwrote {}/report.md, report.csv, t_err.svg, runtime.svg\n",
-               table.to_markdown(), out_dir);
+    eval::detail::write_text_file(out / "report.csv", csv);
+    eval::detail::write_text_file(out / "report.json", report.dump(2) + "\n");
+    html.save(out / "report.html");
+    fmt::print(
+        "\nstudy: {} unit(s) in {:.1f} s; wrote {}/report.md, report.csv, report.json, "
+        "report.html\n",
+        plans.size(), seconds, out_dir);
     return 0;
-  });
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "compare_extractors: {}\n", e.what());
+    return 1;
+  }
 }

@@ -61,7 +61,7 @@ class progress_bar {
   /// Draws the final state and ends the line.
   void finish() {
     const std::lock_guard lock(mutex_);
-    draw(true);
+    if (tty_ || last_decile_ != 10) draw(true);  // a log already has its 100 % line
     if (enabled_ && out_ && tty_) std::fputc('\n', out_);
   }
 
