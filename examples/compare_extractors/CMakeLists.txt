@@ -28,22 +28,23 @@ set_tests_properties(compare_extractors_all_extraction_only PROPERTIES LABELS "e
 
 # The study engine and its report (scripts in tests/study): the same figures on 1 and 2
 # threads and after resuming; the tuning picks the grid minimum; report.html in headless
-# Chromium loads every picture.
+# Chromium loads every picture. Labelled long (skipped under ASan, where the Debug odometry is
+# ~10x slower): each runs the whole chain several times; the engine's parts are unit-tested
+# under ASan in tests/eval/study_engine.cpp.
 foreach(_check determinism tuning report_html)
   add_test(NAME compare_extractors_${_check}
            COMMAND bash "${PROJECT_SOURCE_DIR}/tests/study/check_${_check}.sh"
                    $<TARGET_FILE:compare_extractors> "${CMAKE_CURRENT_BINARY_DIR}/check_${_check}")
-  set_tests_properties(compare_extractors_${_check} PROPERTIES LABELS "eval" TIMEOUT 300
+  set_tests_properties(compare_extractors_${_check} PROPERTIES LABELS "eval;long" TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "PASS:|SKIPPED:")
 endforeach()
 
 # The Boreas path end to end: `simulate` writes the short F2 testing sequence, the study reads
-# it through boreas:DIR and must give the built-in dataset's figures. Disabled until the
-# consistency issue (#12) fixes the planar projection of z-down Boreas poses (today 52.8 %
-# instead of 0.7 %, docs/study.md).
+# it through boreas:DIR and must give the built-in dataset's figures (the z-down Boreas truth
+# goes through io::sensor_plane_pose).
 add_test(NAME compare_extractors_boreas_path
          COMMAND bash "${PROJECT_SOURCE_DIR}/tests/study/check_boreas_path.sh"
                  $<TARGET_FILE:compare_extractors> $<TARGET_FILE:simulate>
                  "${CMAKE_CURRENT_BINARY_DIR}/check_boreas_path")
-set_tests_properties(compare_extractors_boreas_path PROPERTIES LABELS "eval" TIMEOUT 300
-                     PASS_REGULAR_EXPRESSION "PASS:" DISABLED TRUE)
+set_tests_properties(compare_extractors_boreas_path PROPERTIES LABELS "eval;long" TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "PASS:")

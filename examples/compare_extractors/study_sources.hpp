@@ -16,6 +16,7 @@
 #include <radar_extract/error.hpp>
 #include <radar_extract/eval/study_unit.hpp>
 #include <radar_extract/io/boreas_sequence.hpp>
+#include <radar_extract/io/sensor_plane_pose.hpp>
 #include <radar_extract/polar_scan.hpp>
 #include <radar_extract/se2.hpp>
 #include <radar_extract/sim/dataset.hpp>
@@ -131,7 +132,7 @@ class boreas_source final : public sequence_source {
     frame f;
     f.scan = seq_->read_frame(k);
     if (const auto gt = seq_->ground_truth_at(f.scan.timestamp_us()))
-      f.truth = se2::from_se3(gt->planar_pose());
+      f.truth = io::sensor_plane_pose(gt->pose());  // z-down Boreas radar: the sensor's plane
     return f;
   }
 
