@@ -40,6 +40,7 @@
 #include <radar_extract/eval/tuning_sweep.hpp>
 #include <radar_extract/extractors/registry.hpp>
 
+#include "program.hpp"
 #include "study_report.hpp"
 #include "study_run.hpp"
 #include "study_sources.hpp"
@@ -192,11 +193,13 @@ int main(int argc, char** argv) {
   app.add_option("--param", params, "NAME.KEY=VALUE: a parameter of one extractor (repeatable)");
   app.add_option("--split", split, "simulated datasets: testing, training or all")
       ->check(CLI::IsMember({"testing", "training", "all"}));
-  app.add_option("--max-frames", opt.max_frames,
-                 "stop each sequence after this many scans (0 = all)");
-  app.add_option("--threads", threads, "worker threads (0 = every core)");
+  program::add_count(app, "--max-frames", opt.max_frames, radar_extract::any_count,
+                     "stop each sequence after this many scans (0 = all)");
+  program::add_count(app, "--threads", threads, radar_extract::any_count,
+                     "worker threads (0 = every core)");
   app.add_option("--out", out_dir, "report folder (unit results in DIR/units)");
-  app.add_option("--figure-scan", figure_scan, "scan index shown in the Figure 1 pictures");
+  program::add_count(app, "--figure-scan", figure_scan, radar_extract::any_count,
+                     "scan index shown in the Figure 1 pictures");
   app.add_flag("--tune", tune,
                "the paper's tuning: coarse then fine grid on the training sequences, scored by "
                "mean ATE; the chosen parameters then run on the testing sequences");
@@ -207,12 +210,19 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress bar");
   app.add_flag("--no-odometry", opt.extraction_only,
                "extraction only: runtime and points, no drift");
-  CLI11_PARSE(app, argc, argv);
-
-  try {
+  return program::run("compare_extractors", app, argc, argv, 1, [&] {
     const auto& reg = ex::registry::builtin();
     const std::vector<std::string> names =
         extractor_list == "all" ? reg.names() : split_list(extractor_list);
+    if (names.empty())
+      throw radar_extract::input_error(
+          "--extractors '" + extractor_list + "'",
+          "names no extractor; give 'all' or some of: " + ex::join_names(reg.names()));
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), names[i]) !=
+          names.begin() + static_cast<std::ptrdiff_t>(i))
+        throw radar_extract::input_error("--extractors " + extractor_list,
+                                         "names '" + names[i] + "' twice");
     for (const auto& n : names) (void)reg.entry(n);
     for (const auto& p : params) {
       const auto dot = p.find('.'), eq = p.find('=');
@@ -572,8 +582,5 @@ int main(int argc, char** argv) {
         "report.html\n",
         plans.size(), seconds, out_dir);
     return 0;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "compare_extractors: {}\n", e.what());
-    return 1;
-  }
+  });
 }
