@@ -28,6 +28,7 @@
 #include <radar_extract/io/boreas_sequence.hpp>
 #include <radar_extract/io/output_paths.hpp>
 #include <radar_extract/io/oxford_sequence.hpp>
+#include <radar_extract/io/sensor_plane_pose.hpp>
 #include <radar_extract/io/staged_file.hpp>
 #include <radar_extract/odometry/pipeline.hpp>
 #include <radar_extract/odometry/settings_parameters.hpp>
@@ -87,7 +88,12 @@ scan_source open_source(const std::string& spec, const sim_options& so) {
       if (*i >= seq->size()) return false;
       scan = seq->read_frame((*i)++);  // advanced first, so a bad scan can be skipped
       gt.reset();
-      if (const auto r = seq->ground_truth_at(scan.timestamp_us())) gt = r->to_stamped_pose(true);
+      // Boreas' radar is z-down: truth in the sensor's own plane (io::sensor_plane_pose), so the
+      // planar KITTI figures and the plot are not mirrored.
+      if (const auto r = seq->ground_truth_at(scan.timestamp_us())) {
+        const re::stamped_pose p = r->to_stamped_pose(true);
+        gt = re::stamped_pose{p.timestamp_us, re::io::sensor_plane_pose(p.pose).to_se3()};
+      }
       return true;
     };
     return src;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // One resolver for every program: the dataset spec forms, per-sequence resolution and preset,
 // the io overrides for every recorded layout, RADIATE, and one sim sequence numbering.
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -122,25 +123,37 @@ TEST_CASE("consistency: io overrides and the frame limit apply to boreas: as to 
 
 TEST_CASE("consistency: one sim sequence numbering, names accepted, one default") {
   // Item 7: the index is into the full list (training first), as `simulate --list` prints.
+  // Names and positions come from the dataset's own list, so the test follows its layout.
   const auto d = sim::dataset("sim-F2");
-  REQUIRE(d.sequences.size() == 3);
-  CHECK(eval::sim_sequence_index(d, "0") == 0);
-  CHECK(eval::sim_sequence_index(d, "sim-F2-test-1") == 2);
-  CHECK(eval::sim_sequence_index(d, "2") == 2);
-  CHECK(eval::sim_default_sequence(d) == 1);  // the first testing sequence
-  CHECK_THROWS_WITH_AS((void)eval::sim_sequence_index(d, "7"),
-                       doctest::Contains("0 sim-F2-train-0, 1 sim-F2-test-0"), input_error);
+  const auto& seqs = d.sequences;
+  std::size_t first_test = seqs.size(), testing = 0;
+  for (std::size_t i = 0; i < seqs.size(); ++i) {
+    if (seqs[i].split != sim::split::testing) continue;
+    ++testing;
+    first_test = std::min(first_test, i);
+  }
+  REQUIRE(first_test > 0);  // at least one training sequence comes first
+  REQUIRE(first_test + 1 < seqs.size());
+  for (std::size_t i = 0; i < seqs.size(); ++i) {
+    CHECK(eval::sim_sequence_index(d, std::to_string(i)) == i);
+    CHECK(eval::sim_sequence_index(d, seqs[i].spec.name) == i);
+  }
+  CHECK(eval::sim_default_sequence(d) == first_test);  // the first testing sequence
+  CHECK_THROWS_WITH_AS((void)eval::sim_sequence_index(d, std::to_string(seqs.size())),
+                       doctest::Contains("0 " + seqs[0].spec.name + ", 1 " + seqs[1].spec.name),
+                       input_error);
   const auto spec = io::parse_dataset_spec("sim-F2");
-  CHECK(eval::open_sequence(spec).name() == "sim-F2-test-0");
+  CHECK(eval::open_sequence(spec).name() == seqs[first_test].spec.name);
   eval::dataset_options o;
   o.sequence = "0";
-  CHECK(eval::open_sequence(spec, o).name() == "sim-F2-train-0");
-  CHECK(eval::open_sequence(io::parse_dataset_spec("sim-F2/2")).name() == "sim-F2-test-1");
+  CHECK(eval::open_sequence(spec, o).name() == seqs[0].spec.name);
+  CHECK(eval::open_sequence(io::parse_dataset_spec("sim-F2/" + std::to_string(first_test + 1)))
+            .name() == seqs[first_test + 1].spec.name);
   // Multi-sequence programs take the split (default testing) or everything.
-  CHECK(eval::open_dataset(spec).size() == 2);
+  CHECK(eval::open_dataset(spec).size() == testing);
   o.sequence.clear();
   o.split.reset();
-  CHECK(eval::open_dataset(spec, o).size() == 3);
+  CHECK(eval::open_dataset(spec, o).size() == seqs.size());
 }
 
 TEST_CASE("consistency: --preset auto follows the scans' layout, built in or on disk") {
