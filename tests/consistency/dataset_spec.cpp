@@ -139,9 +139,9 @@ TEST_CASE("consistency: one sim sequence numbering, names accepted, one default"
     CHECK(eval::sim_sequence_index(d, seqs[i].spec.name) == i);
   }
   CHECK(eval::sim_default_sequence(d) == first_test);  // the first testing sequence
+  const std::string listed = "0 " + seqs[0].spec.name + ", 1 " + seqs[1].spec.name;
   CHECK_THROWS_WITH_AS((void)eval::sim_sequence_index(d, std::to_string(seqs.size())),
-                       doctest::Contains("0 " + seqs[0].spec.name + ", 1 " + seqs[1].spec.name),
-                       input_error);
+                       doctest::Contains(listed.c_str()), input_error);
   const auto spec = io::parse_dataset_spec("sim-F2");
   CHECK(eval::open_sequence(spec).name() == seqs[first_test].spec.name);
   eval::dataset_options o;

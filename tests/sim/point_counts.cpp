@@ -13,6 +13,7 @@ using namespace radar_extract;
 
 namespace {
 
+#ifdef NDEBUG  // the surveys run in Release only (see below)
 /// A few scans of every testing sequence (the full study uses all of them).
 sim::point_count_survey survey(const std::string& name, cfar::dataset firmware,
                                std::size_t per_sequence) {
@@ -39,6 +40,7 @@ void check_against_table_i(const sim::point_count_survey& s, double tolerance,
   }
   CHECK(s.within(0.15) >= required_within_15);
 }
+#endif
 
 }  // namespace
 
@@ -55,12 +57,12 @@ TEST_CASE("sim point counts: Table I values are looked up by registry name") {
 // sim-F1 has no real scan to calibrate against and is still far from Table I for most CFAR
 // variants. The bounds hold today's state so that a regression fails; tighten them as the
 // model improves.
+#ifdef NDEBUG  // Release only: 13 extractors on 8 full scans per firmware
 constexpr double point_tolerance_f2 = 0.70;
 constexpr std::size_t point_within_f2 = 4;
 constexpr double point_tolerance_f1 = 1.70;
 constexpr std::size_t point_within_f1 = 2;
 
-#ifdef NDEBUG  // Release only: 13 extractors on 8 full scans per firmware
 TEST_CASE("sim point counts: sim-F2 paper presets against Table I") {
   const auto s = survey("sim-F2", cfar::dataset::f2, 2);
   check_against_table_i(s, point_tolerance_f2, point_within_f2);
