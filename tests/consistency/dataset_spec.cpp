@@ -58,15 +58,15 @@ TEST_CASE("consistency: every dataset spec form parses, a typo lists the valid f
   CHECK(s.name == "sim-F2");
   CHECK(s.sequence == "sim-F2-test-1");
   CHECK(io::parse_dataset_spec("sim-F1").sequence.empty());
-  CHECK_THROWS_WITH_AS(io::parse_dataset_spec("oxfrd:DIR"),
+  CHECK_THROWS_WITH_AS((void)io::parse_dataset_spec("oxfrd:DIR"),
                        doctest::Contains("unknown dataset kind 'oxfrd'; valid forms: oxford:DIR, "
                                          "boreas:DIR, radiate:DIR"),
                        input_error);
-  CHECK_THROWS_WITH_AS(io::parse_dataset_spec("boreas:"), doctest::Contains("no folder"),
+  CHECK_THROWS_WITH_AS((void)io::parse_dataset_spec("boreas:"), doctest::Contains("no folder"),
                        input_error);
   const auto dir = fresh("bare_folder");
   std::filesystem::create_directories(dir);
-  CHECK_THROWS_WITH_AS(io::parse_dataset_spec(dir.string()),
+  CHECK_THROWS_WITH_AS((void)io::parse_dataset_spec(dir.string()),
                        doctest::Contains("needs its layout named"), input_error);
   CHECK_THROWS_WITH_AS((void)eval::open_dataset("sim-F3"), doctest::Contains("known: sim-F1"),
                        input_error);
