@@ -57,7 +57,7 @@ TEST_CASE("the authors' square-law powers equal their OpenCV pipeline on every b
   cv::Mat z(1, 256 * reps, CV_32F);
   for (int i = 0; i < z.cols; ++i) z.at<float>(i) = static_cast<float>(i % 256) / 255.0F;
   const auto factor = static_cast<float>(255.0 / 20.0 * std::log(10.0));
-  cv::Mat w = z * factor;
+  cv::Mat w = z * static_cast<double>(factor);  // OpenCV scales by a double, as for the authors
   cv::exp(w, w);
   cv::pow(w, 2, w);
   const auto& table = detail::authors_square_law_powers();
