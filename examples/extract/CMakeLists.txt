@@ -41,6 +41,16 @@ add_test(NAME extract_bad_value
 set_tests_properties(extract_bad_value PROPERTIES FIXTURES_REQUIRED extract_scan
   PASS_REGULAR_EXPRESSION "os.k: 'x' is not a whole number")
 
+# The real RADIATE folder through radiate:DIR (transposed 576 x 400 scans, Navtech_Polar.txt).
+set(_radiate "${PROJECT_SOURCE_DIR}/../shared/data/radiate_tiny")
+if(EXISTS "${_radiate}/Navtech_Polar.txt")
+  add_test(NAME extract_radiate
+           COMMAND extract --extractor kstrong --preset auto --out "${_dir}/radiate.csv"
+                   "radiate:${_radiate}")
+  set_tests_properties(extract_radiate PROPERTIES
+    PASS_REGULAR_EXPRESSION "kstrong \\(defaults\\): 18 scan\\(s\\), [0-9]+ points")
+endif()
+
 # The real Oxford sequence folder, when the shared data is present.
 set(_oxford "${PROJECT_SOURCE_DIR}/../shared/data/oxford_tiny")
 if(EXISTS "${_oxford}/radar")

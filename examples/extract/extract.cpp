@@ -1,17 +1,23 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // extract: runs any of the 13 extractors (by name, with a preset and parameters) on a Navtech
-// polar PNG or a folder of them, writing the points as CSV and optionally a Cartesian overlay.
+// polar PNG or a folder of them, or every scan of a dataset spec (oxford:DIR, boreas:DIR,
+// radiate:DIR, sim-NAME[/SEQ]: eval::open_dataset, as the other programs), writing the points
+// as CSV and optionally a Cartesian overlay. The point count is the extractor's output; the
+// odometry's ICP then drops points outside icp.min_range_m..max_range_m (odometry prints both).
 #include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <radar_extract/eval/dataset_source.hpp>
 #include <radar_extract/extractors/registry.hpp>
 #include <radar_extract/io/cartesian_render.hpp>
 #include <radar_extract/io/navtech_png.hpp>
@@ -26,6 +32,17 @@ namespace rx = radar_extract;
 namespace ex = rx::extractors;
 
 namespace {
+
+/// True for an input written as a dataset spec rather than a file or folder: a known form,
+/// or `WORD:...` naming no file (a typo such as `oxfrd:DIR` then gets the valid forms).
+bool is_dataset_spec(const std::string& input) {
+  for (const char* prefix : {"oxford:", "boreas:", "radiate:", "sim-"})
+    if (input.rfind(prefix, 0) == 0) return true;
+  const auto colon = input.find(':');
+  std::error_code ec;
+  return colon != std::string::npos && colon > 0 && colon < input.find('/') &&
+         !fs::exists(fs::path(input), ec);
+}
 
 std::vector<fs::path> inputs_of(const fs::path& input) {
   if (!fs::is_directory(input)) {
@@ -72,7 +89,9 @@ int main(int argc, char** argv) {
   bool list = false;
   app.add_option("--extractor", name,
                  "ca, cago, caso, is, vi, os, tm, msca, bfar, kstrong, cen2018, cen2019, cfear");
-  app.add_option("--preset", preset, "paper-F1, paper-F2 (Table I, as coded) or defaults");
+  app.add_option("--preset", preset,
+                 "paper-F1, paper-F2 (Table I, as coded), defaults, or auto (from each scan's "
+                 "layout, io::auto_preset)");
   app.add_option("--param", params, "KEY=VALUE, applied after the preset (repeatable)");
   program::add_real(app, "--resolution", resolution, program::range_resolution,
                     "range resolution in m per bin (default: layout)");
@@ -84,7 +103,8 @@ int main(int argc, char** argv) {
                     "farthest range tested in m");
   app.add_option("--image", image, "also write a Cartesian overlay PNG (first scan)");
   app.add_option("--out", out, "points CSV");
-  app.add_option("input", input, "polar PNG or sequence folder");
+  app.add_option("input", input,
+                 "polar PNG, sequence folder, or " + std::string(rx::io::dataset_spec_forms));
   app.add_flag("--list", list, "list the extractors, their parameters and presets, then exit");
   return program::run("extract", app, argc, argv, 1, [&] {
     if (list) {
@@ -96,29 +116,77 @@ int main(int argc, char** argv) {
                                                ex::join_names(ex::registry::builtin().names()));
     if (out.empty()) throw rx::input_error("--out", "required (points CSV)");
     if (input.empty()) throw rx::input_error("INPUT", "required (polar PNG or sequence folder)");
-    if (!preset.empty() && preset != "paper-F1" && preset != "paper-F2" && preset != "defaults")
-      throw rx::input_error("--preset " + preset, "unknown; valid presets: paper-F1, paper-F2");
+    if (!preset.empty() && preset != "paper-F1" && preset != "paper-F2" && preset != "defaults" &&
+        preset != "auto")
+      throw rx::input_error("--preset " + preset,
+                            "unknown; valid presets: paper-F1, paper-F2, defaults, auto");
     auto values = ex::parse_key_values(params);
     if (min_range) values.emplace_back("min_range", fmt::format("{}", *min_range));
     if (max_range) values.emplace_back("max_range", fmt::format("{}", *max_range));
-    const auto extractor = ex::make_extractor(name, preset, values);
+    // One extractor per preset in use (auto: the preset of each scan's layout).
+    std::map<std::string, ex::any_extractor> extractors;
+    const auto extractor_for = [&](const std::string& p) -> const ex::any_extractor& {
+      auto it = extractors.find(p);
+      if (it == extractors.end())
+        it = extractors.emplace(p, ex::make_extractor(name, p, values)).first;
+      return it->second;
+    };
+    (void)extractor_for(preset == "auto" ? "defaults" : preset);  // validate before reading
 
+    // The scans: a dataset spec (a RADIATE folder counts as radiate:DIR), else PNG files.
+    std::vector<rx::eval::frame_sequence> sequences;
+    std::vector<fs::path> files;
+    if (is_dataset_spec(input) || fs::is_directory(fs::path(input) / "Navtech_Polar")) {
+      rx::eval::dataset_options o;
+      o.io.range_resolution = resolution;
+      o.io.range_offset = offset;
+      sequences = rx::eval::open_dataset(is_dataset_spec(input) ? input : "radiate:" + input, o);
+    } else {
+      files = inputs_of(input);
+    }
     rx::io::navtech_png_options options;
     options.range_resolution = resolution;
     options.range_offset = offset;
-    const auto files = inputs_of(input);
     // Outputs never overwrite the input or each other, and replace their targets only once
     // every scan has been processed (a corrupt scan leaves the old files as they were).
-    rx::io::check_output_paths({{"INPUT", input}}, {{"--out", out}, {"--image", image}});
+    const fs::path input_path = is_dataset_spec(input) && input.rfind("sim-", 0) != 0
+                                    ? fs::path(input.substr(input.find(':') + 1))
+                                    : fs::path(is_dataset_spec(input) ? "" : input);
+    rx::io::check_output_paths({{"INPUT", input_path}}, {{"--out", out}, {"--image", image}});
     program::text_output csv(out);
     std::optional<rx::io::staged_file> image_file;
     if (!image.empty()) image_file.emplace(image);
+    std::size_t next_file = 0, next_sequence = 0;
+    rx::eval::source_frame frame;
+    std::string where;
+    // The next scan of either source, with its name for messages.
+    const auto next_scan = [&]() -> bool {
+      if (next_file < files.size()) {
+        where = files[next_file].string();
+        frame.scan = rx::io::read_navtech_png(files[next_file++], options);
+        return true;
+      }
+      while (next_sequence < sequences.size()) {
+        auto& q = sequences[next_sequence];
+        if (q.next(frame)) {
+          where = q.name() + " scan " + std::to_string(frame.scan.timestamp_us());
+          return true;
+        }
+        ++next_sequence;
+      }
+      return false;
+    };
     fmt::print(csv.get(), "azimuth_index,timestamp_us,range_m,azimuth_rad,x_m,y_m,intensity\n");
-    std::size_t total = 0;
-    for (std::size_t f = 0; f < files.size(); ++f) {
-      const auto scan = rx::io::read_navtech_png(files[f], options);
-      rx::validate(scan.view(), files[f].string());
-      auto cloud = rx::extract(extractor, scan.view());
+    std::size_t total = 0, scans = 0;
+    std::map<std::string, std::size_t> presets_used;
+    for (std::size_t f = 0; next_scan(); ++f) {
+      const auto& scan = frame.scan;
+      rx::validate(scan.view(), where);
+      const std::string scan_preset =
+          preset == "auto" ? rx::io::auto_preset(scan.bin_count(), scan.range_resolution())
+                           : preset;
+      ++presets_used[scan_preset.empty() ? "defaults" : scan_preset];
+      auto cloud = rx::extract(extractor_for(scan_preset), scan.view());
       std::stable_sort(cloud.points.begin(), cloud.points.end(),
                        [](const rx::radar_point& a, const rx::radar_point& b) {
                          return a.azimuth_index != b.azimuth_index
@@ -130,6 +198,7 @@ int main(int argc, char** argv) {
                    p.timestamp_us, p.range_m, p.azimuth_rad, p.x_m, p.y_m, p.intensity);
       }
       total += cloud.size();
+      ++scans;
       if (f == 0 && image_file) {
         rx::io::cartesian_render_options render;
         render.extent_m = std::min(200.0, max_range.value_or(80.0) * 1.05);
@@ -140,10 +209,13 @@ int main(int argc, char** argv) {
         rx::io::write_png(image_file->path(), img);
       }
     }
+    if (scans == 0) throw rx::input_error(input, "no scans");
     csv.commit();
     if (image_file) image_file->commit();
-    fmt::print("{}: {} scan(s), {} points ({:.1f} per scan) -> {}\n", name, files.size(), total,
-               static_cast<double>(total) / static_cast<double>(files.size()), out);
+    std::string used;
+    for (const auto& [p, n] : presets_used) used += (used.empty() ? "" : ", ") + p;
+    fmt::print("{} ({}): {} scan(s), {} points ({:.1f} per scan, extractor output) -> {}\n", name,
+               used, scans, total, static_cast<double>(total) / static_cast<double>(scans), out);
     return 0;
   });
 }

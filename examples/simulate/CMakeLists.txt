@@ -14,3 +14,12 @@ add_test(NAME example_sim_statistics
          COMMAND sim_statistics --dataset sim-F2-short --scans 1 --points)
 set_tests_properties(example_sim_statistics PROPERTIES LABELS "sim"
                      PASS_REGULAR_EXPRESSION "within 15 %: [0-9]+ of 13")
+
+# Issue #12 item 3: a user scene reads back at its profile's resolution.
+if(TARGET extract)
+  add_test(NAME consistency_scene_resolution
+           COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:simulate>
+                   -DEXTRACT=$<TARGET_FILE:extract> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scene_resolution
+                   -P ${PROJECT_SOURCE_DIR}/tests/consistency/scene_resolution.cmake)
+  set_tests_properties(consistency_scene_resolution PROPERTIES LABELS "consistency")
+endif()

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,9 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <radar_extract/eval/dataset_source.hpp>
 #include <radar_extract/io/boreas_poses.hpp>
+#include <radar_extract/io/boreas_sequence.hpp>
 #include <radar_extract/io/navtech_png.hpp>
 #include <radar_extract/parse_value.hpp>
 #include <radar_extract/sim/dataset.hpp>
@@ -47,7 +50,9 @@ void check_replaceable(const std::filesystem::path& root) {
   }
 }
 
-/// A folder written in full before it replaces the target (removed if never placed).
+/// A folder written in full before it replaces the target (removed if never placed). The
+/// sequence is written under its own name inside it, so the Boreas writer sees the name its
+/// readers will see (a dated folder name decides the range resolution).
 struct staging_folder {
   explicit staging_folder(std::filesystem::path p) : path(std::move(p)) {}
   std::filesystem::path path;
@@ -58,15 +63,17 @@ struct staging_folder {
     std::error_code ec;
     if (!placed) std::filesystem::remove_all(path, ec);
   }
-  void replace(const std::filesystem::path& target) {
+  /// Moves `written` (inside the staging folder) to `target`, then removes the staging folder.
+  void replace(const std::filesystem::path& written, const std::filesystem::path& target) {
     namespace fs = std::filesystem;
     const fs::path old = target.parent_path() /
                          ("." + target.filename().string() + ".old-" + std::to_string(::getpid()));
     if (fs::exists(target)) fs::rename(target, old);
-    fs::rename(path, target);
-    placed = true;
+    fs::rename(written, target);
     std::error_code ec;
     fs::remove_all(old, ec);
+    fs::remove_all(path, ec);
+    placed = true;
   }
 };
 
@@ -74,12 +81,13 @@ struct staging_folder {
 
 int main(int argc, char** argv) {
   CLI::App app{"Simulate spinning-radar sequences in the Boreas layout"};
-  std::string dataset_name = "sim-F2", sequence_sel = "0", out_dir, scene_file, profile_name = "F2";
+  std::string dataset_name = "sim-F2", sequence_sel, out_dir, scene_file, profile_name = "F2";
   std::size_t frames = 0;
   std::uint64_t seed = 1;
   bool list = false, check = false, quiet = false;
   app.add_option("--dataset", dataset_name, "built-in dataset (sim-F1, sim-F2, sim-F1-short, ...)");
-  app.add_option("--sequence", sequence_sel, "sequence index or name within the dataset");
+  app.add_option("--sequence", sequence_sel,
+                 "sequence name or index as --list numbers them (default: the first testing one)");
   app.add_option("--out", out_dir, "output folder (a sub-folder per sequence)");
   program::add_count(app, "--frames", frames, radar_extract::any_count,
                      "write at most this many scans (0 = all)");
@@ -108,14 +116,10 @@ int main(int argc, char** argv) {
           scene_json::load_scene(scene_file, sim::profile_by_name(profile_name), seed, frames));
     } else {
       const auto d = sim::dataset(dataset_name);
-      const sim::dataset_sequence* chosen = nullptr;
-      for (std::size_t k = 0; k < d.sequences.size(); ++k)
-        if (sequence_sel == std::to_string(k) || sequence_sel == d.sequences[k].spec.name)
-          chosen = &d.sequences[k];
-      if (chosen == nullptr)
-        throw re::input_error("--sequence",
-                              "no sequence '" + sequence_sel + "' in " + dataset_name);
-      auto spec = chosen->spec;
+      // One numbering with odometry and the dataset specs (eval::sim_sequence_index).
+      const std::size_t k = sequence_sel.empty() ? re::eval::sim_default_sequence(d)
+                                                 : re::eval::sim_sequence_index(d, sequence_sel);
+      auto spec = d.sequences[k].spec;
       spec.max_frames = frames;
       seq = std::make_unique<sim::sequence>(spec);
     }
@@ -123,30 +127,29 @@ int main(int argc, char** argv) {
     // complete, so a shorter run never leaves stale scans beside its pose file.
     const auto final_root = std::filesystem::path(out_dir) / seq->name();
     check_replaceable(final_root);
-    const auto root = std::filesystem::path(out_dir) /
-                      ("." + seq->name() + ".partial-" + std::to_string(::getpid()));
-    staging_folder staging{root};
-    std::filesystem::create_directories(root / "radar");
-    std::filesystem::create_directories(root / "applanix");
-    std::vector<re::io::boreas_pose_record> poses;
+    staging_folder staging{std::filesystem::path(out_dir) /
+                           (".simulate.partial-" + std::to_string(::getpid()))};
+    const auto root = staging.path / seq->name();
+    // The Boreas writer refuses a scan whose resolution its readers would not infer.
+    std::optional<re::io::boreas_sequence_writer> writer;
+    writer.emplace(root);
     sim::simulated_scan s;
     const auto t0 = std::chrono::steady_clock::now();
     const std::size_t total = seq->size();
     std::size_t mismatches = 0;
     while (seq->next(s)) {
-      const auto file = root / "radar" / (std::to_string(s.scan.timestamp_us()) + ".png");
-      re::io::write_navtech_png(file, s.scan.view());
-      if (check) {
-        const auto back = re::io::read_navtech_png(file);
-        mismatches += back == s.scan ? 0U : 1U;
-      }
       auto rec =
           re::io::boreas_record_from_pose({s.truth.timestamp_us, sim::to_enu_pose(s.truth.pose)});
       const Eigen::Vector2d v = sim::to_enu_velocity(s.truth.pose, s.truth.velocity);
       rec.vel_east = v.x();
       rec.vel_north = v.y();
       rec.angvel_z = s.truth.velocity.yaw_rate_rps;  // sensor z is down, as the simulator's world
-      poses.push_back(rec);
+      writer->write_frame(s.scan.view(), rec);
+      if (check) {
+        const auto file = root / "radar" / (std::to_string(s.scan.timestamp_us()) + ".png");
+        const auto back = re::io::read_navtech_png(file);
+        mismatches += back == s.scan ? 0U : 1U;
+      }
       if (!quiet && (s.index % 20 == 0 || s.index + 1 == total)) {
         const double el =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -154,9 +157,10 @@ int main(int argc, char** argv) {
         std::fflush(stdout);
       }
     }
-    re::io::write_boreas_poses(root / "applanix" / "radar_poses.csv", poses);
-    staging.replace(final_root);
-    if (!quiet) fmt::print("\nwrote {} scans to {}\n", poses.size(), final_root.string());
+    const std::size_t written = writer->frames();
+    writer.reset();  // closes the pose file before the folder moves
+    staging.replace(root, final_root);
+    if (!quiet) fmt::print("\nwrote {} scans to {}\n", written, final_root.string());
     if (check && mismatches > 0) {
       fmt::print(stderr, "{} scans did not read back equal\n", mismatches);
       return 1;

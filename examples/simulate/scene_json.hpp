@@ -2,6 +2,7 @@
 // simulate's user scenes: a scene and drive from JSON (also the scene fuzz target's input).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <radar_extract/error.hpp>
+#include <radar_extract/io/navtech_png.hpp>
 #include <radar_extract/parse_value.hpp>
 #include <radar_extract/sim/scene.hpp>
 #include <radar_extract/sim/sensor_profile.hpp>
@@ -42,6 +44,17 @@ inline std::uint32_t cluster_count(const nlohmann::json& c, const std::string& w
 inline constexpr re::real_range max_drive_s{
     .min = 0.0, .max = 7200.0, .max_reason = "the drive is sampled every 5 ms up front"};
 
+/// @brief A start time on the profile's side of the Boreas firmware date (2021-09-21), so the
+/// Boreas readers infer the profile's own resolution (io::navtech_layout_range_of): the F1
+/// resolution (0.0596 m/bin) before it, anything else after it. A scene's explicit `start_us`
+/// on the other side is refused by the Boreas writer when simulate writes it.
+inline std::int64_t default_start_us(const sim::sensor_profile& sensor) {
+  const std::int64_t before = 1620000000000000;  // 2021-05-03 (as sim-F1)
+  const std::int64_t after = 1640000000000000;   // 2021-12-20 (as sim-F2)
+  const auto r = re::io::navtech_layout_range_of(sensor.bin_count, before);
+  return r && std::abs(r->range_resolution - sensor.range_resolution_m) < 1e-9 ? before : after;
+}
+
 /// A user scene and drive from JSON:
 /// {"walls": [{"a": [x,y], "b": [x,y], "reflectivity_db": 0, "roughness_m": 0.05, "occludes":
 /// true}],
@@ -51,6 +64,7 @@ inline constexpr re::real_range max_drive_s{
 ///  "clusters": [{"centre": [x,y], "radius_m": 2, "count": 30, "reflectivity_db": -12, "seed": 0}],
 ///  "drive": {"start": [x, y, heading], "start_us": 1640000000000000,
 ///            "segments": [{"duration_s": 10, "forward_mps": 8, "yaw_rate_rps": 0}]}}
+/// Without "start_us" the drive starts at default_start_us(sensor).
 /// `file` names the scene in messages and (its stem) the sequence.
 inline sim::sequence scene_from_json(const nlohmann::json& j, const std::string& file,
                                      const sim::sensor_profile& sensor, std::uint64_t seed,
@@ -110,8 +124,7 @@ inline sim::sequence scene_from_json(const nlohmann::json& j, const std::string&
       for (double t = 0.0; t < dur - 1e-12; t += step) controls.push_back(v);
     }
     sim::trajectory path({start[0], start[1], start[2]},
-                         d.value("start_us", std::int64_t{1640000000000000}), step,
-                         std::move(controls));
+                         d.value("start_us", default_start_us(sensor)), step, std::move(controls));
     try {
       return sim::sequence(std::filesystem::path(file).stem().string(), world, std::move(path),
                            sensor, seed, frames);

@@ -161,6 +161,17 @@ for i, (opt, value, pattern, before) in enumerate([
         absent=["{C}/p.csv"])
 add("x-min-above-max", X, K + ["--min-range", "50", "--max-range", "10", "--out", "{C}/p.csv",
                                "{RING}"], msg=r"min_range")
+# Dataset specs, as every program reads them (#12 item 11; eval::open_dataset).
+add("x-spec-oxford", X, K + ["--preset", "auto", "--out", "{C}/p.csv", "oxford:{OX}"], rc=0,
+    msg=r"kstrong \(defaults\): 11 scan\(s\), [0-9]+ points \([0-9.]+ per scan, extractor output\)",
+    present=["{C}/p.csv"])
+add("x-spec-typo", X, K + ["--out", "{C}/p.csv", "oxfrd:{OX}"],
+    msg=r"extract: .*oxfrd.*unknown dataset kind 'oxfrd'; valid forms: oxford:DIR, boreas:DIR, radiate:DIR",
+    absent=["{C}/p.csv"])
+add("x-spec-missing", X, K + ["--out", "{C}/p.csv", "oxford:{C}/nope"], msg=r"nope: folder not found",
+    absent=["{C}/p.csv"])
+add("x-spec-out-in-input", X, K + ["--out", "{OX}/p.csv", "oxford:{OX}"],
+    msg=r"is inside the input folder", absent=["{OX}/p.csv"])
 add("x-unknown-option", X, K + ["--bogus", "--out", "{C}/p.csv", "{RING}"], rc=109,
     msg=r"not expected", **USAGE)
 
@@ -392,7 +403,18 @@ for i, (opt, value, pattern, before) in enumerate([
 add("s-no-out", S, SC, msg=r"--out: an output folder is required")
 add("s-dataset-unknown", S, ["--dataset", "sim-F9", "--out", "{C}/s"], msg=r"sim-F9", absent=["{C}/s"])
 add("s-sequence-unknown", S, ["--dataset", "sim-F2-short", "--sequence", "99", "--out", "{C}/s"],
-    msg=r"no sequence '99'", absent=["{C}/s"])
+    msg=r"sequence '99': not in sim-F2-short \(0 sim-F2-short-train-0, 1 sim-F2-short-test-0\)",
+    absent=["{C}/s"])
+# One numbering with odometry (#12 item 7): names work, the default is the first testing one.
+add("s-sequence-by-name", S, ["--dataset", "sim-F2-short", "--sequence", "sim-F2-short-train-0",
+                              "--frames", "1", "--out", "{C}/s", "--quiet"], rc=0,
+    present=["{C}/s/sim-F2-short-train-0/applanix/radar_poses.csv"], timeout=60)
+add("s-sequence-default", S, ["--dataset", "sim-F2-short", "--frames", "1", "--out", "{C}/s"], rc=0,
+    msg=r"wrote 1 scans to .*sim-F2-short-test-0", timeout=60)
+# A scene dated on the wrong side of the Boreas firmware date is refused (#12 item 3).
+add("s-scene-wrong-date", S, ["--scene", "{SCENE_EARLY_F2}", "--profile", "F2", "--frames", "1",
+                              "--out", "{C}/s", "--quiet"],
+    msg=r"simulate: .*a reader of this folder infers 0\.0596 m/bin", absent=["{C}/s/scene_early_f2"])
 add("s-profile-unknown", S, ["--scene", "{SCENE}", "--profile", "F3", "--out", "{C}/s"],
     msg=r"simulate: .*F3", absent=["{C}/s"])
 add("s-scene-missing", S, ["--scene", "{C}/nope.json", "--out", "{C}/s"], msg=r"nope\.json: cannot open")

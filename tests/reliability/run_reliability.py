@@ -120,6 +120,8 @@ def make_fixtures(root, bins, data, name="fixtures"):
         "SCENE_NANDUR": '{"drive": {"segments": [{"duration_s": "x"}]}}',
         "SCENE_BADSTART": '{"drive": {"start": [0, 0], "segments": [{"duration_s": 1}]}}',
         "SCENE_NOTOBJ": '[1, 2, 3]',
+        "SCENE_EARLY_F2": '{"drive": {"start_us": 1620000000000000, "segments": '
+                          '[{"duration_s": 1, "forward_mps": 5}]}}',
         "SCENE_NEGRADIUS": '{"poles": [{"centre": [5, 5], "radius_m": -1}], "drive": '
                            '{"segments": [{"duration_s": 1, "forward_mps": 5}]}}',
     }
