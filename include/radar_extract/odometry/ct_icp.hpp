@@ -12,6 +12,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -22,6 +23,7 @@
 #include <radar_extract/error.hpp>
 #include <radar_extract/odometry/gp_interpolation.hpp>
 #include <radar_extract/odometry/knot_prior.hpp>
+#include <radar_extract/odometry/normal_equations_cost.hpp>
 #include <radar_extract/odometry/point_to_point_cost.hpp>
 #include <radar_extract/odometry/pose_prior.hpp>
 #include <radar_extract/odometry/scan_points_cost.hpp>
@@ -50,8 +52,10 @@ enum class robust_loss { l2, cauchy, huber };
 /// kept at its earliest azimuth, a tangential bias that turns into a heading bias
 /// (docs/odometry.md, "The Oxford heading bias"); `latest_azimuth`: the reverse (the latest
 /// azimuth is kept; a diagnosis of that bias); `strongest`: strongest return first, i.e. the
-/// beam's peak, with ties in azimuth order.
-enum class map_insert_order { azimuth, latest_azimuth, strongest };
+/// beam's peak, with ties in azimuth order; `median_azimuth`: of a scan's returns in a voxel,
+/// the middle one in azimuth order first, so the kept point is a measured return from the
+/// middle of the smear, symmetric in azimuth.
+enum class map_insert_order { azimuth, latest_azimuth, strongest, median_azimuth };
 
 /// @brief Continuous-time point-to-point ICP against a sub-map of recent scans, with a WNOA
 /// motion prior (paper Sec. III-A). One window per scan: knot k at the end of the previous
@@ -715,7 +719,8 @@ class ct_icp {
         problem.AddResidualBlock(
             velocity_prior::make_cost({k0.vel[0], k0.vel[1], k0.vel[2]}, s_.velocity_prior_sigma),
             nullptr, v0);
-        problem.AddResidualBlock(cost.release(), nullptr, p0, v0, p1, v1);
+        problem.AddResidualBlock(new normal_equations_cost<scan_points_cost>(std::move(cost)),
+                                 nullptr, p0, v0, p1, v1);
         ceres::Solver::Summary summary;
         ceres::Solve(options, &problem, &summary);
         times.solve_ms += ms_since(ts);
@@ -865,8 +870,37 @@ class ct_icp {
       world = std::move(sorted);
     } else if (s_.insert_order == map_insert_order::latest_azimuth) {
       std::reverse(world.begin(), world.end());
+    } else if (s_.insert_order == map_insert_order::median_azimuth) {
+      world = median_first_per_voxel(world);
     }
     map_.insert(world);
+  }
+
+  /// The same points, each voxel's middle point (in the given azimuth order) moved to the
+  /// front, the others after them in their order; a voxel's first insert is its median.
+  [[nodiscard]] std::vector<Eigen::Vector2d> median_first_per_voxel(
+      const std::vector<Eigen::Vector2d>& world) const {
+    std::vector<std::uint64_t> keys(world.size());
+    std::unordered_map<std::uint64_t, std::size_t> count;
+    count.reserve(world.size());
+    for (std::size_t i = 0; i < world.size(); ++i) {
+      keys[i] = map_.voxel_key(world[i]);
+      ++count[keys[i]];
+    }
+    std::unordered_map<std::uint64_t, std::size_t> seen;
+    seen.reserve(count.size());
+    std::vector<Eigen::Vector2d> medians, rest;
+    medians.reserve(count.size());
+    rest.reserve(world.size());
+    for (std::size_t i = 0; i < world.size(); ++i) {
+      // The lower middle for an even count: (n - 1) / 2 points come before it.
+      if (seen[keys[i]]++ == (count[keys[i]] - 1) / 2)
+        medians.push_back(world[i]);
+      else
+        rest.push_back(world[i]);
+    }
+    medians.insert(medians.end(), rest.begin(), rest.end());
+    return medians;
   }
 
   settings s_;

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
 #include <ceres/cost_function.h>
 #include <ceres/jet.h>
 
@@ -41,6 +42,65 @@ class scan_points_cost final : public ceres::CostFunction {
 
   /// Number of matched points.
   [[nodiscard]] std::size_t size() const noexcept { return matches_.size(); }
+
+  /// The squared norm r^T r of the residuals at `parameters`.
+  [[nodiscard]] double squared_norm(double const* const* parameters) const {
+    std::vector<double>& r = scratch_;
+    r.resize(2 * matches_.size());
+    evaluate_values(parameters, r.data());
+    double rr = 0.0;
+    for (double v : r) rr += v * v;
+    return rr;
+  }
+
+  /// The Gauss-Newton normal equations at `parameters` over the 12 parameters
+  /// [pose_k, vel_k, pose_k1, vel_k1]: h = J^T J, g = J^T r, and r^T r, without forming J.
+  /// Per azimuth the points' 2x3 Jacobians in pose space are summed into a 3x3 block, then
+  /// chained once through the azimuth pose's 3x12 Jacobian.
+  void normal_equations(double const* const* parameters, Eigen::Matrix<double, 12, 12>& h,
+                        Eigen::Matrix<double, 12, 1>& g, double& rr) const {
+    using jet = ceres::Jet<double, 12>;
+    vec3<jet> p0, v0, p1, v1;
+    for (int k = 0; k < 3; ++k) {
+      p0[k] = jet(parameters[0][k], k);
+      v0[k] = jet(parameters[1][k], 3 + k);
+      p1[k] = jet(parameters[2][k], 6 + k);
+      v1[k] = jet(parameters[3][k], 9 + k);
+    }
+    h.setZero();
+    g.setZero();
+    rr = 0.0;
+    const shared_terms<jet> shared = shared_of(p0, p1, v1);
+    for (const group& gr : groups_) {
+      const vec3<jet> pose = pose_of(gr.when, p0, v0, p1, v1, shared);
+      const double c = std::cos(pose[2].a), s = std::sin(pose[2].a);
+      // Pose-space sums: hp = sum A^T A, gp = sum A^T e, A = -sqrt(w) [I | d(world)/d(theta)].
+      Eigen::Matrix3d hp = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d gp = Eigen::Vector3d::Zero();
+      for (std::size_t i = gr.begin; i < gr.end; ++i) {
+        const point_match& m = matches_[i];
+        const double w = m.sqrt_weight * m.sqrt_weight;
+        const double ex = m.mx - (pose[0].a + c * m.qx - s * m.qy);
+        const double ey = m.my - (pose[1].a + s * m.qx + c * m.qy);
+        const double dx = -s * m.qx - c * m.qy, dy = c * m.qx - s * m.qy;
+        rr += w * (ex * ex + ey * ey);
+        hp(0, 0) += w;
+        hp(1, 1) += w;
+        hp(0, 2) += w * dx;
+        hp(1, 2) += w * dy;
+        hp(2, 2) += w * (dx * dx + dy * dy);
+        gp[0] -= w * ex;
+        gp[1] -= w * ey;
+        gp[2] -= w * (dx * ex + dy * ey);
+      }
+      hp(2, 0) = hp(0, 2);
+      hp(2, 1) = hp(1, 2);
+      Eigen::Matrix<double, 3, 12> jp;
+      for (int k = 0; k < 3; ++k) jp.row(k) = pose[k].v.transpose();
+      h.noalias() += jp.transpose() * hp * jp;
+      g.noalias() += jp.transpose() * gp;
+    }
+  }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
@@ -136,6 +196,7 @@ class scan_points_cost final : public ceres::CostFunction {
 
   std::vector<group> groups_;
   std::vector<point_match> matches_;
+  mutable std::vector<double> scratch_;  ///< residuals of squared_norm, reused
 };
 
 }  // namespace radar_extract::odometry

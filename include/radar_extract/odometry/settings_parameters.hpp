@@ -64,7 +64,7 @@ namespace radar_extract::odometry {
 }
 
 /// @brief Sets one `ct_icp::settings` field from text (`loss`: l2|cauchy|huber,
-/// `interpolation`: gp|cv, `map_insert_order`: azimuth|latest_azimuth|strongest,
+/// `interpolation`: gp|cv, `map_insert_order`: azimuth|latest_azimuth|strongest|median_azimuth,
 /// `map_point_rule`: first|centroid|window_centroid|closest_to_centre|first_scan_centroid,
 /// booleans: true|false|1|0|on|off|yes|no; integers must fit an int). Throws input_error
 /// naming the key.
@@ -182,9 +182,11 @@ inline void apply_parameter(ct_icp::settings& s, std::string_view key, std::stri
       s.insert_order = map_insert_order::latest_azimuth;
     else if (value == "strongest")
       s.insert_order = map_insert_order::strongest;
+    else if (value == "median_azimuth")
+      s.insert_order = map_insert_order::median_azimuth;
     else
-      throw input_error(where,
-                        "not azimuth|latest_azimuth|strongest: '" + std::string(value) + "'");
+      throw input_error(where, "not azimuth|latest_azimuth|strongest|median_azimuth: '" +
+                                   std::string(value) + "'");
   } else if (key == "converge_rotation_deg")
     s.converge_rotation_rad = real() * std::numbers::pi / 180.0;
   else if (key == "initial_search_rad")

@@ -127,6 +127,11 @@ class voxel_submap {
     }
   }
 
+  /// The key of the voxel holding `p` (equal keys: the same voxel).
+  [[nodiscard]] std::uint64_t voxel_key(const Eigen::Vector2d& p) const noexcept {
+    return key_of(p);
+  }
+
   /// The nearest point within `gate_m` of `q`, if any (exact).
   [[nodiscard]] std::optional<neighbor> nearest(const Eigen::Vector2d& q, double gate_m) const {
     if (cells_.empty() || !q.allFinite()) return std::nullopt;
