@@ -48,3 +48,14 @@ add_test(NAME compare_extractors_boreas_path
                  "${CMAKE_CURRENT_BINARY_DIR}/check_boreas_path")
 set_tests_properties(compare_extractors_boreas_path PROPERTIES LABELS "eval;long" TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "PASS:")
+
+# The Slurm path without a cluster (tests/slurm/check_slurm_steps.sh): --slurm writes the unit
+# list and the sbatch array script, which the test runs itself once per array index; a killed
+# task and an unreadable result are reported by --status and redone alone; --merge gives the
+# local run's report; tuning in three prepared stages gives the local tuning's choice.
+add_test(NAME compare_extractors_slurm_steps
+         COMMAND bash "${PROJECT_SOURCE_DIR}/tests/slurm/check_slurm_steps.sh"
+                 $<TARGET_FILE:compare_extractors> "${CMAKE_CURRENT_BINARY_DIR}/check_slurm_steps")
+set_tests_properties(compare_extractors_slurm_steps PROPERTIES LABELS "eval" TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "PASS:")
+

@@ -5,6 +5,8 @@
 //                      [--preset auto|paper-F1|paper-F2|defaults] [--param NAME.KEY=VALUE ...]
 //                      [--split testing|training|all] [--max-frames N] [--threads N]
 //                      [--tune [--ranges FILE] [--train-dataset D,...]] [--out DIR]
+//   compare_extractors ... --slurm DIR [--partition P --time MIN --mem MB --cpus-per-task N
+//                      --units-per-task N]; then --status DIR, --merge DIR (docs/cluster.md)
 //
 // With no arguments: all 13 extractors with the paper's presets over the testing sequences
 // of sim-F1 and sim-F2, one table per firmware with Table I beside ours. Work units
@@ -43,6 +45,7 @@
 #include "program.hpp"
 #include "study_report.hpp"
 #include "study_run.hpp"
+#include "study_runner.hpp"
 #include "study_sources.hpp"
 
 #ifndef RADAR_EXTRACT_TUNING_RANGES
@@ -210,7 +213,14 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress bar");
   app.add_flag("--no-odometry", opt.extraction_only,
                "extraction only: runtime and points, no drift");
-  return program::run("compare_extractors", app, argc, argv, 1, [&] {
+  study::slurm_options slurm;
+  std::string merge_dir, status_dir, task_dir;
+  study::add_slurm_options(app, slurm, merge_dir, status_dir, task_dir);
+  study::command_line command(argc, argv);  // --merge/--status DIR: the saved study arguments
+  return program::run("compare_extractors", app, command.argc(), command.argv(), 1, [&] {
+    command.rethrow_load_error();
+    study::finish_slurm_options(slurm, merge_dir, status_dir, task_dir, argc, argv);
+    if (slurm.mode != study::run_mode::local) out_dir = slurm.dir;
     const auto& reg = ex::registry::builtin();
     const std::vector<std::string> names =
         extractor_list == "all" ? reg.names() : split_list(extractor_list);
@@ -261,6 +271,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(out_dir);
     const std::filesystem::path out = out_dir;
     const eval::result_store store(out / "units");
+    study::study_runner runner(slurm, store, threads, quiet);  // here, or as Slurm array tasks
     std::map<const study::sequence_source*, std::string> fingerprints;
     fmt::print("compare_extractors: {} extractor(s), {} testing sequence(s) of {}{}\n",
                names.size(), sources.size(), datasets, tune ? ", tuning on the training ones" : "");
@@ -279,70 +290,90 @@ int main(int argc, char** argv) {
       for (const auto& s : training)
         if (std::find(firmwares.begin(), firmwares.end(), s->firmware()) == firmwares.end())
           firmwares.push_back(s->firmware());
+      // One job per (firmware, extractor); all coarse units run as one stage, then all fine.
+      struct tuning_job {
+        std::string firmware;
+        extractor_ranges ranges;
+        std::vector<const study::sequence_source*> train;
+        eval::sweep_result best_stage;
+        std::vector<eval::parameter_point> tried;
+        std::vector<double> tried_scores;
+      };
+      std::vector<tuning_job> jobs;
       for (const auto& fw : firmwares) {
         std::vector<const study::sequence_source*> train;
         for (const auto& s : training)
           if (s->firmware() == fw) train.push_back(s.get());
-        const auto ranges = read_ranges(ranges_file, fw, names);
-        for (const auto& r : ranges) {
-          eval::sweep_result best_stage;
-          std::vector<eval::parameter_point> tried;
-          std::vector<double> tried_scores;
-          for (int stage = 0; stage < 2; ++stage) {
-            const auto axes = stage == 0 ? eval::coarse_axes(r.axes)
-                                         : eval::fine_axes(r.axes, best_stage.best_point());
-            const auto points = eval::grid_points(axes);
-            std::vector<study::unit_plan> plans;
-            for (const auto& p : points)
-              for (const auto* s : train)
-                plans.push_back(
-                    make_plan(r.extractor, *s, opt, to_parameters(p, r.axes), fingerprints));
-            const auto results = study::run_study(
-                plans, store, threads, quiet,
-                fmt::format("tune {} {} {}", fw, r.extractor, stage == 0 ? "coarse" : "fine"));
-            std::map<std::string, double> score;  // mean ATE over the training sequences
-            for (std::size_t k = 0; k < points.size(); ++k) {
-              std::vector<double> ate;
-              for (std::size_t q = 0; q < train.size(); ++q) {
-                const auto f = study::figures_of(results[k * train.size() + q], true);
-                ate.push_back(f.kitti.empty() ? std::numeric_limits<double>::quiet_NaN()
-                                              : f.kitti.translation_percent());
-              }
-              double sum = 0;
-              bool ok = true;
-              for (const double a : ate) {
-                ok = ok && std::isfinite(a);
-                sum += a;
-              }
-              score[points[k].to_string()] = ok ? sum / static_cast<double>(ate.size())
-                                                : std::numeric_limits<double>::quiet_NaN();
-            }
-            best_stage = eval::grid_sweep(
-                axes, [&](const eval::parameter_point& p) { return score.at(p.to_string()); });
-            for (std::size_t k = 0; k < best_stage.points.size(); ++k) {
-              tried.push_back(best_stage.points[k]);
-              tried_scores.push_back(best_stage.scores[k]);
-            }
-            const std::string csv_name =
-                fw + "_" + r.extractor + (stage == 0 ? "_coarse" : "_fine") + ".csv";
-            eval::detail::write_text_file(out / ("tuning_" + csv_name),
-                                          best_stage.to_csv("mean_ate_percent"));
-          }
-          // the chosen point: the lowest mean ATE over both stages (ties: the first tried)
-          std::size_t pick = tried.size();
-          for (std::size_t k = 0; k < tried.size(); ++k)
-            if (std::isfinite(tried_scores[k]) &&
-                (pick == tried.size() || tried_scores[k] < tried_scores[pick]))
-              pick = k;
-          if (pick == tried.size())
-            throw radar_extract::input_error("--tune " + r.extractor,
-                                             "no grid point gave a finite ATE on " + fw);
-          tuned[{fw, r.extractor}] = to_parameters(tried[pick], r.axes);
-          tuning_rows.push_back(
-              {fw, r.extractor, join(tuned[{fw, r.extractor}]), tried_scores[pick], tried.size()});
-          fmt::print("tuned {} {}: {} (mean training ATE {:.3f} %, {} grid points)\n", fw,
-                     r.extractor, join(tuned[{fw, r.extractor}]), tried_scores[pick], tried.size());
+        for (auto& r : read_ranges(ranges_file, fw, names))
+          jobs.push_back({fw, std::move(r), train, {}, {}, {}});
+      }
+      for (int stage = 0; stage < 2; ++stage) {
+        std::vector<std::vector<eval::parameter_axis>> axes;
+        std::vector<study::unit_plan> plans;
+        for (const auto& j : jobs) {
+          axes.push_back(stage == 0 ? eval::coarse_axes(j.ranges.axes)
+                                    : eval::fine_axes(j.ranges.axes, j.best_stage.best_point()));
+          for (const auto& p : eval::grid_points(axes.back()))
+            for (const auto* s : j.train)
+              plans.push_back(make_plan(j.ranges.extractor, *s, opt,
+                                        to_parameters(p, j.ranges.axes), fingerprints));
         }
+        const auto results = runner.run(static_cast<std::size_t>(stage) + 1, plans,
+                                        stage == 0 ? "tune coarse" : "tune fine");
+        if (!runner.proceed()) return runner.finish();
+        std::size_t offset = 0;  // the first result of job j
+        for (std::size_t jn = 0; jn < jobs.size(); ++jn) {
+          auto& j = jobs[jn];
+          const auto points = eval::grid_points(axes[jn]);
+          std::map<std::string, double> score;  // mean ATE over the training sequences
+          for (std::size_t k = 0; k < points.size(); ++k) {
+            std::vector<double> ate;
+            for (std::size_t q = 0; q < j.train.size(); ++q) {
+              const auto f = study::figures_of(results[offset + k * j.train.size() + q], true);
+              ate.push_back(f.kitti.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                            : f.kitti.translation_percent());
+            }
+            double sum = 0;
+            bool ok = true;
+            for (const double a : ate) {
+              ok = ok && std::isfinite(a);
+              sum += a;
+            }
+            score[points[k].to_string()] = ok ? sum / static_cast<double>(ate.size())
+                                              : std::numeric_limits<double>::quiet_NaN();
+          }
+          offset += points.size() * j.train.size();
+          j.best_stage = eval::grid_sweep(
+              axes[jn], [&](const eval::parameter_point& p) { return score.at(p.to_string()); });
+          for (std::size_t k = 0; k < j.best_stage.points.size(); ++k) {
+            j.tried.push_back(j.best_stage.points[k]);
+            j.tried_scores.push_back(j.best_stage.scores[k]);
+          }
+          const std::string csv_name =
+              j.firmware + "_" + j.ranges.extractor + (stage == 0 ? "_coarse" : "_fine") + ".csv";
+          eval::detail::write_text_file(out / ("tuning_" + csv_name),
+                                        j.best_stage.to_csv("mean_ate_percent"));
+        }
+      }
+      for (const auto& j : jobs) {
+        const std::string& fw = j.firmware;
+        const auto& r = j.ranges;
+        const auto& tried = j.tried;
+        const auto& tried_scores = j.tried_scores;
+        // the chosen point: the lowest mean ATE over both stages (ties: the first tried)
+        std::size_t pick = tried.size();
+        for (std::size_t k = 0; k < tried.size(); ++k)
+          if (std::isfinite(tried_scores[k]) &&
+              (pick == tried.size() || tried_scores[k] < tried_scores[pick]))
+            pick = k;
+        if (pick == tried.size())
+          throw radar_extract::input_error("--tune " + r.extractor,
+                                           "no grid point gave a finite ATE on " + fw);
+        tuned[{fw, r.extractor}] = to_parameters(tried[pick], r.axes);
+        tuning_rows.push_back(
+            {fw, r.extractor, join(tuned[{fw, r.extractor}]), tried_scores[pick], tried.size()});
+        fmt::print("tuned {} {}: {} (mean training ATE {:.3f} %, {} grid points)\n", fw,
+                   r.extractor, join(tuned[{fw, r.extractor}]), tried_scores[pick], tried.size());
       }
     }
 
@@ -364,7 +395,8 @@ int main(int argc, char** argv) {
           plans.push_back(make_plan(n, *s, opt, extra, fingerprints));
         }
     const auto t0 = std::chrono::steady_clock::now();
-    const auto results = study::run_study(plans, store, threads, quiet, "study");
+    const auto results = runner.run(tune ? 3 : 1, plans, "study");
+    if (!runner.proceed() || !runner.writes_report()) return runner.finish();
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
