@@ -10,6 +10,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   libopencv-dev  # tests only: the oracle for the authors' OpenCV numerics (tests/oracle)
   chromium  # tests only: report.html in headless Chromium (tests/study)
+  slurm-wlm munge  # tests only: the local Slurm cluster of ctest slurm (tests/slurm)
 )
 
 missing=()

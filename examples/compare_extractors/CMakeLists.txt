@@ -59,3 +59,11 @@ add_test(NAME compare_extractors_slurm_steps
 set_tests_properties(compare_extractors_slurm_steps PROPERTIES LABELS "eval" TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "PASS:")
 
+# A real single-node Slurm cluster (tests/slurm/check_slurm_cluster.sh): munged, slurmctld and
+# slurmd on 127.0.0.1 started and stopped by the script; the study as an array job, one task
+# killed and resubmitted; --merge equals a local run. `ctest -L slurm` runs it alone; exit 77
+# (skipped) only when slurm-wlm/munge are missing and the script is not root.
+add_test(NAME slurm
+         COMMAND bash "${PROJECT_SOURCE_DIR}/tests/slurm/check_slurm_cluster.sh"
+                 $<TARGET_FILE:compare_extractors>)
+set_tests_properties(slurm PROPERTIES LABELS "slurm" TIMEOUT 300 SKIP_RETURN_CODE 77)
