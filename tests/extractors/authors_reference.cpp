@@ -107,13 +107,6 @@ struct reference_case {
   const char* authors;  ///< the authors' detector name (file stem)
 };
 
-/// Not reproduced yet (docs/extractors.md): OS with F2 (T = 1000 = exactly 30 dB), whose ~1000
-/// exact ties per scan the authors' float `cv::exp` rounding decides; the exact powers with a
-/// strict `>` differ from it there only. Checked as that bounded difference.
-bool known_difference(const char* name, const char* preset) {
-  return std::string(name) == "os" && std::string(preset) == "F2";
-}
-
 constexpr reference_case cases[] = {
     {"kstrong", "kstrongest"},  {"ca", "modified_cacfar_power"},
     {"cago", "cago_cfar"},      {"caso", "caso_cfar"},
@@ -144,18 +137,11 @@ TEST_CASE("as coded equals the authors' code on the first Oxford scan (13 extrac
       const auto x = ex::make_extractor(c.name, std::string("paper-") + preset);
       const auto ours = rx::extract(x, scan.view());
       const std::size_t matched = matched_points(ours, theirs);
-      MESSAGE(std::string(c.name) << " " << preset << ": ours " << ours.size() << ", authors "
-                                  << theirs.size() << ", matched " << matched);
-      if (known_difference(c.name, preset)) {
-        // Ties move run boundaries, so runs' mean bins shift: counts within 1 %, most paired.
-        CHECK(std::abs(static_cast<double>(ours.size()) - static_cast<double>(theirs.size())) <=
-              0.01 * static_cast<double>(theirs.size()));
-        CHECK(static_cast<double>(matched) >= 0.7 * static_cast<double>(theirs.size()));
-        CHECK(matched < theirs.size());  // fails once reproduced: then move it to the rest
-        continue;
-      }
-      CHECK_MESSAGE(ours.size() == theirs.size(), std::string(c.name) << " " << preset);
-      CHECK_MESSAGE(matched == theirs.size(), std::string(c.name) << " " << preset);
+      MESSAGE(std::string(c.name) << " " << std::string(preset) << ": ours " << ours.size()
+                                  << ", authors " << theirs.size() << ", matched " << matched);
+      CHECK_MESSAGE(ours.size() == theirs.size(), std::string(c.name)
+                                                      << " " << std::string(preset));
+      CHECK_MESSAGE(matched == theirs.size(), std::string(c.name) << " " << std::string(preset));
     }
   }
 }

@@ -14,6 +14,7 @@
 #include <radar_extract/cfar/affine_threshold.hpp>
 #include <radar_extract/cfar/cell_average.hpp>
 #include <radar_extract/cfar/concepts.hpp>
+#include <radar_extract/cfar/detail/authors_power.hpp>
 #include <radar_extract/cfar/detail/block_sums.hpp>
 #include <radar_extract/cfar/detail/count_below.hpp>
 #include <radar_extract/cfar/detail/decide_linear.hpp>
@@ -104,6 +105,9 @@ struct detector {
     bool convert = true;
     if constexpr (ranked_bytes) {
       screen = make_prescreen(rule, Law::table(), estimator.ranks(2 * w.cells, mode));
+      if constexpr (authors_tie_policy) {
+        if (authors_ties()) leave_authors_ties_to_exact_path(screen, rule, Law::table());
+      }
       convert =
           !(detected_power_only && screen.uniform && screen.uniform_state != cell_state::detected);
     }
@@ -159,7 +163,7 @@ struct detector {
         if constexpr (!fused) {
           if (!estimator_decides(row, power, cuts, w, rule, st)) {
             estimate_row(row, power, cuts, w, z, ws, rule);
-            decide_cuts(rule, power.data(), cuts, z, w, st);
+            decide_cuts(rule, row, power.data(), cuts, z, w, st);
           }
         }
         const auto azimuth_index = static_cast<std::uint32_t>(a);
@@ -177,24 +181,86 @@ struct detector {
   /// Relative distance |CUT - S| below which a fast path's Z is not trusted (decide_checked).
   static constexpr double near_tie = 1e-10;
 
+  /// As coded, an estimator with `authors_float_ties` (OS) under a scaled threshold on
+  /// square-law power decides the cells near the threshold with the authors' float numerics.
+  static constexpr bool authors_tie_policy = requires { requires Estimator::authors_float_ties; }
+  &&std::is_same_v<Threshold, scaled_threshold>&& std::is_same_v<Law, square_law>;
+  [[nodiscard]] bool authors_ties() const noexcept {
+    return authors_tie_policy && mode == fidelity::as_coded;
+  }
+
+  /// True when the authors' float test may decide this cell otherwise than the exact one.
+  template <class Rule>
+  [[nodiscard]] static bool near_authors_tie(const Rule& rule, double cut, double z) noexcept {
+    const double s = rule.level(z);
+    return std::abs(cut - s) <= detail::authors_tie_band * std::max(std::abs(cut), std::abs(s));
+  }
+
+  /// The authors' decision from the samples of the CUT and of the cell holding Z.
+  template <class Rule>
+  [[nodiscard]] static cell_state authors_decision(const Rule& rule, float cut_sample,
+                                                   float z_sample) noexcept {
+    return detail::authors_exceeds_scaled(detail::authors_square_law_power(cut_sample),
+                                          detail::authors_square_law_power(z_sample), rule.scale)
+               ? cell_state::detected
+               : cell_state::clear;
+  }
+
+  /// The pre-screen decides early on exact powers: a CUT level whose first early level `from`
+  /// is an authors' near tie is moved one level up, so that cell reaches the exact path.
+  /// Above the band the two tests agree (levels are 0.5 dB apart), so one step suffices.
+  template <class Rule>
+  static void leave_authors_ties_to_exact_path(detail::order_prescreen& p, const Rule& rule,
+                                               const std::array<double, 256>& v) noexcept {
+    for (std::size_t b = 0; b < 256; ++b)
+      while (p.from[b] <= 255 && near_authors_tie(rule, v[b], v[p.from[b]])) ++p.from[b];
+    detail::set_block_from(p);
+  }
+
   /// Decides the CUTs of one row from their Z (`decide_checked` per cell); the linear rules
   /// take a vectorised loop with the same decisions (detail/decide_linear.hpp). (Not the
   /// estimator hook `decide_row`, which decides a row inside the estimator's last pass.)
-  template <class Rule>
-  void decide_cuts(const Rule& rule, const double* p, bin_span cuts, std::span<const double> z,
-                   const reference_window& w, std::span<cell_state> st) const {
+  template <class Rule, class Sample>
+  void decide_cuts(const Rule& rule, std::span<const Sample> row, const double* p, bin_span cuts,
+                   std::span<const double> z, const reference_window& w,
+                   std::span<cell_state> st) const {
+    const bool authors = authors_ties();
     const auto per_cell = [&](std::size_t i) {
-      st[i] = decide_checked(rule, p, cuts.first + i, z[i], w);
+      const std::size_t j = cuts.first + i;
+      if constexpr (authors_tie_policy) {
+        if (authors && near_authors_tie(rule, p[j], z[i])) {
+          st[i] = authors_decision_on_cells(rule, row, p, j, z[i], w);
+          return;
+        }
+      }
+      st[i] = decide_checked(rule, p, j, z[i], w);
     };
     if constexpr (std::is_same_v<Rule, scaled_threshold::bound>) {
+      // (as coded OS: the authors' band is wider than near_tie; its cells go to per_cell)
       detail::decide_linear<false>({rule.scale, 0.0, false}, p + cuts.first, z.data(), cuts.size(),
-                                   near_tie, st.data(), per_cell);
+                                   authors ? detail::authors_tie_band : near_tie, st.data(),
+                                   per_cell);
     } else if constexpr (std::is_same_v<Rule, affine_threshold::bound>) {
       detail::decide_linear<true>({rule.scale, rule.offset, rule.skip_below_offset}, p + cuts.first,
                                   z.data(), cuts.size(), near_tie, st.data(), per_cell);
     } else {
       for (std::size_t i = 0; i < cuts.size(); ++i) per_cell(i);
     }
+  }
+
+  /// The authors' decision of CUT j whose exact Z (an order statistic) is the power of one of
+  /// its reference cells: that cell's sample gives the authors' Z.
+  template <class Rule, class Sample>
+  [[nodiscard]] cell_state authors_decision_on_cells(const Rule& rule, std::span<const Sample> row,
+                                                     const double* p, std::size_t j, double z,
+                                                     const reference_window& w) const {
+    const std::size_t g = w.guard;
+    const std::size_t n = w.cells;
+    const auto cut_sample = static_cast<float>(row[j]);
+    for (std::size_t i = j - g - n; i <= j + g + n; ++i)
+      if ((i < j - g || i > j + g) && p[i] == z)
+        return authors_decision(rule, cut_sample, static_cast<float>(row[i]));
+    return decide_checked(rule, p, j, z, w);  // (Z is always a cell's power)
   }
 
   /// Decides a cell whose Z came from a fast path whose rounding differs from the plain
@@ -283,7 +349,12 @@ struct detector {
                  : detail::ranked_sum(c, v, lo.level, lo.below, rr.first, rr.last) / denom;
       const double cut = v[b[j]];
       p[j] = cut;  // (the row's power may not be converted: see extract)
-      st[j - cuts.first] = rule.decide(cut, z);
+      cell_state decision = rule.decide(cut, z);
+      if constexpr (authors_tie_policy) {
+        if (single && authors_ties() && near_authors_tie(rule, cut, z))
+          decision = authors_decision(rule, static_cast<float>(b[j]), static_cast<float>(lo.level));
+      }
+      st[j - cuts.first] = decision;
       for (std::size_t i = j - g; i <= j + g; ++i) {
         ++c[b[i]];
         lo.on_add(b[i], v);

@@ -20,6 +20,12 @@ namespace radar_extract::cfar {
 struct order_statistic {
   std::size_t k = 50;  ///< the order statistic
 
+  /// As coded, the authors compute OS powers in float through cv::exp and round T*Z to
+  /// float: with a scaled threshold on square-law power the detector settles the cells
+  /// within detail::authors_tie_band of the threshold (exact ties such as T = 1000, 30 byte
+  /// steps) with those numerics (detail/authors_power.hpp); every other cell is unaffected.
+  static constexpr bool authors_float_ties = true;
+
   [[nodiscard]] rank_range ranks(std::size_t /*n*/, fidelity mode) const noexcept {
     const std::size_t r = mode == fidelity::as_coded ? k : k - 1;
     return {r, r + 1};

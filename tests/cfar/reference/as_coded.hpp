@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include <radar_extract/cfar/detail/authors_power.hpp>
 #include <radar_extract/point_cloud.hpp>
 #include <radar_extract/polar_scan.hpp>
 #include <radar_extract/units.hpp>
@@ -61,6 +62,12 @@ point_cloud run(kind what, const params& prm, const polar_scan_view<Sample>& sca
       P[static_cast<std::size_t>(j)] = units::byte_to_square_law_power(
           static_cast<double>(scan.at(static_cast<std::size_t>(i), static_cast<std::size_t>(j))));
     auto at = [&](int j) { return P[static_cast<std::size_t>(j)]; };
+    // OS decides on the authors' own float powers (cv::exp, oracle-checked in tests/oracle)
+    const auto authors_at = [&](int j) {
+      return cfar::detail::authors_square_law_power(
+          static_cast<float>(scan.at(static_cast<std::size_t>(i), static_cast<std::size_t>(j))));
+    };
+    bool os_detected = false;
     double peak_points = 0;
     int num_peak_points = 0;
     auto close_run = [&] {
@@ -111,7 +118,9 @@ point_cloud run(kind what, const params& prm, const polar_scan_view<Sample>& sca
         auto next = std::make_pair(j + w2, at(j + w2));
         window.insert(std::lower_bound(window.begin(), window.end(), next, by_value), next);
         if (what == kind::os) {
-          thres = prm.threshold * window[static_cast<std::size_t>(prm.kstat)].second;
+          const float stat_f = authors_at(window[static_cast<std::size_t>(prm.kstat)].first);
+          const auto thres_f = static_cast<float>(prm.threshold * static_cast<double>(stat_f));
+          os_detected = authors_at(j) > thres_f;
         } else {
           const int n2 = prm.n1;  // the code sets N2 = N1
           double sum = 0;
@@ -184,7 +193,7 @@ point_cloud run(kind what, const params& prm, const polar_scan_view<Sample>& sca
         else
           thres = prm.threshold * (std::min(sumL, sumR) / w2);
       }
-      if (at(j) > thres) {
+      if (what == kind::os ? os_detected : at(j) > thres) {
         peak_points += j;
         num_peak_points += 1;
       } else if (num_peak_points > 0) {

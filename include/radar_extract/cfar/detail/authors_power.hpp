@@ -5,7 +5,9 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <numbers>
 
 namespace radar_extract::cfar::detail {
 
@@ -14,7 +16,7 @@ namespace radar_extract::cfar::detail {
 /// a power of two times a 64-entry table, and the remaining fraction goes through OpenCV's
 /// degree-4 polynomial evaluated with fused multiply-adds — the vector path an x86-64 build
 /// with AVX2 (which implies FMA3 in OpenCV) dispatches to. Bit-exact against cv::exp there
-/// (tests/cfar/opencv_oracle.cpp); its rounding differs from std::exp in the last bit.
+/// (tests/oracle/opencv_numerics.cpp); its rounding differs from std::exp in the last bit.
 [[nodiscard]] inline float opencv_exp32f(float x) noexcept {
   constexpr double a0 = .9670371139572337719125840413672004409288e-2;
   constexpr auto a4 = static_cast<float>(1.000000000000002438532970795181890933776 / a0);
@@ -38,19 +40,36 @@ namespace radar_extract::cfar::detail {
   return p * (table * scale);
 }
 
-/// @brief The square-law power of each byte as the authors' code computes it (float, OpenCV):
-/// `z = float(b / 255)` (their loader), `x = z * float(255/20 ln 10)` (`Mat * scalar`),
-/// `W = cv::exp(x)`, `P = W * W` (`cv::pow(W, 2)`). Within a few float ulps of 10^(b/10);
+/// @brief The square-law power of one byte-scale sample as the authors' code computes it
+/// (float, OpenCV): `z = sample / 255` (their loader), `x = z * float(255/20 ln 10)`
+/// (`Mat * scalar`), `W = cv::exp(x)`, `P = W * W` (`cv::pow(W, 2)`).
+[[nodiscard]] inline float authors_square_law_power(float sample) noexcept {
+  constexpr auto factor = static_cast<float>(255.0 / 20.0 * std::numbers::ln10);
+  const float w = opencv_exp32f(sample / 255.0F * factor);
+  return w * w;
+}
+
+/// @brief The authors' test of a cell against a scaled clutter power (OS-CFAR as coded):
+/// `const float thres = T * stat` with `stat` their float Z as a double, then
+/// `P_cut > thres` in float.
+[[nodiscard]] inline bool authors_exceeds_scaled(float cut, float z, double scale) noexcept {
+  const auto thres = static_cast<float>(scale * static_cast<double>(z));
+  return cut > thres;
+}
+
+/// Relative distance |P_cut - T*Z| (exact powers) beyond which the authors' float test
+/// decides like the exact one: their powers lie within 5e-6 (relative) of 10^(b/10)
+/// (tests/cfar/detail/authors_power.cpp checks every byte), `thres` adds one float rounding,
+/// so 1e-4 leaves a margin of ten; byte levels are 12 % apart, so at most one level per CUT
+/// falls inside. Only cells inside this band need the emulation.
+inline constexpr double authors_tie_band = 1e-4;
+
+/// @brief authors_square_law_power() of every byte. Within a few float ulps of 10^(b/10);
 /// those ulps decide the exact ties of thresholds such as T = 1000 (= 30 byte steps).
 [[nodiscard]] inline const std::array<float, 256>& authors_square_law_powers() {
   static const std::array<float, 256> table = [] {
     std::array<float, 256> t{};
-    const auto factor = static_cast<float>(255.0 / 20.0 * std::log(10.0));
-    for (int b = 0; b < 256; ++b) {
-      const auto z = static_cast<float>(b / 255.0);
-      const float w = opencv_exp32f(z * factor);
-      t[static_cast<std::size_t>(b)] = w * w;
-    }
+    for (std::size_t b = 0; b < 256; ++b) t[b] = authors_square_law_power(static_cast<float>(b));
     return t;
   }();
   return table;
