@@ -82,6 +82,22 @@ void check_paper(paper::kind k, const char* name, const radar_extract::polar_sca
                     .window = window,
                     .mode = paper_mode}
           .extract(s, fast);
+      {
+        // the paper presets' reading: the code's half-window sums (~50x the means)
+        paper::params q = p;
+        q.t = 0.6;
+        q.literal = false;
+        point_cloud sums;
+        cfar::is_cfar{.estimator = {.alpha = 0.05, .n_ti = 43, .interferers = 6, .literal = false},
+                      .threshold = {q.t},
+                      .window = window,
+                      .mode = paper_mode}
+            .extract(s, sums);
+        const point_cloud plain = paper::run(k, q, s);
+        INFO("is (code's sums): fast " << sums.size() << ", reference " << plain.size());
+        CHECK(plain.size() > 0);
+        CHECK(cloud_mismatches(sums, plain) == 0);
+      }
       break;
     case paper::kind::vi:
       p.t = 40;

@@ -20,11 +20,18 @@ namespace radar_extract::cfar {
 /// paper (Section III): cells above alpha*CUT are interferers; if both halves hold at most
 /// `interferers` of them, Z = mean of the non-interfering cells; if exactly one half exceeds
 /// it, Z = mean of that half; if both do, Z = mean of all cells.
-/// The paper's I relates to the code's N_TI by N_TI = w - I - 1 (I = 6 is N_TI = 43).
+/// The paper's I relates to the code's N_TI by N_TI = w - I - 1 (I = 6 is N_TI = 43): the
+/// two switch alike, and differ in the two estimates the code forms with C++ precedence.
+/// `literal` (paper fidelity) chooses between the text's means (true, the type's default)
+/// and the code's half-window sums in those two cases (false): Z = L0 + R0/(n_a+n_b) with the
+/// non-interfering cells, Z = ΣL + ΣR/(2w) with all, ~w times the means. Table I's beta_I and
+/// alpha_I were tuned on the code, so only the sums reproduce the paper's results with them:
+/// `cfar::presets::is` sets literal = false (docs/extractors.md, "IS-CFAR in the paper fidelity").
 struct interference_switching {
   double alpha = 0.075;         ///< alpha_I
   std::size_t n_ti = 43;        ///< as_coded: bound on the count of cells below alpha*CUT
   std::size_t interferers = 6;  ///< paper: I, bound on the count of interferers per half
+  bool literal = true;          ///< paper: the text's means (true) or the code's sums (false)
 
   void validate(const reference_window& w, fidelity /*mode*/) const {
     if (!(alpha > 0.0))
@@ -66,23 +73,26 @@ struct interference_switching {
     }
     std::size_t ia = 0;
     std::size_t ib = 0;
-    double clean = 0.0;
+    double clean_lag = 0.0;
+    double clean_lead = 0.0;
     for (const double x : c.lag) {
       if (x > thr)
         ++ia;
       else
-        clean += x;
+        clean_lag += x;
     }
     for (const double x : c.lead) {
       if (x > thr)
         ++ib;
       else
-        clean += x;
+        clean_lead += x;
     }
+    const auto n_clean = static_cast<double>(c.lag.size() + c.lead.size() - ia - ib);
     if (ia <= interferers && ib <= interferers)
-      return clean / static_cast<double>(c.lag.size() + c.lead.size() - ia - ib);
+      return literal ? (clean_lag + clean_lead) / n_clean : clean_lag + clean_lead / n_clean;
     if (ia > interferers && ib > interferers)
-      return (detail::sum(c.lag) + detail::sum(c.lead)) / (2.0 * w);
+      return literal ? (detail::sum(c.lag) + detail::sum(c.lead)) / (2.0 * w)
+                     : detail::sum(c.lag) + detail::sum(c.lead) / (2.0 * w);
     return (ia > interferers ? detail::sum(c.lag) : detail::sum(c.lead)) / w;
   }
 

@@ -45,9 +45,14 @@ inline constexpr range_gate paper_gate{2.0, 80.0};
           .window = paper_window,
           .gate = paper_gate};
 }
-/// IS: T = beta_I (15 / 5), alpha (0.075 / 0.003), N_TI = 43.
+/// IS: T = beta_I (15 / 5), alpha (0.075 / 0.003), N_TI = 43 (I = 6). In the paper fidelity
+/// with the code's half-window sums (literal = false), the scale Table I's beta_I was tuned on;
+/// literal = true reads the text's means word for word (~5x the points at F2).
 [[nodiscard]] constexpr is_cfar is(dataset d) noexcept {
-  return {.estimator = {.alpha = d == dataset::f1 ? 0.075 : 0.003, .n_ti = 43, .interferers = 6},
+  return {.estimator = {.alpha = d == dataset::f1 ? 0.075 : 0.003,
+                        .n_ti = 43,
+                        .interferers = 6,
+                        .literal = false},
           .threshold = {d == dataset::f1 ? 15.0 : 5.0},
           .window = paper_window,
           .gate = paper_gate};

@@ -237,7 +237,14 @@ std::vector<parameter<D>> cfar_parameters() {
 /// A parameter of the detector's estimator: `field` is a pointer to its member.
 template <class D, class E, class T>
 parameter<D> estimator_field(std::string name, std::string help, T E::*field) {
-  if constexpr (std::is_same_v<T, double>) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return custom<D>(
+        std::move(name), std::move(help),
+        [field](const D& d) { return std::string(d.estimator.*field ? "true" : "false"); },
+        [field](D& d, std::string_view s, const std::string& at) {
+          d.estimator.*field = parse_bool(s, at);
+        });
+  } else if constexpr (std::is_same_v<T, double>) {
     return custom<D>(
         std::move(name), std::move(help),
         [field](const D& d) { return format_double(d.estimator.*field); },
@@ -284,8 +291,17 @@ inline const registry& registry::builtin() {
           detail::estimator_field<D>("n_ti", "as coded: bound on clutter cells (N_TI)", &E::n_ti));
       v.push_back(detail::estimator_field<D>(
           "interferers", "paper: bound I on interferers per half", &E::interferers));
-      r.add<D>("is", "IS-CFAR (interference switching); threshold is beta_I", {}, p::is,
-               std::move(v));
+      v.push_back(detail::estimator_field<D>(
+          "literal",
+          "paper: true = the text's means word for word, false = the code's half-window sums "
+          "(Table I's scale)",
+          &E::literal));
+      r.add<D>("is",
+               "IS-CFAR (interference switching); threshold is beta_I. Paper fidelity with the "
+               "paper presets: the text's switch on I with the code's sums (literal=false), "
+               "which reproduces Table I's point counts; literal=true reads the text's means "
+               "word for word (~5x the points at F2)",
+               {}, p::is, std::move(v));
     }
     {
       using D = cfar::vi_cfar;
@@ -300,7 +316,10 @@ inline const registry& registry::builtin() {
       auto v = detail::cfar_parameters<D>();
       v.push_back(detail::estimator_field<D>("k", "order statistic (0-based as coded)",
                                              &cfar::order_statistic::k));
-      r.add<D>("os", "OS-CFAR: Z = k-th smallest reference cell", {}, p::os, std::move(v));
+      r.add<D>("os",
+               "OS-CFAR: Z = k-th smallest reference cell (as coded, cells at the threshold "
+               "decided with the authors' float powers)",
+               {}, p::os, std::move(v));
     }
     {
       using D = cfar::tm_cfar;
@@ -381,8 +400,10 @@ inline const registry& registry::builtin() {
           detail::real<X>("f", "paper: resampling factor, grid r/f (unused as coded)", &X::f,
                           detail::positive_metres)};
       detail::add_range(v);
-      r.add<X>("cfear", "CFEAR filtering: K-strongest, grid, neighbourhood means", {},
-               presets::cfear_filter, std::move(v));
+      r.add<X>("cfear",
+               "CFEAR filtering: K-strongest, grid, neighbourhood means. As coded the grid is "
+               "0.5 m whatever f; paper fidelity r/f (presets: f = 1, the paper's fixed 0.5 m)",
+               {}, presets::cfear_filter, std::move(v));
     }
     return r;
   }();

@@ -32,6 +32,7 @@ struct params {
   std::size_t m = 8;     // MSCA
   double alpha = 0.075;  // IS
   std::size_t interferers = 6;
+  bool literal = true;  // IS: the text's means, or the code's half-window sums (false)
   double k_vi = 5.0;
   double k_mr = 1.5;
 };
@@ -72,6 +73,21 @@ inline double clutter(kind what, const params& p, const std::vector<double>& lag
       std::size_t ia = 0, ib = 0;
       for (double x : lag) (x > p.alpha * cut) ? ++ia : (clean.push_back(x), 0U);
       for (double x : lead) (x > p.alpha * cut) ? ++ib : (clean.push_back(x), 0U);
+      if (!p.literal) {  // the code's precedence: the first term is a half's sum, not mean
+        std::vector<double> clean_lag;
+        std::vector<double> clean_lead;
+        for (double x : lag)
+          if (!(x > p.alpha * cut)) clean_lag.push_back(x);
+        for (double x : lead)
+          if (!(x > p.alpha * cut)) clean_lead.push_back(x);
+        const auto n = static_cast<double>(clean.size());
+        if (ia <= p.interferers && ib <= p.interferers)
+          return std::accumulate(clean_lag.begin(), clean_lag.end(), 0.0) +
+                 std::accumulate(clean_lead.begin(), clean_lead.end(), 0.0) / n;
+        if (ia > p.interferers && ib > p.interferers)
+          return std::accumulate(lag.begin(), lag.end(), 0.0) +
+                 std::accumulate(lead.begin(), lead.end(), 0.0) / static_cast<double>(all.size());
+      }
       if (ia <= p.interferers && ib <= p.interferers) return mean(clean);
       if (ia > p.interferers && ib > p.interferers) return mean(all);
       return ia > p.interferers ? mean(lag) : mean(lead);  // the half that violated I
