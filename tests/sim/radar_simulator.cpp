@@ -186,3 +186,29 @@ TEST_CASE("sim radar_simulator: interference lines saturate whole azimuths") {
   for (std::size_t j = 0; j < s.bin_count(); ++j) high += s.at(7, j) > 90 ? 1U : 0U;
   CHECK(high > s.bin_count() / 2);
 }
+
+TEST_CASE("sim radar_simulator: moving traffic never overlaps the ego vehicle") {
+  // A car driving back and forth through the sensor's position, and a parked one at 30 m.
+  sim::scene world;
+  sim::box through;
+  through.centre = {-10.0, 0.0};
+  through.travel = {20.0, 0.0};
+  through.speed_mps = 10.0;
+  world.boxes.push_back(through);
+  sim::box parked;
+  parked.centre = {0.0, 30.0};
+  world.boxes.push_back(parked);
+  sim::radar_simulator sim(world, clean_profile(), 3);
+  polar_scan<std::uint8_t> scan;
+  // At t = 1 s the moving car is centred on the sensor: it is left out, the parked one stays.
+  sim.simulate(still(), 875'000, 0, scan);
+  const peak near = brightest(scan, 0, static_cast<std::size_t>(8.0 / 0.05));
+  const peak far = brightest(scan, static_cast<std::size_t>(25.0 / 0.05));
+  CHECK(near.value < 60);
+  CHECK(far.value > 60);
+  // At mid-scan t = 0.125 s its centre is 8.75 m away (walls at 6.45-11 m): it shows up.
+  sim.simulate(still(), 0, 1, scan);
+  const peak seen =
+      brightest(scan, static_cast<std::size_t>(5.0 / 0.05), static_cast<std::size_t>(12.0 / 0.05));
+  CHECK(seen.value > 60);
+}

@@ -99,7 +99,7 @@ class radar_simulator {
     out.set_timestamp_us(out.timestamps_us()[n_az / 2 - 1]);
     const std::size_t mid = n_az / 2 - 1;
     const double mid_t = path.seconds_of(out.timestamps_us()[mid]);
-    compile_dynamic(mid_t);
+    compile_dynamic(mid_t, Eigen::Vector2d(poses_[mid].x, poses_[mid].y));
     cast_occlusion();
     signal_.assign(n_az * n_bins, 0.0F);
     add_scatterers(scan_index);
@@ -217,7 +217,24 @@ class radar_simulator {
            static_cast<std::size_t>(cx);
   }
 
-  void compile_dynamic(double t_s) {
+  /// Reach of the ego vehicle around the sensor (half its length): moving traffic never
+  /// comes closer (a car driving through the sensor would hide the whole scene).
+  static constexpr double ego_reach_m = 2.5;
+
+  /// True if a box centred at `c` would overlap the ego vehicle at `sensor` (the box's
+  /// footprint grown by the ego's reach, whatever the two headings).
+  [[nodiscard]] static bool overlaps_ego(const sim::box& b, const Eigen::Vector2d& c,
+                                         const Eigen::Vector2d& sensor) noexcept {
+    const Eigen::Vector2d d = sensor - c;
+    const double ch = std::cos(b.heading_rad), sh = std::sin(b.heading_rad);
+    const double along = std::abs(ch * d.x() + sh * d.y());
+    const double across = std::abs(-sh * d.x() + ch * d.y());
+    return along < 0.5 * b.length_m + ego_reach_m && across < 0.5 * b.width_m + ego_reach_m;
+  }
+
+  // The moving boxes at time t_s; a box that would overlap the ego vehicle is left out of
+  // this scan (the generator places traffic without knowing the drive).
+  void compile_dynamic(double t_s, const Eigen::Vector2d& sensor) {
     dynamic_.clear();
     dynamic_occ_.clear();
     random_stream rng(
@@ -226,6 +243,7 @@ class radar_simulator {
     for (const auto& b : boxes_) {
       if (!b.moving()) continue;
       const Eigen::Vector2d c = b.centre_at(t_s);
+      if (overlaps_ego(b, c, sensor)) continue;
       for (const auto& w : box_walls(b, c)) {
         add_wall_scatterers(w, dynamic_, rng, id);
         dynamic_occ_.push_back({w.a, w.b, 0.0});
