@@ -9,6 +9,7 @@
 
 #include <radar_extract/cfar/range_gate.hpp>
 #include <radar_extract/extractors/detail/simd.hpp>
+#include <radar_extract/extractors/detail/sorted_prefix.hpp>
 
 namespace radar_extract::extractors::detail {
 
@@ -79,10 +80,10 @@ bool top_k_row(const Sample* row, cfar::bin_span cols, std::size_t k, std::uint8
 /// The authors' selection (vtr3 KStrongest, CFEAR_KStrong): every passing bin of `cols` in bin
 /// order as (z, bin), `std::sort` by z descending with a comparator on z only, the first k.
 /// The sort is not stable, so among equal z the bins it keeps, and their order, are those of
-/// the standard library's introsort on that exact sequence: the same algorithm on the same
-/// sequence gives the authors' result on the same standard library (libstdc++, which they
-/// used; libc++ may order ties differently). `key(v)` is the authors' z of a sample (any
-/// strictly increasing map of the bytes gives the same comparisons). `all` is scratch.
+/// the standard library's introsort on that exact sequence (libstdc++, which they used):
+/// `sorted_prefix` follows that introsort only as far as the first k positions need.
+/// `key(v)` is the authors' z of a sample (any strictly increasing map of the bytes gives the
+/// same comparisons). `all` is scratch.
 template <class Sample, class Key>
 void authors_top_k_row(const Sample* row, cfar::bin_span cols, std::size_t k,
                        std::uint8_t byte_floor, Key&& key, float z_min,
@@ -94,17 +95,17 @@ void authors_top_k_row(const Sample* row, cfar::bin_span cols, std::size_t k,
       if (j >= cols.last) break;
       all.push_back({row[j], static_cast<std::uint32_t>(j)});
     }
-    std::sort(all.begin(), all.end(), [](const ranked_bin<Sample>& a, const ranked_bin<Sample>& b) {
-      return a.value > b.value;
-    });
+    sorted_prefix(
+        all.begin(), all.end(), k,
+        [](const ranked_bin<Sample>& a, const ranked_bin<Sample>& b) { return a.value > b.value; });
   } else {
     for (std::size_t j = cols.first; j < cols.last; ++j) {
       if (key(row[j]) >= z_min) all.push_back({row[j], static_cast<std::uint32_t>(j)});
     }
-    std::sort(all.begin(), all.end(),
-              [&key](const ranked_bin<Sample>& a, const ranked_bin<Sample>& b) {
-                return key(a.value) > key(b.value);
-              });
+    sorted_prefix(all.begin(), all.end(), k,
+                  [&key](const ranked_bin<Sample>& a, const ranked_bin<Sample>& b) {
+                    return key(a.value) > key(b.value);
+                  });
   }
   top.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(std::min(k, all.size())));
 }

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <algorithm>
+#include <bit>
+#include <cstddef>
+#include <iterator>
+#include <utility>
+
+namespace radar_extract::extractors::detail {
+
+/// Blocks of at most this many elements are left to the final insertion sort (libstdc++'s
+/// `_S_threshold`).
+inline constexpr std::ptrdiff_t introsort_block = 16;
+
+/// libstdc++'s pivot step: the median of (first + 1, middle, last - 1) is swapped to `first`,
+/// then [first + 1, last) is partitioned around it without bound checks (the median of three
+/// guards both scans); returns the cut.
+template <class It, class Less>
+It introsort_partition(It first, It last, Less& less) {
+  const It a = first + 1;
+  const It b = first + (last - first) / 2;
+  const It c = last - 1;
+  It median = b;
+  if (less(*a, *b)) {
+    if (less(*b, *c)) {
+      median = b;
+    } else if (less(*a, *c)) {
+      median = c;
+    } else {
+      median = a;
+    }
+  } else if (less(*a, *c)) {
+    median = a;
+  } else if (less(*b, *c)) {
+    median = c;
+  } else {
+    median = b;
+  }
+  std::iter_swap(first, median);
+  It lo = first + 1;
+  It hi = last;
+  while (true) {
+    while (less(*lo, *first)) ++lo;
+    --hi;
+    while (less(*first, *hi)) --hi;
+    if (!(lo < hi)) return lo;
+    std::iter_swap(lo, hi);
+    ++lo;
+  }
+}
+
+/// The introsort loop over [first, last), skipping every right part that lies at or after
+/// `need`; `end` becomes the smallest part boundary at or after `need`.
+template <class It, class Less>
+void introsort_prefix_loop(It first, It last, int depth, It need, It& end, Less& less) {
+  while (last - first > introsort_block) {
+    if (depth == 0) {
+      std::partial_sort(first, last, last, less);  // libstdc++'s heap-sort fallback
+      return;
+    }
+    --depth;
+    const It cut = introsort_partition(first, last, less);
+    if (cut < need) {
+      introsort_prefix_loop(cut, last, depth, need, end, less);
+    } else if (cut < end) {
+      end = cut;
+    }
+    last = cut;
+  }
+}
+
+/// @brief Puts into [first, first + k) exactly what `std::sort(first, last, less)` puts there
+/// with libstdc++ (GCC's standard library), in the same order, also among elements `less`
+/// considers equal — for an unstable sort that depends on the algorithm, so this follows
+/// libstdc++'s introsort step for step (median-of-three pivot, unguarded partition, heap sort
+/// below depth 2 floor(log2 n), insertion sort of blocks of <= 16) but never enters a part
+/// that lies wholly at or after position k: every element of a later part compares not less
+/// than every element of an earlier one, so nothing crosses a part boundary afterwards and the
+/// prefix does not depend on how those parts end up. Expected O(n + k log k) instead of
+/// O(n log n). The order of [first + k, last) is unspecified. Only the heap-sort fallback (a
+/// part still longer than 16 after 2 floor(log2 n) partitions: adversarial input) calls the
+/// build's own std::partial_sort, as libstdc++ does; elsewhere the result does not depend on
+/// the standard library this is built with (tests check it against std::sort on libstdc++).
+template <class It, class Less>
+void sorted_prefix(It first, It last, std::size_t k, Less less) {
+  const std::ptrdiff_t n = last - first;
+  if (n < 2 || k == 0) return;
+  const It need = first + std::min(static_cast<std::ptrdiff_t>(k), n);
+  It end = last;
+  const int depth = 2 * (static_cast<int>(std::bit_width(static_cast<std::size_t>(n))) - 1);
+  introsort_prefix_loop(first, last, depth, need, end, less);
+  // The final insertion sort, over the parts up to the first boundary at or after `need`.
+  for (It i = first + 1; i < end; ++i) {
+    auto v = std::move(*i);
+    It j = i;
+    for (; j != first && less(v, *(j - 1)); --j) *j = std::move(*(j - 1));
+    *j = std::move(v);
+  }
+}
+
+}  // namespace radar_extract::extractors::detail
