@@ -26,8 +26,8 @@ namespace radar_extract::extractors {
 /// Ties at the cut (the k-th and (k+1)-th strongest equal, common with 8-bit data):
 /// `as_coded` keeps the bins the authors' code keeps — their unstable `std::sort` (comparator on
 /// z only) run on their exact sequence, on the rows where the cut is tied (a fast selection
-/// finds those rows; elsewhere the set is determined by the values). This reproduces the
-/// authors' output with libstdc++ (which they used); libc++ may break ties otherwise.
+/// finds those rows; elsewhere the set is determined by the values): libstdc++'s introsort
+/// (which they used), replayed by detail::sorted_prefix, so also when built with libc++.
 /// `paper`: the nearer bin (lower index) wins, deterministic on any standard library.
 /// Points come out per azimuth in ascending range. `intensity` is the sample on the byte scale.
 ///
