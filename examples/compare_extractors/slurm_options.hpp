@@ -157,7 +157,13 @@ inline void finish_slurm_options(slurm_options& s, const std::string& merge_dir,
     s.dir = task_dir;
     if (s.stage == 0) throw radar_extract::input_error("--slurm-task", "needs --slurm-stage N");
   }
-  if (s.mode != run_mode::local) s.dir = std::filesystem::absolute(s.dir).lexically_normal();
+  if (s.mode == run_mode::local) return;
+  for (int i = 1; i < argc; ++i)
+    if (std::string_view(argv[i]) == "--out" || std::string_view(argv[i]).rfind("--out=", 0) == 0)
+      throw radar_extract::input_error("--out",
+                                       "the study folder is the --slurm/--merge/--status "
+                                       "folder itself; drop --out");
+  s.dir = std::filesystem::absolute(s.dir).lexically_normal();
 }
 
 }  // namespace study

@@ -138,6 +138,8 @@ done
 log "slurmctld (pid ${pids[1]}, port $ctld_port) and slurmd (pid ${pids[2]}, port $slurmd_port) up; node $host idle"
 if command -v ss > /dev/null; then  # localhost only
   ss -ltnp 2> /dev/null | grep -E "\"slurm(ctld|d)\"" | awk '{print "listening:", $4, $6}'
+  [ "$(ss -ltnp 2> /dev/null | grep -cE "\"slurm(ctld|d)\"")" -ge 2 ] \
+    || fail "ss shows no listening socket of slurmctld and slurmd"
   ss -ltnp 2> /dev/null | grep -E "\"slurm(ctld|d)\"" | grep -Ev "127\.0\.0\.1:" \
     && fail "a Slurm daemon listens beyond 127.0.0.1"
 fi
