@@ -193,7 +193,9 @@ int main(int argc, char** argv) {
   app.add_option("--extractors", extractor_list, "comma-separated registry names, or 'all'");
   app.add_option("--preset", opt.preset,
                  "auto (paper-F1/F2 from each sequence's firmware), paper-F1, paper-F2, defaults");
-  app.add_option("--param", params, "NAME.KEY=VALUE: a parameter of one extractor (repeatable)");
+  app.add_option("--param", params,
+                 "NAME.KEY=VALUE: a parameter of one extractor, or io.range_resolution / "
+                 "io.range_offset for recorded scans (repeatable)");
   app.add_option("--split", split, "simulated datasets: testing, training or all")
       ->check(CLI::IsMember({"testing", "training", "all"}));
   program::add_count(app, "--max-frames", opt.max_frames, radar_extract::any_count,
@@ -234,10 +236,24 @@ int main(int argc, char** argv) {
         throw radar_extract::input_error("--extractors " + extractor_list,
                                          "names '" + names[i] + "' twice");
     for (const auto& n : names) (void)reg.entry(n);
+    radar_extract::io::recorded_options io_overrides;
     for (const auto& p : params) {
       const auto dot = p.find('.'), eq = p.find('=');
       if (dot == std::string::npos || eq == std::string::npos || dot > eq)
         throw radar_extract::input_error("--param " + p, "expected NAME.KEY=VALUE");
+      if (p.substr(0, dot) == "io") {  // the recorded scans' range, as odometry's io.*
+        const std::string key = p.substr(dot + 1, eq - dot - 1), value = p.substr(eq + 1);
+        if (key == "range_resolution")
+          io_overrides.range_resolution =
+              radar_extract::parse_real(value, "--param io." + key, program::range_resolution);
+        else if (key == "range_offset")
+          io_overrides.range_offset =
+              radar_extract::parse_real(value, "--param io." + key, program::range_offset);
+        else
+          throw radar_extract::input_error("--param " + p,
+                                           "valid io keys: range_offset, range_resolution");
+        continue;
+      }
       opt.params[p.substr(0, dot)].emplace_back(p.substr(dot + 1, eq - dot - 1), p.substr(eq + 1));
     }
     for (const auto& [n, kv] : opt.params)
@@ -251,15 +267,16 @@ int main(int argc, char** argv) {
     const auto dataset_list = split_list(datasets);
     std::vector<std::unique_ptr<study::sequence_source>> sources;
     for (const auto& d : dataset_list)
-      for (auto& s : study::open_dataset(d, split)) sources.push_back(std::move(s));
+      for (auto& s : study::open_dataset(d, split, io_overrides)) sources.push_back(std::move(s));
     std::vector<std::unique_ptr<study::sequence_source>> training;
     if (tune) {
       const auto train_list = train_datasets.empty() ? dataset_list : split_list(train_datasets);
       for (const auto& d : train_list) {
-        if (d.rfind("boreas:", 0) == 0 && train_datasets.empty())
+        if (study::is_recorded(d) && train_datasets.empty())
           throw radar_extract::input_error("--tune on " + d,
                                            "give the training sequences with --train-dataset");
-        for (auto& s : study::open_dataset(d, d.rfind("boreas:", 0) == 0 ? "all" : "training"))
+        for (auto& s :
+             study::open_dataset(d, study::is_recorded(d) ? "all" : "training", io_overrides))
           training.push_back(std::move(s));
       }
     }
@@ -417,7 +434,8 @@ int main(int argc, char** argv) {
       std::vector<study::firmware_table> tables;
       for (const auto& s : sources) {
         const std::string tname =
-            s->dataset() + (s->dataset().rfind("boreas:", 0) == 0 ? " " + s->firmware() : "");
+            s->dataset() +
+            (study::is_recorded(s->dataset()) && !s->firmware().empty() ? " " + s->firmware() : "");
         auto it = std::find_if(tables.begin(), tables.end(),
                                [&](const study::firmware_table& t) { return t.name == tname; });
         if (it == tables.end()) {

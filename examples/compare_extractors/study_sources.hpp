@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// compare_extractors: where a study's scans come from (built-in simulated datasets or Boreas
-// folders), each sequence with its own firmware, preset and data fingerprint.
+// compare_extractors: where a study's scans come from (built-in simulated datasets or recorded
+// folders: oxford:, boreas:, radiate:), each sequence with its own firmware, preset and data
+// fingerprint. Resolved by the library's one resolver (eval::open_dataset,
+// eval::sim_sequence_specs), as every program.
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -14,8 +17,9 @@
 #include <vector>
 
 #include <radar_extract/error.hpp>
+#include <radar_extract/eval/dataset_source.hpp>
 #include <radar_extract/eval/study_unit.hpp>
-#include <radar_extract/io/boreas_sequence.hpp>
+#include <radar_extract/io/dataset_spec.hpp>
 #include <radar_extract/io/sensor_plane_pose.hpp>
 #include <radar_extract/polar_scan.hpp>
 #include <radar_extract/se2.hpp>
@@ -36,8 +40,17 @@ struct frame {
   std::optional<se2> truth;
 };
 
+/// The firmware a layout's `--preset auto` stands for: "F1" (paper-F1), "F2" (paper-F2) or ""
+/// (defaults: Oxford, RADIATE, other sensors).
+[[nodiscard]] inline std::string firmware_of(const std::string& auto_preset) {
+  if (auto_preset == "paper-F1") return "F1";
+  if (auto_preset == "paper-F2") return "F2";
+  return "";
+}
+
 /// @brief One sequence of a study: where its scans come from, its firmware ("F1", "F2" or ""
-/// when unknown) and the preset `--preset auto` resolves to for this very sequence.
+/// when unknown) and the preset `--preset auto` resolves to for this very sequence
+/// (io::auto_preset of its own layout, built in or on disk alike).
 class sequence_source {
  public:
   virtual ~sequence_source() = default;
@@ -118,11 +131,15 @@ class simulated_source final : public sequence_source {
   std::size_t size_;
 };
 
-class boreas_source final : public sequence_source {
+/// A recorded sequence of any layout (io::recorded_sequence through eval::open_dataset).
+class recorded_source final : public sequence_source {
  public:
-  boreas_source(const std::filesystem::path& dir, std::string dataset)
-      : boreas_source(std::make_shared<io::boreas_sequence>(dir), dir, std::move(dataset)) {}
-  [[nodiscard]] std::size_t size() const override { return seq_->size(); }
+  recorded_source(radar_extract::eval::frame_sequence seq, std::string dataset,
+                  const io::recorded_options& overrides)
+      : sequence_source(seq.name(), std::move(dataset), firmware_of(seq.preset()), false),
+        seq_(std::move(seq)),
+        overrides_(overrides) {}
+  [[nodiscard]] std::size_t size() const override { return recorded().size(); }
   [[nodiscard]] std::vector<frame> frames(std::size_t count) const override {
     std::vector<frame> out;
     for (std::size_t k = 0; k < std::min(count, size()); ++k) out.push_back(frame_at(k));
@@ -130,55 +147,66 @@ class boreas_source final : public sequence_source {
   }
   [[nodiscard]] frame frame_at(std::size_t k) const override {
     frame f;
-    f.scan = seq_->read_frame(k);
-    if (const auto gt = seq_->ground_truth_at(f.scan.timestamp_us()))
-      f.truth = io::sensor_plane_pose(gt->pose());  // z-down Boreas radar: the sensor's plane
+    f.scan = recorded().read_frame(k);
+    // In the sensor's own plane (Boreas' radar is z-down: not mirrored).
+    if (const auto gt = recorded().ground_truth(k)) f.truth = io::sensor_plane_pose(gt->pose);
     return f;
   }
 
  private:
-  boreas_source(std::shared_ptr<io::boreas_sequence> seq, const std::filesystem::path& dir,
-                std::string dataset)
-      : sequence_source(dir.filename().string(), std::move(dataset),
-                        seq->date_range_resolution() > 0.05 ? "F1" : "F2", false),
-        seq_(std::move(seq)),
-        dir_(dir) {}
+  [[nodiscard]] const io::recorded_sequence& recorded() const { return *seq_.recorded(); }
   [[nodiscard]] std::string describe() const override {
-    return "boreas:" + dir_.string() + ":scans=" + std::to_string(size());
+    // KIND:DIR:scans=N as before (existing unit keys stay valid); a range override is part
+    // of the data.
+    std::string d = std::string(io::to_string(recorded().kind())) + ":" +
+                    recorded().folder().string() + ":scans=" + std::to_string(size());
+    if (overrides_.range_resolution)
+      d += ":resolution=" + std::to_string(*overrides_.range_resolution);
+    if (overrides_.range_offset) d += ":offset=" + std::to_string(*overrides_.range_offset);
+    return d;
   }
-  std::shared_ptr<io::boreas_sequence> seq_;
-  std::filesystem::path dir_;
+  radar_extract::eval::frame_sequence seq_;
+  io::recorded_options overrides_;
 };
 
-/// The sequences of one `--dataset` entry: a built-in name (sim-F1, sim-F2, ...) with
-/// `split` testing / training / all, or boreas:DIR (one sequence folder or a folder of them;
-/// each sequence's firmware from its own date).
+/// True for a recorded dataset spec (oxford:, boreas:, radiate:), false for a simulated one.
+[[nodiscard]] inline bool is_recorded(const std::string& dataset) {
+  return io::parse_dataset_spec(dataset).kind != io::dataset_kind::simulated;
+}
+
+/// @brief The sequences of one `--dataset` entry (io::parse_dataset_spec forms): a built-in
+/// dataset (sim-F1, sim-F2/SEQUENCE, ...; without a sequence, those of `split` testing /
+/// training / all), or oxford:DIR, boreas:DIR, radiate:DIR (one sequence folder or a folder of
+/// them, read with `overrides`; each sequence's firmware from its own layout).
 [[nodiscard]] inline std::vector<std::unique_ptr<sequence_source>> open_dataset(
-    const std::string& dataset, const std::string& split) {
+    const std::string& dataset, const std::string& split,
+    const io::recorded_options& overrides = {}) {
+  namespace eval = radar_extract::eval;
   std::vector<std::unique_ptr<sequence_source>> out;
-  if (dataset.rfind("boreas:", 0) == 0) {
-    const std::filesystem::path dir = dataset.substr(7);
-    std::vector<std::filesystem::path> folders;
-    if (std::filesystem::is_directory(dir / "radar")) {
-      folders.push_back(dir);
-    } else if (std::filesystem::is_directory(dir)) {
-      for (const auto& e : std::filesystem::directory_iterator(dir))
-        if (std::filesystem::is_directory(e.path() / "radar")) folders.push_back(e.path());
-      std::sort(folders.begin(), folders.end());
-    }
-    if (folders.empty())
-      throw radar_extract::input_error(dir.string(), "no Boreas sequence folder (radar/) found");
-    for (const auto& f : folders) out.push_back(std::make_unique<boreas_source>(f, dataset));
+  const io::dataset_spec spec = io::parse_dataset_spec(dataset);
+  if (spec.kind != io::dataset_kind::simulated) {
+    eval::dataset_options o;
+    o.io = overrides;
+    for (auto& q : eval::open_dataset(spec, o))
+      out.push_back(std::make_unique<recorded_source>(std::move(q), dataset, overrides));
     return out;
   }
-  const sim::dataset_info info = sim::dataset(dataset);
-  const std::string firmware = dataset.find("F1") != std::string::npos   ? "F1"
-                               : dataset.find("F2") != std::string::npos ? "F2"
-                                                                         : "";
-  for (const auto& q : info.sequences) {
-    const bool train = q.split == sim::split::training;
-    if (split == "all" || (split == "training") == train)
-      out.push_back(std::make_unique<simulated_source>(q.spec, dataset, firmware, train));
+  if (overrides.range_resolution || overrides.range_offset)
+    throw radar_extract::input_error(
+        "--param io.*", "applies to recorded scans only; " + dataset + " is simulated");
+  const sim::dataset_info info = sim::dataset(spec.name);
+  eval::dataset_options o;
+  o.split = split == "all"
+                ? std::nullopt
+                : std::optional(split == "training" ? sim::split::training : sim::split::testing);
+  for (const auto& q : eval::sim_sequence_specs(spec, o)) {
+    bool train = false;
+    for (const auto& d : info.sequences)
+      if (d.spec.name == q.name) train = d.split == sim::split::training;
+    // What eval::frame_sequence::preset() gives, without generating the drive once more.
+    const std::string firmware =
+        firmware_of(io::auto_preset(q.sensor.bin_count, q.sensor.range_resolution_m));
+    out.push_back(std::make_unique<simulated_source>(q, dataset, firmware, train));
   }
   if (out.empty())
     throw radar_extract::input_error("--split " + split, "no such sequences in " + dataset);

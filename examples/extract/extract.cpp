@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
       while (next_sequence < sequences.size()) {
         auto& q = sequences[next_sequence];
         if (q.next(frame)) {
-          where = q.name() + " scan " + std::to_string(frame.scan.timestamp_us());
+          where = q.last_frame();
           return true;
         }
         ++next_sequence;

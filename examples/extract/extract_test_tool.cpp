@@ -1,15 +1,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// extract_test_tool: writes a synthetic Oxford-layout scan with known targets (`make OUT.png`)
+// extract_test_tool: writes a synthetic Oxford-layout scan with known targets (`make OUT.png
+// [START_US [ROW ROW_TIME_US]]`: azimuth times from START_US, optionally one row's time replaced,
+// e.g. by INT64_MAX for the reliability suite)
 // and checks an extract CSV (`check CSV RANGE_M MIN_POINTS`): exact header, finite values, rows
 // sorted by azimuth then range, and at least MIN_POINTS points within 1 m of RANGE_M.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/core.h>
@@ -20,12 +25,13 @@ namespace rx = radar_extract;
 
 namespace {
 
-int make(const std::string& out) {
+int make(const std::string& out, std::int64_t start_us = 1547131046353776,
+         std::optional<std::pair<std::size_t, std::int64_t>> row_time = std::nullopt) {
   rx::polar_scan<std::uint8_t> scan(400, rx::io::oxford_bin_count, rx::io::oxford_range_resolution);
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(50.0, 6.0);
   for (std::size_t a = 0; a < 400; ++a) {
-    scan.timestamps_us()[a] = 1547131046353776 + static_cast<std::int64_t>(a) * 625;
+    scan.timestamps_us()[a] = start_us + static_cast<std::int64_t>(a) * 625;
     for (std::size_t j = 0; j < scan.bin_count(); ++j)
       scan.at(a, j) = static_cast<std::uint8_t>(std::clamp(std::lround(noise(rng)), 0L, 255L));
     // A ring at 20 m on every azimuth (a wall all around).
@@ -37,6 +43,7 @@ int make(const std::string& out) {
     }
   }
   scan.set_timestamp_us(scan.timestamps_us()[0]);
+  if (row_time) scan.timestamps_us()[row_time->first % 400] = row_time->second;
   rx::io::write_navtech_png(out, scan.view());
   return 0;
 }
@@ -91,6 +98,10 @@ int main(int argc, char** argv) {
   try {
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (args.size() == 2 && args[0] == "make") return make(args[1]);
+    if (args.size() == 3 && args[0] == "make") return make(args[1], std::stoll(args[2]));
+    if (args.size() == 5 && args[0] == "make")
+      return make(args[1], std::stoll(args[2]),
+                  std::pair{static_cast<std::size_t>(std::stoul(args[3])), std::stoll(args[4])});
     if (args.size() == 4 && args[0] == "check")
       return check(args[1], std::strtod(args[2].c_str(), nullptr),
                    static_cast<std::size_t>(std::strtoul(args[3].c_str(), nullptr, 10)));
@@ -98,6 +109,8 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "extract_test_tool: {}\n", e.what());
     return 1;
   }
-  fmt::print(stderr, "usage: extract_test_tool make OUT.png | check CSV RANGE_M MIN_POINTS\n");
+  fmt::print(stderr,
+             "usage: extract_test_tool make OUT.png [START_US [ROW ROW_TIME_US]] | check CSV "
+             "RANGE_M MIN_POINTS\n");
   return 2;
 }

@@ -3,16 +3,19 @@
 // ICP; writes the trajectory (TUM, KITTI or Boreas-benchmark) and an SVG plot over the ground
 // truth, and prints the KITTI translational / rotational errors when ground truth exists.
 //
-//   odometry --dataset oxford:DIR|boreas:DIR|SIM_NAME --extractor NAME [--preset P]
-//            [--param KEY=VALUE ...] --out FILE [--format tum|kitti|boreas] [--plot FILE.svg]
+//   odometry --dataset oxford:DIR|boreas:DIR|radiate:DIR|sim-NAME[/SEQ] --extractor NAME
+//            [--preset auto|paper-F1|paper-F2|defaults] [--param KEY=VALUE ...] --out FILE
+//            [--format tum|kitti|boreas] [--plot FILE.svg]
 //
-// --param keys go to the extractor, except `icp.KEY` (odometry settings, see
-// odometry/settings_parameters.hpp), `sim.KEY` (speed_mps, length_m, max_frames, sequence) and
-// `io.KEY` (range_offset, range_resolution: override the Oxford reader's range of a bin).
+// The dataset is resolved by eval::open_sequence (eval/dataset_source.hpp), as in every
+// program. --param keys go to the extractor, except `icp.KEY` (odometry settings, see
+// odometry/settings_parameters.hpp), `sim.KEY` (speed_mps, length_m and sequence for simulated
+// datasets: a name or an index as `simulate --list` numbers them; max_frames for any dataset)
+// and `io.KEY` (range_offset, range_resolution: override the range of a bin of recorded scans,
+// any layout). --preset auto takes the sequence's own (io::auto_preset).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -22,20 +25,16 @@
 #include <fmt/core.h>
 
 #include <radar_extract/error.hpp>
+#include <radar_extract/eval/dataset_source.hpp>
 #include <radar_extract/eval/kitti_metrics.hpp>
 #include <radar_extract/eval/trajectory_plot.hpp>
 #include <radar_extract/extractors/registry.hpp>
-#include <radar_extract/io/boreas_sequence.hpp>
 #include <radar_extract/io/output_paths.hpp>
-#include <radar_extract/io/oxford_sequence.hpp>
-#include <radar_extract/io/sensor_plane_pose.hpp>
 #include <radar_extract/io/staged_file.hpp>
 #include <radar_extract/odometry/pipeline.hpp>
 #include <radar_extract/odometry/settings_parameters.hpp>
 #include <radar_extract/odometry/trajectory_output.hpp>
 #include <radar_extract/parse_value.hpp>
-#include <radar_extract/sim/dataset.hpp>
-#include <radar_extract/sim/sequence.hpp>
 
 #include "program.hpp"
 
@@ -43,88 +42,6 @@ namespace re = radar_extract;
 namespace odo = radar_extract::odometry;
 
 namespace {
-
-/// A dataset as a stream of scans with optional ground truth (T_world_sensor at the stamp).
-struct scan_source {
-  std::string name;
-  std::size_t size = 0;
-  double period_s = 0.25;
-  std::function<bool(re::polar_scan<std::uint8_t>&, std::optional<re::stamped_pose>&)> next;
-};
-
-struct sim_options {
-  double speed_mps = 0.0;
-  double length_m = 0.0;
-  std::size_t max_frames = 0;
-  std::size_t sequence = 0;
-  re::io::navtech_png_options png{};  ///< io.range_offset / io.range_resolution (real data)
-};
-
-scan_source open_source(const std::string& spec, const sim_options& so) {
-  scan_source src;
-  if (spec.rfind("oxford:", 0) == 0) {
-    re::io::oxford_sequence_options oo;
-    oo.png = so.png;
-    auto seq = std::make_shared<re::io::oxford_sequence>(spec.substr(7), oo);
-    src.name = spec;
-    src.size = seq->size();
-    auto i = std::make_shared<std::size_t>(0);
-    src.next = [seq, i](re::polar_scan<std::uint8_t>& scan, std::optional<re::stamped_pose>& gt) {
-      if (*i >= seq->size()) return false;
-      const std::size_t at = (*i)++;  // advanced first, so a bad scan can be skipped
-      scan = seq->read_frame(at);
-      gt.reset();
-      if (!seq->ground_truth().empty()) gt = seq->ground_truth()[at];
-      return true;
-    };
-    return src;
-  }
-  if (spec.rfind("boreas:", 0) == 0) {
-    auto seq = std::make_shared<re::io::boreas_sequence>(spec.substr(7));
-    src.name = spec;
-    src.size = seq->size();
-    auto i = std::make_shared<std::size_t>(0);
-    src.next = [seq, i](re::polar_scan<std::uint8_t>& scan, std::optional<re::stamped_pose>& gt) {
-      if (*i >= seq->size()) return false;
-      scan = seq->read_frame((*i)++);  // advanced first, so a bad scan can be skipped
-      gt.reset();
-      // Boreas' radar is z-down: truth in the sensor's own plane (io::sensor_plane_pose), so the
-      // planar KITTI figures and the plot are not mirrored.
-      if (const auto r = seq->ground_truth_at(scan.timestamp_us())) {
-        const re::stamped_pose p = r->to_stamped_pose(true);
-        gt = re::stamped_pose{p.timestamp_us, re::io::sensor_plane_pose(p.pose).to_se3()};
-      }
-      return true;
-    };
-    return src;
-  }
-  // A built-in simulated dataset: its testing sequence `sim.sequence` (default the first).
-  const re::sim::dataset_info info = re::sim::dataset(spec);
-  auto specs = info.of(re::sim::split::testing);
-  if (specs.empty()) throw re::input_error("--dataset " + spec, "has no testing sequence");
-  if (so.sequence >= specs.size())
-    throw re::input_error("--param sim.sequence",
-                          "only " + std::to_string(specs.size()) + " testing sequences");
-  re::sim::sequence_spec s = specs[so.sequence];
-  if (so.speed_mps > 0.0) {
-    s.drive.cruise_min_mps = s.drive.cruise_max_mps = s.drive.max_speed_mps = so.speed_mps;
-    s.drive.turn_speed_mps = std::min(s.drive.turn_speed_mps, so.speed_mps);
-  }
-  if (so.length_m > 0.0) s.drive.length_m = so.length_m;
-  if (so.max_frames > 0) s.max_frames = so.max_frames;
-  auto seq = std::make_shared<re::sim::sequence>(s);
-  auto buf = std::make_shared<re::sim::simulated_scan>();
-  src.name = s.name;
-  src.size = seq->size();
-  src.period_s = seq->sensor().period_s();
-  src.next = [seq, buf](re::polar_scan<std::uint8_t>& scan, std::optional<re::stamped_pose>& gt) {
-    if (!seq->next(*buf)) return false;
-    scan = buf->scan;
-    gt = re::stamped_pose{buf->truth.timestamp_us, buf->truth.pose.to_se3()};
-    return true;
-  };
-  return src;
-}
 
 /// sim.speed_mps: a road vehicle's speed; sim.length_m: the drive is generated in full.
 constexpr re::real_range sim_speed{
@@ -144,10 +61,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> params;
   std::optional<double> max_kitti_percent;
   bool quiet = false, per_scan = false, skip_bad_scans = false;
-  app.add_option("--dataset", dataset, "oxford:DIR | boreas:DIR | sim-F1 | sim-F2 | ...")
-      ->required();
+  app.add_option("--dataset", dataset, std::string(re::io::dataset_spec_forms))->required();
   app.add_option("--extractor", extractor, "registry name (kstrong, ca, cfear, ...)")->required();
-  app.add_option("--preset", preset, "paper-F1 | paper-F2 | defaults");
+  app.add_option("--preset", preset,
+                 "auto (from the sequence's layout) | paper-F1 | paper-F2 | defaults (default)");
   app.add_option("--param", params, "KEY=VALUE (extractor), icp.KEY=VALUE, sim.KEY=VALUE");
   app.add_option("--out", out, "trajectory file to write")->required();
   app.add_option("--format", format, "tum | kitti | boreas")
@@ -159,34 +76,37 @@ int main(int argc, char** argv) {
                "skip a scan that cannot be read (reported) instead of stopping");
   app.add_flag("--quiet", quiet, "no progress lines");
   app.add_flag("--per-scan", per_scan,
-               "one line per scan: status, points, matches, iterations, twist, frame error");
+               "one line per scan: status, points (extracted, used by the ICP), matches, "
+               "iterations, twist, frame error");
   return program::run("odometry", app, argc, argv, 2, [&] {
     re::extractors::parameter_map extractor_params;
     odo::ct_icp::settings icp;
-    sim_options so;
+    re::eval::dataset_options so;
+    bool sim_only = false;  // a sim.* setting that only a simulated dataset has
     for (const auto& kv : re::extractors::parse_key_values(params)) {
       const auto& [key, value] = kv;
       if (key.rfind("icp.", 0) == 0) {
         odo::apply_parameter(icp, key.substr(4), value);
       } else if (key.rfind("sim.", 0) == 0) {
         const std::string k = key.substr(4);
+        sim_only = sim_only || k != "max_frames";
         if (k == "speed_mps")
           so.speed_mps = re::parse_real(value, "--param " + key, sim_speed);
         else if (k == "length_m")
           so.length_m = re::parse_real(value, "--param " + key, sim_length);
         else if (k == "max_frames")
-          so.max_frames = re::parse_count(value, "--param " + key, {.min = 1});
+          so.io.max_frames = re::parse_count(value, "--param " + key, {.min = 1});
         else if (k == "sequence")
-          so.sequence = re::parse_count(value, "--param " + key);
+          so.sequence = value;  // a name or an index, checked against the dataset's list
         else
           throw re::input_error("--param " + key,
                                 "valid sim keys: speed_mps, length_m, max_frames, sequence");
       } else if (key.rfind("io.", 0) == 0) {
         const std::string k = key.substr(3);
         if (k == "range_offset")
-          so.png.range_offset = re::parse_real(value, "--param " + key, program::range_offset);
+          so.io.range_offset = re::parse_real(value, "--param " + key, program::range_offset);
         else if (k == "range_resolution")
-          so.png.range_resolution =
+          so.io.range_resolution =
               re::parse_real(value, "--param " + key, program::range_resolution);
         else
           throw re::input_error("--param " + key, "valid io keys: range_offset, range_resolution");
@@ -195,24 +115,32 @@ int main(int argc, char** argv) {
       }
     }
     const auto fmt_out = odo::parse_trajectory_format(format, "--format");
-    const auto x = re::extractors::make_extractor(extractor, preset, extractor_params);
+    const re::io::dataset_spec spec = re::io::parse_dataset_spec(dataset);
+    if (sim_only && spec.kind != re::io::dataset_kind::simulated)
+      throw re::input_error("--param sim.speed_mps / sim.length_m / sim.sequence",
+                            "apply to simulated datasets only (--dataset " + dataset + ")");
+    // A bad extractor, preset or parameter fails before the dataset is opened.
+    (void)re::extractors::make_extractor(extractor, preset == "auto" ? "defaults" : preset,
+                                         extractor_params);
     // Outputs never overwrite the dataset or each other; both are opened (staged) before the
     // run, so a bad output path fails at once, not after the last scan.
-    const auto colon = dataset.find(':');
-    const std::string dataset_dir = colon == std::string::npos ? "" : dataset.substr(colon + 1);
-    re::io::check_output_paths({{"--dataset", dataset_dir}}, {{"--out", out}, {"--plot", plot}});
+    re::io::check_output_paths({{"--dataset", spec.folder}}, {{"--out", out}, {"--plot", plot}});
     re::io::staged_file out_file(out);
     std::optional<re::io::staged_file> plot_file;
     if (!plot.empty()) plot_file.emplace(plot);
-    scan_source src = open_source(dataset, so);
+    re::eval::frame_sequence src = re::eval::open_sequence(spec, so);
+    const std::string used_preset = preset == "auto" ? src.preset() : preset;
+    const auto x = re::extractors::make_extractor(extractor, used_preset, extractor_params);
     odo::pipeline<re::extractors::any_extractor> odometry(x, icp);
 
-    fmt::print("odometry: {} with {} ({}), {} scans\n", src.name, extractor,
-               preset.empty() ? "defaults" : preset, src.size);
-    re::polar_scan<std::uint8_t> scan;
+    fmt::print("odometry: {} with {} ({}), {} scans, {} bins at {:.5g} m/bin\n", src.name(),
+               extractor, used_preset.empty() ? "defaults" : used_preset, src.size(),
+               src.bin_count(), src.range_resolution());
+    re::eval::source_frame frame;
+    const re::polar_scan<std::uint8_t>& scan = frame.scan;
     std::optional<re::stamped_pose> gt_pose;
     re::trajectory gt, est_with_gt;
-    std::size_t k = 0, flagged = 0, skipped = 0;
+    std::size_t k = 0, flagged = 0, skipped = 0, points_extracted = 0, points_used = 0;
     // Completed work survives a failure or an interrupted run: the trajectory so far is kept in
     // OUT.partial (every 100 scans and on failure), removed once OUT is complete.
     const std::string partial = out + ".partial";
@@ -237,21 +165,28 @@ int main(int argc, char** argv) {
     };
     for (;;) {
       try {
-        if (!src.next(scan, gt_pose)) break;
+        if (!src.next(frame)) break;
       } catch (const re::input_error& e) {
         if (!skip_bad_scans) throw failure(e, "; --skip-bad-scans skips unreadable scans");
         ++skipped;
         std::fprintf(stderr, "odometry: skipped: %s\n", e.what());
         continue;
       }
+      // Truth in the sensor's own plane (io::sensor_plane_pose: Boreas' radar is z-down), so
+      // the planar KITTI figures and the plot are not mirrored.
+      gt_pose.reset();
+      if (frame.planar_truth)
+        gt_pose = re::stamped_pose{frame.truth->timestamp_us, frame.planar_truth->to_se3()};
       const auto r = [&] {
         try {
           return odometry.process(scan.view());
         } catch (const std::exception& e) {
-          throw failure(e, "");
+          throw failure(e, "; the scan: " + src.last_frame());
         }
       }();
       ++k;
+      points_extracted += odometry.last_cloud().size();
+      points_used += r.points_used;
       if (k % 100 == 0) save_partial();
       if (r.status != odo::scan_status::ok && r.status != odo::scan_status::first_scan) ++flagged;
       total_ms += r.times.total_ms;
@@ -277,18 +212,19 @@ int main(int argc, char** argv) {
           err_r = d.theta;
           gt_step = std::hypot(g.x, g.y);
         }
-        std::fprintf(stderr,
-                     "scan %5zu status %2u points %5zu matches %5zu it %2d v (%7.3f %7.3f %8.5f) "
-                     "gt step %6.3f m err %7.4f m (%7.4f %7.4f) %8.4f deg\n",
-                     k, static_cast<unsigned>(r.status), r.points_used, r.matches, r.iterations,
-                     r.velocity[0], r.velocity[1], r.velocity[2], gt_step, err_t, err_x, err_y,
-                     err_r * 180.0 / std::numbers::pi);
+        std::fprintf(
+            stderr,
+            "scan %5zu status %2u points %5zu used %5zu matches %5zu it %2d v (%7.3f %7.3f %8.5f) "
+            "gt step %6.3f m err %7.4f m (%7.4f %7.4f) %8.4f deg\n",
+            k, static_cast<unsigned>(r.status), odometry.last_cloud().size(), r.points_used,
+            r.matches, r.iterations, r.velocity[0], r.velocity[1], r.velocity[2], gt_step, err_t,
+            err_x, err_y, err_r * 180.0 / std::numbers::pi);
       }
-      if (!quiet && (k % 25 == 0 || k == src.size))
+      if (!quiet && (k % 25 == 0 || k == src.size()))
         std::fprintf(
             stderr,
             "[%5zu/%5zu] %6.1f ms/scan (extract %.1f, assoc %.1f, solve %.1f), %zu flagged\n", k,
-            src.size, total_ms / static_cast<double>(k), extract_ms / static_cast<double>(k),
+            src.size(), total_ms / static_cast<double>(k), extract_ms / static_cast<double>(k),
             assoc_ms / static_cast<double>(k), solve_ms / static_cast<double>(k), flagged);
     }
     const auto& results = odometry.results();
@@ -305,6 +241,13 @@ int main(int argc, char** argv) {
         extract_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
         assoc_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
         solve_ms / static_cast<double>(std::max<std::size_t>(k, 1)), flagged, k, search_ms);
+    // Two counts: what the extractor returned (as `extract` and compare_extractors count) and
+    // what the ICP kept within icp.min_range_m..max_range_m.
+    fmt::print(
+        "points per scan: {:.1f} extracted (as extract counts), {:.1f} used by the ICP (range "
+        "filter)\n",
+        static_cast<double>(points_extracted) / static_cast<double>(std::max<std::size_t>(k, 1)),
+        static_cast<double>(points_used) / static_cast<double>(std::max<std::size_t>(k, 1)));
 
     int rc = 0;
     if (gt.size() >= 2) {
@@ -332,7 +275,7 @@ int main(int argc, char** argv) {
       // KITTI drift, radar-style: first frames every 4 scans (1 s at 4 Hz, as pyboreas 2D).
       re::eval::kitti_options ko;
       ko.step_frames = 4;
-      ko.frame_period_s = src.period_s;
+      ko.frame_period_s = src.period_s();
       std::vector<re::se2> g2, e2;
       for (std::size_t i = 0; i < gt.size(); ++i) {
         g2.push_back(gt[i].planar());
@@ -354,7 +297,7 @@ int main(int argc, char** argv) {
         }
       }
       if (!plot.empty()) {
-        re::eval::trajectory_plot(gt, {{extractor, est_with_gt}}, src.name + " - " + extractor)
+        re::eval::trajectory_plot(gt, {{extractor, est_with_gt}}, src.name() + " - " + extractor)
             .save(plot_file->path());
         plot_file->commit();
         fmt::print("wrote {}\n", plot);

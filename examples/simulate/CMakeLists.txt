@@ -23,3 +23,36 @@ if(TARGET extract)
                    -P ${PROJECT_SOURCE_DIR}/tests/consistency/scene_resolution.cmake)
   set_tests_properties(consistency_scene_resolution PROPERTIES LABELS "consistency")
 endif()
+
+# Issue #12: the same scans built in, through simulate -> boreas:, named or by default, through
+# odometry, extract and evaluate agree (F1 and F2 profiles; KITTI over 100 m of F2).
+if(TARGET extract AND TARGET odometry AND TARGET evaluate)
+  foreach(_case "F1-short;paper-F1;6;OFF" "F2-short;paper-F2;6;OFF" "F2;paper-F2;130;ON")
+    list(GET _case 0 _name)
+    list(GET _case 1 _preset)
+    list(GET _case 2 _frames)
+    list(GET _case 3 _kitti)
+    add_test(NAME consistency_programs_${_name}
+             COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:simulate>
+                     -DODOMETRY=$<TARGET_FILE:odometry> -DEXTRACT=$<TARGET_FILE:extract>
+                     -DEVALUATE=$<TARGET_FILE:evaluate> -DDATASET=sim-${_name} -DPRESET=${_preset}
+                     -DFRAMES=${_frames} -DKITTI=${_kitti}
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/consistency_${_name}
+                     -P ${PROJECT_SOURCE_DIR}/tests/consistency/programs.cmake)
+    # The KITTI case drives 130 scans four times (~45 s): long.
+    set(_labels consistency)
+    if(_kitti)
+      list(APPEND _labels long)
+    endif()
+    set_tests_properties(consistency_programs_${_name} PROPERTIES LABELS "${_labels}" TIMEOUT 600)
+  endforeach()
+  if(TARGET compare_extractors)
+    add_test(NAME consistency_mixed_folder
+             COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:simulate>
+                     -DEXTRACT=$<TARGET_FILE:extract> -DODOMETRY=$<TARGET_FILE:odometry>
+                     -DCOMPARE=$<TARGET_FILE:compare_extractors>
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/consistency_mixed
+                     -P ${PROJECT_SOURCE_DIR}/tests/consistency/mixed_folder.cmake)
+    set_tests_properties(consistency_mixed_folder PROPERTIES LABELS "consistency" TIMEOUT 600)
+  endif()
+endif()

@@ -268,8 +268,10 @@ for i, (param, pattern, before) in enumerate([
         ("sim.max_frames=-1", r"sim\.max_frames: '-1' " + NEG, "silent"),
         ("sim.max_frames=0", RANGE, ""),
         ("sim.max_frames=abc", r"is not a whole number", "unclear"),
-        ("sim.sequence=99", r"only [0-9]+ testing sequences", ""),
-        ("sim.sequence=-1", NEG, ""),
+        ("sim.sequence=99", r"sequence '99': not in sim-F2-short \(0 sim-F2-short-train-0, 1 sim-F2-short-test-0\)", ""),
+        ("sim.sequence=-1", r"sequence '-1': not in sim-F2-short", ""),
+        ("sim.sequence=sim-F2-test-0", r"sequence 'sim-F2-test-0': not in sim-F2-short", ""),
+        ("io.range_resolution=0.0596", r"apply to recorded scans only", ""),
         ("sim.bogus=1", r"valid sim keys", ""),
         ("k=-1", r"kstrong\.k: '-1' " + NEG, ""),
         ("noequals", r"noequals", ""),
@@ -285,19 +287,49 @@ for i, (opt, value, pattern, before) in enumerate([
 ]):
     add(f"o-opt-{i}", O, SIM + ["--out", "{C}/o.tum", opt, value], msg=r"odometry: " + opt + ": .*" + pattern,
         before=before, absent=["{C}/o.tum"], timeout=20)
-# The odometry layer's own limits (its engineer's, issue #16's UBSan findings); run with --pending.
-add("o-pending-voxel", O, SIM + ["--out", "{C}/o.tum", "--param", "sim.max_frames=3", "--param",
-                                 "icp.voxel_size_m=1e-300"], msg=r"voxel_size_m", before="crash",
-    absent=["{C}/o.tum"], timeout=60, pending="odometry layer: voxel_size_m lower bound")
-add("o-pending-search", O, SIM + ["--out", "{C}/o.tum", "--param", "sim.max_frames=3", "--param",
-                                  "icp.initial_search_m=1e9"], msg=r"initial_search_m", before="hang",
-    absent=["{C}/o.tum"], timeout=60, pending="odometry layer: initial_search_m upper bound")
+# The odometry layer's own limits (issue #16's UBSan findings and the quadratic search).
+add("o-voxel-tiny", O, SIM + ["--out", "{C}/o.tum", "--param", "sim.max_frames=3", "--param",
+                              "icp.voxel_size_m=1e-300"], msg=r"odometry: .*voxel_size_m", before="crash",
+    absent=["{C}/o.tum"], timeout=60)
+add("o-search-huge", O, SIM + ["--out", "{C}/o.tum", "--param", "sim.max_frames=3", "--param",
+                               "icp.initial_search_m=1e9"], msg=r"odometry: .*initial_search_m",
+    before="hang", absent=["{C}/o.tum"], timeout=60)
+# A scan whose row time is INT64_MAX: refused, naming the row and the file, no overflow (UBSan).
+add("o-row-time-int64-max", O, ["--dataset", "oxford:{TIMESEQ}", "--extractor", "kstrong", "--quiet",
+                                "--out", "{C}/o.tum"], rc=2,
+    msg=r"odometry: .*azimuth row 399 .*9223372036854775807.*after 2 scans.*the scan: .*timeseq/radar/1547131046853776\.png",
+    before="crash", absent=["{C}/o.tum"], present=["{C}/o.tum.partial"], timeout=60)
+# One resolver (#12 items 6, 7, 11): io.* and sim.max_frames for every layout, radiate:DIR, one
+# numbering, --preset auto per sequence, both point counts.
+add("o-ok-oxford-io", O, OXD + ["--out", "{C}/o.tum", "--param", "io.range_resolution=0.0596",
+                                "--param", "sim.max_frames=5"], rc=0,
+    msg=r"11 scans|5 scans, 3768 bins at 0\.0596 m/bin", timeout=60)
+add("o-ok-radiate", O, ["--dataset", "radiate:{RAD}", "--extractor", "kstrong", "--preset", "auto",
+                        "--quiet", "--out", "{C}/o.tum", "--param", "sim.max_frames=4"], rc=0,
+    msg=r"radiate_tiny with kstrong \(defaults\), 4 scans, 576 bins at 0\.17361 m/bin(?s:.*)"
+        r"points per scan: [0-9.]+ extracted \(as extract counts\), [0-9.]+ used by the ICP",
+    present=["{C}/o.tum"], timeout=60)
+add("o-ok-sim-by-name", O, ["--dataset", "sim-F2-short/sim-F2-short-train-0", "--extractor",
+                            "kstrong", "--preset", "auto", "--quiet", "--out", "{C}/o.tum",
+                            "--param", "sim.max_frames=3"], rc=0,
+    msg=r"sim-F2-short-train-0 with kstrong \(paper-F2\), 3 scans", timeout=60)
+add("o-ok-sim-default", O, ["--dataset", "sim-F1-short", "--extractor", "kstrong", "--preset", "auto",
+                            "--quiet", "--out", "{C}/o.tum", "--param", "sim.max_frames=3"], rc=0,
+    msg=r"sim-F1-short-test-0 with kstrong \(paper-F1\), 3 scans", timeout=60)
+add("o-sim-param-on-recorded", O, OXD + ["--out", "{C}/o.tum", "--param", "sim.speed_mps=5"],
+    msg=r"odometry: .*apply to simulated datasets only", absent=["{C}/o.tum"], timeout=20)
+add("o-radiate-folder-missing", O, ["--dataset", "radiate:{EMPTYDIR}", "--extractor", "kstrong",
+                                    "--out", "{C}/o.tum"],
+    msg=r"odometry: .*emptydir: holds no radiate sequence", absent=["{C}/o.tum"], timeout=20)
 add("o-format-unknown", O, SIM + ["--out", "{C}/o.tum", "--format", "xml"], rc=105,
     msg=r"--format", **USAGE)
 add("o-dataset-typo", O, ["--dataset", "oxfrd:{EMPTYDIR}", "--extractor", "kstrong", "--out",
-                          "{C}/o.tum"], msg=r"odometry: .*oxfrd.*oxford:.*boreas:", before="unclear",
-    absent=["{C}/o.tum"], timeout=20,
-    pending="consistency (#12): the one dataset-spec parser lists the valid forms")
+                          "{C}/o.tum"],
+    msg=r"odometry: --dataset oxfrd:.*unknown dataset kind 'oxfrd'; valid forms: oxford:DIR, boreas:DIR, radiate:DIR.*sim-NAME",
+    before="unclear", absent=["{C}/o.tum"], timeout=20)
+add("o-dataset-bare-folder", O, ["--dataset", "{EMPTYDIR}", "--extractor", "kstrong", "--out",
+                                 "{C}/o.tum"], msg=r"odometry: .*a folder needs its layout named",
+    absent=["{C}/o.tum"], timeout=20)
 add("o-dataset-unknown-sim", O, ["--dataset", "sim-F9", "--extractor", "kstrong", "--out",
                                  "{C}/o.tum"], msg=r"odometry: .*sim-F9", absent=["{C}/o.tum"])
 add("o-dataset-missing-dir", O, ["--dataset", "oxford:{C}/nope", "--extractor", "kstrong",

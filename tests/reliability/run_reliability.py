@@ -76,6 +76,20 @@ def make_fixtures(root, bins, data, name="fixtures"):
     for k in range(5):
         shutil.copy(p["RING"], os.path.join(p["BADSEQ"], f"{k}.png"))
     shutil.copy(p["TRUNC"], os.path.join(p["BADSEQ"], "5.png"))
+    # An Oxford-layout sequence of 4 ring scans whose third has INT64_MAX as its last row time
+    # (increasing, so the reader passes it on to the odometry).
+    p["TIMESEQ"] = os.path.join(fx, "timeseq")
+    os.makedirs(os.path.join(p["TIMESEQ"], "radar"))
+    with open(os.path.join(p["TIMESEQ"], "radar.timestamps"), "w") as ts:
+        for k in range(4):
+            t = 1547131046353776 + 250000 * k
+            extra = ["399", str(2**63 - 1)] if k == 2 else []
+            scan = os.path.join(p["TIMESEQ"], "radar", f"{t}.png")
+            subprocess.run([os.path.join(bins, "extract", "extract_test_tool"), "make", scan,
+                            str(t)] + extra, check=True, stdout=subprocess.DEVNULL)
+            ts.write(f"{t} 1\n")
+            if k == 2:
+                p["TIMESCAN"] = scan
     p["EMPTYDIR"] = os.path.join(fx, "emptydir")
     os.makedirs(p["EMPTYDIR"])
     # Trajectories: a 600 m straight drive at 1 m per pose; the estimate 2 % long, which is a
@@ -137,6 +151,10 @@ def make_fixtures(root, bins, data, name="fixtures"):
         p["S0"] = os.path.join(p["OX"], "radar", scans[0])
         p["OXGT"] = os.path.join(p["OX"], "gt", "radar_odometry.csv")
         p["OXTS"] = os.path.join(p["OX"], "radar.timestamps")
+        rad = os.path.join(data, "radiate_tiny")
+        if os.path.isfile(os.path.join(rad, "Navtech_Polar.txt")):
+            p["RAD"] = os.path.join(fx, "radiate_tiny")
+            shutil.copytree(rad, p["RAD"])
         p["OXBAD"] = os.path.join(fx, "oxford_bad")
         shutil.copytree(ox, p["OXBAD"])
         sixth = os.path.join(p["OXBAD"], "radar", scans[5])
@@ -263,7 +281,7 @@ def main():
         t0 = time.monotonic()
         for c in selected:
             if any("{" + k + "}" in " ".join(c.args + c.watch) and k not in p
-                   for k in ("OX", "S0", "OXBAD", "OXGT", "OXTS")):
+                   for k in ("OX", "S0", "OXBAD", "OXGT", "OXTS", "RAD")):
                 skipped += 1
                 continue
             verdict, why, seconds, _ = run_case(c, a.bin, p, root)

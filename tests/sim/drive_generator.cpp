@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <cmath>
+#include <string>
 
 #include <doctest/doctest.h>
 
@@ -55,4 +56,26 @@ TEST_CASE("sim drive_generator: bad input throws") {
   dp.accel_mps2 = 0.0;
   CHECK_THROWS_WITH_AS((void)sim::generate_drive(city.roads, dp, 1),
                        doctest::Contains("drive_parameters"), input_error);
+}
+
+TEST_CASE("sim drive_generator: a length no hour of driving reaches is refused before planning") {
+  sim::urban_parameters up;
+  up.blocks_x = 2;
+  up.blocks_y = 2;
+  const auto city = sim::generate_urban_scene(up, 1);
+  sim::drive_parameters dp;
+  dp.length_m = 1e12;  // planned in full this was ~1e10 route nodes: std::bad_alloc
+  std::string message;
+  try {
+    (void)sim::generate_drive(city.roads, dp, 1);
+  } catch (const input_error& e) {
+    message = e.what();
+  }
+  // The bound is max_speed_mps (15 m/s) x 3600 s.
+  CHECK(
+      message.find("drive.length_m: '1000000000000' is above the upper bound 54000 (a drive is at "
+                   "most one hour at max_speed_mps)") != std::string::npos);
+  dp.length_m = 15.0 * sim::max_drive_duration_s;  // the bound itself is accepted
+  dp.max_speed_mps = 15.0;
+  CHECK_NOTHROW((void)sim::generate_drive(city.roads, dp, 1));
 }

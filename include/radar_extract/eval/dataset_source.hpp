@@ -81,21 +81,33 @@ class frame_sequence {
   /// The simulated sequence (nullptr for a recorded one).
   [[nodiscard]] const sim::sequence* simulated() const noexcept { return simulated_.get(); }
 
-  /// The next frame; false at the end.
+  /// Frames delivered (or attempted: a frame that failed to read counts, so it can be skipped).
+  [[nodiscard]] std::size_t position() const noexcept { return next_; }
+  /// The last frame delivered or attempted, for messages: its file for a recorded sequence,
+  /// `NAME scan K` (from 0) for a simulated one.
+  [[nodiscard]] std::string last_frame() const {
+    if (next_ == 0) return name_;
+    if (recorded_) return recorded_->frame_path(next_ - 1).string();
+    return name_ + " scan " + std::to_string(next_ - 1);
+  }
+
+  /// The next frame; false at the end. A frame that cannot be read throws and is passed
+  /// over, so the next call reads the one after it.
   bool next(source_frame& f) {
     if (next_ >= size_) return false;
     if (simulated_) {
+      ++next_;
       if (!simulated_->next(buffer_)) return false;
       std::swap(f.scan, buffer_.scan);
       f.truth = stamped_pose{buffer_.truth.timestamp_us, buffer_.truth.pose.to_se3()};
       f.planar_truth = buffer_.truth.pose;
     } else {
-      f.scan = recorded_->read_frame(next_);
-      f.truth = recorded_->ground_truth(next_);
+      const std::size_t i = next_++;  // advanced first: a bad scan can be skipped
+      f.scan = recorded_->read_frame(i);
+      f.truth = recorded_->ground_truth(i);
       f.planar_truth.reset();
       if (f.truth) f.planar_truth = io::sensor_plane_pose(f.truth->pose);
     }
-    ++next_;
     return true;
   }
 

@@ -220,6 +220,14 @@ class recorded_sequence {
   /// What `--preset auto` resolves to for this sequence (auto_preset of its layout).
   [[nodiscard]] std::string preset() const { return auto_preset(bins_, resolution_); }
 
+  /// The file frame `i` is read from (for messages).
+  [[nodiscard]] std::filesystem::path frame_path(std::size_t i) const {
+    if (i >= times_.size()) throw input_error(folder_.string(), "frame index out of range");
+    if (oxford_) return oxford_->frame_path(i);
+    if (boreas_) return boreas_->frame_path(i);
+    return radiate_frame_path(folder_, radiate_[i].frame);
+  }
+
   /// Reads frame `i` (any order).
   [[nodiscard]] polar_scan<std::uint8_t> read_frame(std::size_t i) const {
     if (i >= times_.size()) throw input_error(folder_.string(), "frame index out of range");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <radar_extract/error.hpp>
+#include <radar_extract/parse_value.hpp>
 #include <radar_extract/se2.hpp>
 #include <radar_extract/sim/random.hpp>
 #include <radar_extract/sim/road_network.hpp>
@@ -32,6 +33,10 @@ struct drive_parameters {
   std::int64_t start_us = 1620000000000000;  ///< Unix time of the start, microseconds
 };
 
+/// The longest drive generate_drive produces, in seconds of driving (its control steps are
+/// capped at this).
+inline constexpr double max_drive_duration_s = 3600.0;
+
 /// Generates a seeded drive that follows the streets of `roads` (right-hand lane, smooth
 /// turns at intersections, accelerations, stops), using a pure-pursuit path follower.
 [[nodiscard]] inline trajectory generate_drive(const road_network& roads, const drive_parameters& p,
@@ -41,6 +46,13 @@ struct drive_parameters {
       !(p.cruise_min_mps > 0.0) || !(p.accel_mps2 > 0.0) || !(p.decel_mps2 > 0.0))
     throw input_error("drive_parameters",
                       "length, step, speeds and accelerations must be positive");
+  // The route is planned for the whole length before driving: bound it by what an hour at the
+  // top speed can drive, before allocating (a length of 1e12 m would exhaust memory).
+  (void)check_real(p.length_m, "drive.length_m",
+                   {.min = 0.0,
+                    .max = p.max_speed_mps * max_drive_duration_s,
+                    .min_open = true,
+                    .max_reason = "a drive is at most one hour at max_speed_mps"});
   random_stream rng(hash_counters(seed, 0xD41BE));
   using v2 = Eigen::Vector2d;
   const auto nx = static_cast<int>(roads.xs.size());
@@ -123,7 +135,7 @@ struct drive_parameters {
   double wait = 0.0;
   bool waited_here = false;
   const double lookahead_min = 4.0;
-  const std::size_t max_steps = static_cast<std::size_t>(3600.0 / p.step_s);
+  const std::size_t max_steps = static_cast<std::size_t>(max_drive_duration_s / p.step_s);
   while (driven < p.length_m && seg + 1 < path.size() && controls.size() < max_steps) {
     const v2 pos(pose.x, pose.y);
     const v2 a = path[seg].position;
