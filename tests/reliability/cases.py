@@ -510,6 +510,26 @@ add("m-max-frames-neg", M, MS + ["--max-frames", "-1"], msg=r"--max-frames: '-1'
     before="silent", absent=["{C}/cmp"])
 add("m-max-frames-text", M, MS + ["--max-frames", "ten"], msg=r"is not a whole number",
     absent=["{C}/cmp"])
+# One resolver (#12 items 6, 11): the dataset-spec forms and the recorded scans' io.* overrides.
+add("m-dataset-typo", M, ["--dataset", "oxfrd:{EMPTYDIR}", "--out", "{C}/cmp", "--quiet"],
+    msg=r"compare_extractors: --dataset oxfrd:.*unknown dataset kind 'oxfrd'; valid forms: oxford:DIR",
+    absent=["{C}/cmp"])
+add("m-dataset-radiate-empty", M, ["--dataset", "radiate:{EMPTYDIR}", "--out", "{C}/cmp", "--quiet"],
+    msg=r"compare_extractors: .*emptydir: holds no radiate sequence", absent=["{C}/cmp"])
+add("m-io-on-sim", M, ["--dataset", "sim-F2-short", "--out", "{C}/cmp", "--quiet", "--param",
+                       "io.range_resolution=0.0596"],
+    msg=r"compare_extractors: --param io\.\*: applies to recorded scans only", absent=["{C}/cmp"])
+add("m-io-bad-value", M, ["--dataset", "sim-F2-short", "--out", "{C}/cmp", "--quiet", "--param",
+                          "io.range_resolution=4cm"],
+    msg=r"compare_extractors: --param io\.range_resolution: '4cm' is not a number", absent=["{C}/cmp"])
+add("m-io-bad-key", M, ["--dataset", "sim-F2-short", "--out", "{C}/cmp", "--quiet", "--param",
+                        "io.resolution=1"], msg=r"valid io keys: range_offset, range_resolution",
+    absent=["{C}/cmp"])
+add("m-ok-oxford-io", M, ["--dataset", "oxford:{OX}", "--extractors", "kstrong", "--no-odometry",
+                          "--max-frames", "2", "--quiet", "--out", "{C}/cmp", "--param",
+                          "io.range_resolution=0.0596"], rc=0,
+    present=["{C}/cmp/report.csv"], contains=[("{C}/cmp/report.csv", r"kstrong,defaults,oxford_tiny,")],
+    timeout=60)
 add("m-dataset-unknown", M, ["--dataset", "sim-F9", "--out", "{C}/cmp"], msg=r"sim-F9", absent=["{C}/cmp"])
 add("m-param-form", M, MS + ["--param", "k=3"], msg=r"expected NAME\.KEY=VALUE", absent=["{C}/cmp"])
 add("m-param-not-run", M, MS + ["--extractors", "kstrong", "--param", "ca.threshold=1"],
