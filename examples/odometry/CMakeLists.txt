@@ -24,8 +24,14 @@ set_tests_properties(odometry_sim_short PROPERTIES LABELS "odometry" TIMEOUT 600
 add_test(NAME odometry_sim_f2_1km
          COMMAND odometry --dataset sim-F2 --extractor kstrong --preset paper-F2
                  --out "${CMAKE_CURRENT_BINARY_DIR}/sim_f2.tum" --format tum --quiet
-                 --plot "${CMAKE_CURRENT_BINARY_DIR}/sim_f2.svg" --max-kitti-percent 1.6)
+                 --plot "${CMAKE_CURRENT_BINARY_DIR}/sim_f2.svg" --max-kitti-percent 0.8)
 set_tests_properties(odometry_sim_f2_1km PROPERTIES LABELS "odometry;long" TIMEOUT 1800)
+# The F1 city drive: lost (22.9 %) while simulated traffic could enclose the sensor.
+add_test(NAME odometry_sim_f1_1km
+         COMMAND odometry --dataset sim-F1 --extractor kstrong --preset paper-F1
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/sim_f1.tum" --format tum --quiet
+                 --max-kitti-percent 1.6)
+set_tests_properties(odometry_sim_f1_1km PROPERTIES LABELS "odometry;long" TIMEOUT 1800)
 # The same run without motion compensation must be measurably worse: it has to exceed 3 %
 # (it reaches about 12 %), i.e. the example's own check must report FAILED.
 add_test(NAME odometry_sim_f2_1km_no_compensation
