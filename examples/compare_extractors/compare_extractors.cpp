@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // compare_extractors: the paper's study ("The Finer Points", Table I) as one job.
 //
-//   compare_extractors [--dataset sim-F1,sim-F2|boreas:DIR,...] [--extractors all|a,b,...]
+//   compare_extractors [--dataset sim-F1,sim-F2|oxford:DIR|boreas:DIR|radiate:DIR,...]
+//                      [--extractors all|a,b,...]
 //                      [--preset auto|paper-F1|paper-F2|defaults] [--param NAME.KEY=VALUE ...]
 //                      [--split testing|training|all] [--max-frames N] [--threads N]
 //                      [--tune [--ranges FILE] [--train-dataset D,...]] [--out DIR]
@@ -188,8 +189,9 @@ int main(int argc, char** argv) {
   bool quiet = false, tune = false;
   options opt;
   app.add_option("--dataset", datasets,
-                 "comma-separated: sim-F1, sim-F2, sim-F1-short, sim-F2-short, sim-oxford, or "
-                 "boreas:DIR (a sequence folder or a folder of them)");
+                 "comma-separated: sim-F1, sim-F2, sim-F1-short, sim-F2-short, sim-oxford "
+                 "(/SEQUENCE for one), or oxford:DIR, boreas:DIR, radiate:DIR (a sequence "
+                 "folder or a folder of them)");
   app.add_option("--extractors", extractor_list, "comma-separated registry names, or 'all'");
   app.add_option("--preset", opt.preset,
                  "auto (paper-F1/F2 from each sequence's firmware), paper-F1, paper-F2, defaults");
