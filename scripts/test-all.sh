@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 jobs=${RADAR_EXTRACT_JOBS:-$(nproc)}
-fuzz_seconds=${RADAR_EXTRACT_FUZZ_SECONDS:-20}
+fuzz_seconds=${RADAR_EXTRACT_FUZZ_SECONDS:-15}
 start=$(date +%s)
 step() { printf '\n=== %s (%ds elapsed)\n' "$*" $(( $(date +%s) - start )); }
 

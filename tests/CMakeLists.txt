@@ -26,7 +26,14 @@ function(radar_extract_add_test_layer layer)
     RADAR_EXTRACT_DEFAULT_DATA_DIR="${RADAR_EXTRACT_DATA_DIR}"
     RADAR_EXTRACT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
-  doctest_discover_tests(${_target} TEST_PREFIX "${layer}: " PROPERTIES LABELS "${layer}")
+  # The odometry and consistency cases run whole sequences (minutes under ASan+UBSan): a high
+  # COST makes ctest start them first, so `ctest -j` overlaps them with the many short ones.
+  set(_cost 0)
+  if(layer STREQUAL "odometry" OR layer STREQUAL "consistency")
+    set(_cost 1000)
+  endif()
+  doctest_discover_tests(${_target} TEST_PREFIX "${layer}: "
+                         PROPERTIES LABELS "${layer}" COST ${_cost})
 endfunction()
 
 set(_common_libs)
