@@ -6,6 +6,9 @@ run, and compared with its issue's targets (ms per scan, minimum speed-up, maxim
 Given several run folders (whole runs of all programs, one after another), every figure is the
 median over the runs and the fast time's range over the runs is shown: on a shared VM the
 machine's speed drifts over minutes, which one run cannot show.
+A second table gives all 52 extractor rows (13 extractors x paper-F1/F2 x as coded/paper, from
+all_rows.json) against issue 18's targets, with the instructions per scan that callgrind counted
+for the rows in instructions.csv (written by scripts/run-benchmarks.sh when valgrind is there).
 Usage: benchmark_summary.py RUN_FOLDER [RUN_FOLDER ...]
 """
 import json
@@ -105,5 +108,60 @@ def main(folders):
               f"{('met' if ok else 'not met') if targets else '-'} |")
 
 
+# Issue 18's targets per extractor: ms per scan; OS and TM also within 1.5x of CA (same row).
+ROW_TARGET_MS = {"ca": 0.6, "cago": 0.6, "caso": 0.6, "bfar": 0.6, "kstrong": 0.08,
+                 "cen2019": 8.0}
+RELATIVE_TO_CA = {"os": 1.5, "tm": 1.5}
+
+
+def instructions(folder):
+    path = os.path.join(folder, "instructions.csv")
+    if not os.path.exists(path):
+        return {}
+    out = {}
+    with open(path, encoding="utf-8") as f:
+        next(f)
+        for line in f:
+            row, per_scan = line.strip().split(",")
+            out[row] = float(per_scan)
+    return out
+
+
+def all_rows(folders):
+    runs = []
+    for folder in folders:
+        path = os.path.join(folder, "all_rows.json")
+        if os.path.exists(path):
+            runs.append(medians(path))
+    if not runs:
+        return
+    counted = instructions(folders[0])
+    print(f"\nAll rows: median over {len(runs)} run(s), one Oxford scan per iteration over the 11 "
+          "scans; plain = the reference port in the same run.\n")
+    print("| extractor | preset | fidelity | fast (median CPU) | plain, same run | speed-up | "
+          "instructions per scan | target | status |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    rows = sorted({k.split("/", 1)[1] for k in runs[0] if k.startswith("fast/")},
+                  key=lambda r: list(runs[0]).index("fast/" + r))
+    for row in rows:
+        name, preset, mode = row.split("/")
+        t = median([r["fast/" + row] for r in runs])
+        refs = [r.get("plain/" + row) for r in runs]
+        plain = median(refs) if all(refs) else None
+        limit = ROW_TARGET_MS.get(name, 2.0)
+        target, ok = f"< {limit:g} ms", t < limit
+        if name in RELATIVE_TO_CA:
+            ca = median([r[f"fast/ca/{preset}/{mode}"] for r in runs])
+            target += f", <= {RELATIVE_TO_CA[name]:g}x CA ({t / ca:.2f}x)"
+            ok &= t / ca <= RELATIVE_TO_CA[name]
+        instr = counted.get(row)
+        print(f"| {name} | {preset} | {mode} | {fmt_ms(t)} | {fmt_ms(plain) if plain else '-'} | "
+              f"{f'{plain / t:.1f}x' if plain else '-'} | "
+              f"{f'{instr / 1e6:.1f} M' if instr else '-'} | {target} | "
+              f"{'met' if ok else 'not met'} |")
+
+
 if __name__ == "__main__":
-    main(sys.argv[1:] or ["out/benchmarks"])
+    folders = sys.argv[1:] or ["out/benchmarks"]
+    main(folders)
+    all_rows(folders)

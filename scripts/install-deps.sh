@@ -11,6 +11,7 @@ packages=(
   libopencv-dev  # tests only: the oracle for the authors' OpenCV numerics (tests/oracle)
   chromium  # tests only: report.html in headless Chromium (tests/study)
   slurm-wlm munge  # tests only: the local Slurm cluster of ctest slurm (tests/slurm)
+  valgrind  # benchmarks: instructions per scan under callgrind (scripts/run-benchmarks.sh)
 )
 
 missing=()

@@ -3,7 +3,7 @@
 # docs/performance.md: each fast path next to the reference measured in the same run.
 # Usage: bash scripts/run-benchmarks.sh [BUILD_DIR] [REPETITIONS] [RUNS]
 #   BUILD_DIR defaults to build/gcc (the Release build scripts/test-all.sh makes).
-#   RUNS (default 3) whole runs of all four programs, one after another; the table gives the
+#   RUNS (default 3) whole runs of all five programs, one after another; the table gives the
 #   median over the runs and each fast time's range (a shared VM's speed drifts over minutes).
 # Needs ../shared/data (or RADAR_EXTRACT_DATA) for the real Oxford scan; run it on an idle machine.
 set -euo pipefail
@@ -22,11 +22,33 @@ run() {  # run FOLDER NAME PROGRAM
 for i in $(seq 1 "$count"); do
   out=out/benchmarks/run$i
   mkdir -p "$out"
-  echo "run $i of $count ($reps repetitions each): cfar, extractors, sim, odometry..." >&2
+  echo "run $i of $count ($reps repetitions each): cfar, extractors, sim, odometry, all rows..." >&2
   run "$out" cfar cfar/radar_extract_cfar_bench
   run "$out" extractors extractors/extractors_benchmark
   run "$out" sim sim/bench_sim
   run "$out" odometry odometry/odometry_benchmark
+  run "$out" all_rows extractors/all_rows_benchmark
   folders+=("$out")
 done
+# Instructions per scan of the CFAR rows (callgrind; independent of the machine's load).
+counter="$build/benchmarks/extractors/instructions_per_scan"
+if command -v valgrind > /dev/null && [ -x "$counter" ]; then
+  echo "instructions per scan (callgrind, 3 scans per row)..." >&2
+  csv=out/benchmarks/run1/instructions.csv
+  echo "row,instructions_per_scan" > "$csv"
+  for name in ca cago caso is vi os tm msca bfar; do
+    for preset in paper-F1 paper-F2; do
+      for mode in as_coded paper; do
+        valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file=out/benchmarks/cg.out \
+          "$counter" "$name" "$preset" "$mode" 3 > out/benchmarks/cg.txt 2> /dev/null
+        total=$(sed -n 's/^totals: //p' out/benchmarks/cg.out)
+        scans=$(sed -n 's/^scans=\([0-9]*\).*/\1/p' out/benchmarks/cg.txt)
+        echo "$name/$preset/$mode,$((total / scans))" >> "$csv"
+      done
+    done
+  done
+  rm -f out/benchmarks/cg.out out/benchmarks/cg.txt
+else
+  echo "valgrind or $counter missing: no instruction counts" >&2
+fi
 python3 scripts/benchmark_summary.py "${folders[@]}"
