@@ -61,4 +61,17 @@ if(EXISTS "${_oxford}/radar")
     set_tests_properties(extract_oxford_${_name} PROPERTIES
       PASS_REGULAR_EXPRESSION "11 scan\\(s\\), [0-9]+ points")
   endforeach()
+  # Scans in parallel give the same CSV, byte for byte, as one after another.
+  foreach(_threads 1 3)
+    add_test(NAME extract_oxford_threads_${_threads}
+             COMMAND extract --extractor os --preset auto --threads ${_threads}
+                     --out "${_dir}/oxford_threads_${_threads}.csv" "${_oxford}")
+    set_tests_properties(extract_oxford_threads_${_threads} PROPERTIES
+      FIXTURES_SETUP extract_threads_${_threads})
+  endforeach()
+  add_test(NAME extract_oxford_threads_same
+           COMMAND ${CMAKE_COMMAND} -E compare_files "${_dir}/oxford_threads_1.csv"
+                   "${_dir}/oxford_threads_3.csv")
+  set_tests_properties(extract_oxford_threads_same PROPERTIES
+    FIXTURES_REQUIRED "extract_threads_1;extract_threads_3")
 endif()

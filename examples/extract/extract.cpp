@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <iterator>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -18,6 +20,7 @@
 #include <fmt/core.h>
 
 #include <radar_extract/eval/dataset_source.hpp>
+#include <radar_extract/eval/work_queue.hpp>
 #include <radar_extract/extractors/registry.hpp>
 #include <radar_extract/io/cartesian_render.hpp>
 #include <radar_extract/io/navtech_png.hpp>
@@ -59,6 +62,16 @@ std::vector<fs::path> inputs_of(const fs::path& input) {
   return files;
 }
 
+/// One scan on its way through extract: where it comes from, then its points and CSV rows.
+struct scan_job {
+  std::optional<fs::path> file;  ///< a PNG the worker reads, else `frame` was read in order
+  rx::eval::source_frame frame;
+  std::string where;   ///< the scan's name for messages
+  std::string preset;  ///< the preset it was extracted with
+  rx::point_cloud cloud;
+  std::string rows;  ///< its CSV rows
+};
+
 void list_extractors() {
   const auto& reg = ex::registry::builtin();
   for (const auto& name : reg.names()) {
@@ -87,6 +100,7 @@ int main(int argc, char** argv) {
   std::string out;
   std::string input;
   bool list = false;
+  std::size_t threads = 0;
   app.add_option("--extractor", name,
                  "ca, cago, caso, is, vi, os, tm, msca, bfar, kstrong, cen2018, cen2019, cfear");
   app.add_option("--preset", preset,
@@ -105,6 +119,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "points CSV");
   app.add_option("input", input,
                  "polar PNG, sequence folder, or " + std::string(rx::io::dataset_spec_forms));
+  program::add_count(app, "--threads", threads, rx::any_count,
+                     "scans extracted in parallel (0 = every core; the output is the same)");
   app.add_flag("--list", list, "list the extractors, their parameters and presets, then exit");
   return program::run("extract", app, argc, argv, 1, [&] {
     if (list) {
@@ -156,57 +172,77 @@ int main(int argc, char** argv) {
     program::text_output csv(out);
     std::optional<rx::io::staged_file> image_file;
     if (!image.empty()) image_file.emplace(image);
+    // Scans go in batches: read (PNG files) and extracted in parallel, written in input order,
+    // so the output is the same for any --threads. A dataset sequence is read in order.
     std::size_t next_file = 0, next_sequence = 0;
-    rx::eval::source_frame frame;
-    std::string where;
-    // The next scan of either source, with its name for messages.
-    const auto next_scan = [&]() -> bool {
+    const auto next_job = [&](scan_job& job) -> bool {
       if (next_file < files.size()) {
-        where = files[next_file].string();
-        frame.scan = rx::io::read_navtech_png(files[next_file++], options);
+        job.file = files[next_file];
+        job.where = files[next_file++].string();
         return true;
       }
       while (next_sequence < sequences.size()) {
         auto& q = sequences[next_sequence];
-        if (q.next(frame)) {
-          where = q.last_frame();
+        if (q.next(job.frame)) {
+          job.where = q.last_frame();
           return true;
         }
         ++next_sequence;
       }
       return false;
     };
-    fmt::print(csv.get(), "azimuth_index,timestamp_us,range_m,azimuth_rad,x_m,y_m,intensity\n");
-    std::size_t total = 0, scans = 0;
-    std::map<std::string, std::size_t> presets_used;
-    for (std::size_t f = 0; next_scan(); ++f) {
-      const auto& scan = frame.scan;
-      rx::validate(scan.view(), where);
-      const std::string scan_preset =
-          preset == "auto" ? rx::io::auto_preset(scan.bin_count(), scan.range_resolution())
-                           : preset;
-      ++presets_used[scan_preset.empty() ? "defaults" : scan_preset];
-      auto cloud = rx::extract(extractor_for(scan_preset), scan.view());
-      std::stable_sort(cloud.points.begin(), cloud.points.end(),
+    std::mutex extractors_mutex;
+    const auto process = [&](scan_job& job) {
+      if (job.file) job.frame.scan = rx::io::read_navtech_png(*job.file, options);
+      const auto& scan = job.frame.scan;
+      rx::validate(scan.view(), job.where);
+      job.preset = preset == "auto" ? rx::io::auto_preset(scan.bin_count(), scan.range_resolution())
+                                    : preset;
+      const ex::any_extractor* x = nullptr;
+      {
+        const std::lock_guard lock(extractors_mutex);
+        x = &extractor_for(job.preset);
+      }
+      job.cloud = rx::extract(*x, scan.view());
+      std::stable_sort(job.cloud.points.begin(), job.cloud.points.end(),
                        [](const rx::radar_point& a, const rx::radar_point& b) {
                          return a.azimuth_index != b.azimuth_index
                                     ? a.azimuth_index < b.azimuth_index
                                     : a.range_m < b.range_m;
                        });
-      for (const auto& p : cloud) {
-        fmt::print(csv.get(), "{},{},{:.6f},{:.9f},{:.6f},{:.6f},{:.3f}\n", p.azimuth_index,
-                   p.timestamp_us, p.range_m, p.azimuth_rad, p.x_m, p.y_m, p.intensity);
+      job.rows.clear();
+      for (const auto& q : job.cloud)
+        fmt::format_to(std::back_inserter(job.rows), "{},{},{:.6f},{:.9f},{:.6f},{:.6f},{:.3f}\n",
+                       q.azimuth_index, q.timestamp_us, q.range_m, q.azimuth_rad, q.x_m, q.y_m,
+                       q.intensity);
+    };
+    const std::size_t workers = rx::eval::resolve_thread_count(threads);
+    std::vector<scan_job> batch(4 * workers);
+    fmt::print(csv.get(), "azimuth_index,timestamp_us,range_m,azimuth_rad,x_m,y_m,intensity\n");
+    std::size_t total = 0, scans = 0;
+    std::map<std::string, std::size_t> presets_used;
+    for (;;) {
+      std::size_t filled = 0;
+      for (; filled < batch.size(); ++filled) {
+        batch[filled].file.reset();
+        if (!next_job(batch[filled])) break;
       }
-      total += cloud.size();
-      ++scans;
-      if (f == 0 && image_file) {
-        rx::io::cartesian_render_options render;
-        render.extent_m = std::min(200.0, max_range.value_or(80.0) * 1.05);
-        render.metres_per_pixel = render.extent_m / 500.0;
-        render.contrast = rx::io::auto_contrast(scan.view(), 0.5, 0.999);
-        auto img = rx::io::render_cartesian(scan.view(), render);
-        rx::io::draw_point_cloud(img, cloud, render, {});
-        rx::io::write_png(image_file->path(), img);
+      if (filled == 0) break;
+      rx::eval::run_parallel(filled, workers, [&](std::size_t i) { process(batch[i]); });
+      for (std::size_t i = 0; i < filled; ++i) {
+        const scan_job& job = batch[i];
+        std::fputs(job.rows.c_str(), csv.get());
+        ++presets_used[job.preset.empty() ? "defaults" : job.preset];
+        total += job.cloud.size();
+        if (scans++ == 0 && image_file) {
+          rx::io::cartesian_render_options render;
+          render.extent_m = std::min(200.0, max_range.value_or(80.0) * 1.05);
+          render.metres_per_pixel = render.extent_m / 500.0;
+          render.contrast = rx::io::auto_contrast(job.frame.scan.view(), 0.5, 0.999);
+          auto img = rx::io::render_cartesian(job.frame.scan.view(), render);
+          rx::io::draw_point_cloud(img, job.cloud, render, {});
+          rx::io::write_png(image_file->path(), img);
+        }
       }
     }
     if (scans == 0) throw rx::input_error(input, "no scans");
