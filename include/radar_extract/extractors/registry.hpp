@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -16,32 +17,20 @@
 #include <radar_extract/extractors/any_extractor.hpp>
 #include <radar_extract/extractors/detail/parameter_binding.hpp>
 #include <radar_extract/extractors/presets.hpp>
+#include <radar_extract/parameter.hpp>
 
 namespace radar_extract::extractors {
 
 /// Ordered `key = value` parameters, as given on a command line or read from JSON.
 using parameter_map = std::vector<std::pair<std::string, std::string>>;
 
-/// A named parameter of extractor type X (for `registry::add`).
+/// A named parameter of extractor type X (for `registry::add`): the one description of
+/// radar_extract/parameter.hpp, made with its makers.
 template <class X>
-using parameter = detail::parameter<X>;
-
-/// A whole-number parameter bound to `member` (for `registry::add`).
-template <class X>
-[[nodiscard]] parameter<X> count_parameter(std::string name, std::string help,
-                                           std::size_t X::*member) {
-  return detail::count<X>(std::move(name), std::move(help), member);
-}
-/// A real parameter bound to `member`.
-template <class X>
-[[nodiscard]] parameter<X> real_parameter(std::string name, std::string help, double X::*member) {
-  return detail::real<X>(std::move(name), std::move(help), member);
-}
-/// A boolean parameter bound to `member`.
-template <class X>
-[[nodiscard]] parameter<X> flag_parameter(std::string name, std::string help, bool X::*member) {
-  return detail::flag<X>(std::move(name), std::move(help), member);
-}
+using parameter = radar_extract::parameter<X>;
+using radar_extract::count_parameter;
+using radar_extract::flag_parameter;
+using radar_extract::real_parameter;
 
 /// Preset names every registry entry accepts: the paper's Table I (as coded) for each dataset,
 /// or the type's own defaults.
@@ -148,15 +137,12 @@ void registry::add(std::string name, std::string description, X defaults,
     for (const auto& kv : values) {
       const std::string& key = kv.first;
       const std::string& value = kv.second;
-      const auto it = std::find_if(params.begin(), params.end(),
-                                   [&](const parameter<X>& p) { return p.name == key; });
-      if (it == params.end()) {
-        std::vector<std::string> valid;
-        for (const auto& p : params) valid.push_back(p.name);
+      const parameter<X>* p = find_parameter(params, key);
+      if (p == nullptr)
         throw input_error(detail::where(name, key), "unknown parameter; valid parameters of " +
-                                                        name + ": " + join_names(valid));
-      }
-      it->set(x, value, detail::where(name, key));
+                                                        name + ": " +
+                                                        join_names(parameter_names(params)));
+      p->set(x, value, detail::where(name, key));
     }
     try {
       if constexpr (requires { x.validate(); })
@@ -237,34 +223,25 @@ std::vector<parameter<D>> cfar_parameters() {
 /// A parameter of the detector's estimator: `field` is a pointer to its member.
 template <class D, class E, class T>
 parameter<D> estimator_field(std::string name, std::string help, T E::*field) {
-  if constexpr (std::is_same_v<T, bool>) {
-    return custom<D>(
-        std::move(name), std::move(help),
-        [field](const D& d) { return std::string(d.estimator.*field ? "true" : "false"); },
-        [field](D& d, std::string_view s, const std::string& at) {
-          d.estimator.*field = parse_bool(s, at);
-        });
-  } else if constexpr (std::is_same_v<T, double>) {
-    return custom<D>(
-        std::move(name), std::move(help),
-        [field](const D& d) { return format_double(d.estimator.*field); },
-        [field](D& d, std::string_view s, const std::string& at) {
-          d.estimator.*field = parse_double(s, at);
-        });
-  } else {
-    return custom<D>(
-        std::move(name), std::move(help),
-        [field](const D& d) { return std::to_string(d.estimator.*field); },
-        [field](D& d, std::string_view s, const std::string& at) {
-          d.estimator.*field = parse_count(s, at);
-        });
-  }
+  using estimator = std::remove_cvref_t<decltype(std::declval<D&>().estimator)>;
+  static_assert(std::is_same_v<estimator, E>, "field of the detector's own estimator");
+  const auto make = [&]() -> parameter<E> {
+    if constexpr (std::is_same_v<T, bool>)
+      return flag_parameter<E>(std::move(name), std::move(help), field);
+    else if constexpr (std::is_same_v<T, double>)
+      return real_parameter<E>(std::move(name), std::move(help), field);
+    else
+      return count_parameter<E>(std::move(name), std::move(help), field);
+  };
+  return nested_parameter<D, E>(make(), &D::estimator);
 }
 
 template <class X>
 void add_range(std::vector<parameter<X>>& v) {
-  v.push_back(real<X>("min_range", "closest range tested (m)", &X::min_range_m, metres_range));
-  v.push_back(real<X>("max_range", "farthest range tested (m)", &X::max_range_m, metres_range));
+  v.push_back(
+      real_parameter<X>("min_range", "closest range tested (m)", &X::min_range_m, metres_range));
+  v.push_back(
+      real_parameter<X>("max_range", "farthest range tested (m)", &X::max_range_m, metres_range));
   v.push_back(mode<X>(&X::mode));
 }
 
@@ -358,24 +335,25 @@ inline const registry& registry::builtin() {
     }
     {
       using X = k_strongest;
-      std::vector<parameter<X>> v{detail::count<X>("k", "points per azimuth", &X::k),
-                                  detail::real<X>("z_min", "static floor on z = b/255", &X::z_min)};
+      std::vector<parameter<X>> v{
+          count_parameter<X>("k", "points per azimuth", &X::k),
+          real_parameter<X>("z_min", "static floor on z = b/255", &X::z_min)};
       detail::add_range(v);
       r.add<X>("kstrong", "K-strongest bins per azimuth", {}, presets::kstrong, std::move(v));
     }
     {
       using X = cen2018;
       std::vector<parameter<X>> v{
-          detail::real<X>("sigma", "w_binom: Gaussian sigma in bins", &X::sigma_bins,
-                          {.min = 0.0,
-                           .max = 1000.0,
-                           .min_open = true,
-                           .max_reason = "a sanity bound: the kernel spans 6 sigma bins"}),
-          detail::real<X>("zq", "threshold factor z_q", &X::zq, detail::positive_metres),
-          detail::flag<X>("multipath", "remove multipath copies (paper option)",
-                          &X::remove_multipath),
-          detail::real<X>("multipath_distance", "d_thresh for multipath removal",
-                          &X::multipath_distance, detail::metres_range)};
+          real_parameter<X>("sigma", "w_binom: Gaussian sigma in bins", &X::sigma_bins,
+                            {.min = 0.0,
+                             .max = 1000.0,
+                             .min_open = true,
+                             .max_reason = "a sanity bound: the kernel spans 6 sigma bins"}),
+          real_parameter<X>("zq", "threshold factor z_q", &X::zq, detail::positive_metres),
+          flag_parameter<X>("multipath", "remove multipath copies (paper option)",
+                            &X::remove_multipath),
+          real_parameter<X>("multipath_distance", "d_thresh for multipath removal",
+                            &X::multipath_distance, detail::metres_range)};
       detail::add_range(v);
       r.add<X>("cen2018", "Cen 2018: unbiased, smoothed, attenuated, z_q sigma_q threshold", {},
                presets::c18, std::move(v));
@@ -383,10 +361,10 @@ inline const registry& registry::builtin() {
     {
       using X = cen2019;
       std::vector<parameter<X>> v{
-          detail::count<X>("l_max", "regions to grow", &X::l_max,
-                           {.min = 1, .max = 100000000, .max_reason = "regions grown per scan"}),
-          detail::count<X>("width", "as coded: window width of the column shift", &X::width),
-          detail::count<X>("guard", "as coded: guard cells of the column shift", &X::guard)};
+          count_parameter<X>("l_max", "regions to grow", &X::l_max,
+                             {.min = 1, .max = 100000000, .max_reason = "regions grown per scan"}),
+          count_parameter<X>("width", "as coded: window width of the column shift", &X::width),
+          count_parameter<X>("guard", "as coded: guard cells of the column shift", &X::guard)};
       detail::add_range(v);
       r.add<X>("cen2019", "Cen 2019: gradient-weighted region growing", {}, presets::c19,
                std::move(v));
@@ -394,11 +372,11 @@ inline const registry& registry::builtin() {
     {
       using X = cfear;
       std::vector<parameter<X>> v{
-          detail::count<X>("k", "K-strongest points per azimuth", &X::k),
-          detail::real<X>("z_min", "static floor on z = b/255", &X::z_min),
-          detail::real<X>("r", "neighbourhood radius (m)", &X::r, detail::positive_metres),
-          detail::real<X>("f", "paper: resampling factor, grid r/f (unused as coded)", &X::f,
-                          detail::positive_metres)};
+          count_parameter<X>("k", "K-strongest points per azimuth", &X::k),
+          real_parameter<X>("z_min", "static floor on z = b/255", &X::z_min),
+          real_parameter<X>("r", "neighbourhood radius (m)", &X::r, detail::positive_metres),
+          real_parameter<X>("f", "paper: resampling factor, grid r/f (unused as coded)", &X::f,
+                            detail::positive_metres)};
       detail::add_range(v);
       r.add<X>("cfear",
                "CFEAR filtering: K-strongest, grid, neighbourhood means. As coded the grid is "

@@ -3,7 +3,6 @@
 
 #include <cstddef>
 #include <functional>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -11,6 +10,7 @@
 
 #include <radar_extract/error.hpp>
 #include <radar_extract/extractors/fidelity.hpp>
+#include <radar_extract/parameter.hpp>
 #include <radar_extract/parse_value.hpp>
 
 namespace radar_extract::extractors::detail {
@@ -42,20 +42,12 @@ namespace radar_extract::extractors::detail {
 }
 
 [[nodiscard]] inline std::string format_double(double v) {
-  std::ostringstream o;
-  o.precision(10);
-  o << v;
-  return o.str();
+  return radar_extract::detail::value_text(v);
 }
 
-/// @brief One named parameter of an extractor type X: how to set it from text and show it.
+/// One named parameter of an extractor type X (radar_extract/parameter.hpp).
 template <class X>
-struct parameter {
-  std::string name;
-  std::string help;
-  std::function<void(X&, std::string_view, const std::string&)> set;
-  std::function<std::string(const X&)> get;
-};
+using parameter = radar_extract::parameter<X>;
 
 /// Ranges in metres and factors: far beyond any radar, so what exceeds them is a typo; the
 /// message says they are upper bounds (the extractors' own checks stop below 1e6 or 1e9).
@@ -68,44 +60,22 @@ inline constexpr real_range positive_metres{
     .max_reason = "a sanity bound, far beyond any radar's range"};
 
 template <class X>
-[[nodiscard]] parameter<X> real(std::string name, std::string help, double X::*member,
-                                real_range range = any_finite) {
-  return {std::move(name), std::move(help),
-          [member, range](X& x, std::string_view v, const std::string& at) {
-            x.*member = parse_double(v, at, range);
-          },
-          [member](const X& x) { return format_double(x.*member); }};
-}
-template <class X>
-[[nodiscard]] parameter<X> count(std::string name, std::string help, std::size_t X::*member,
-                                 count_range range = any_count) {
-  return {std::move(name), std::move(help),
-          [member, range](X& x, std::string_view v, const std::string& at) {
-            x.*member = static_cast<std::size_t>(radar_extract::parse_count(v, at, range));
-          },
-          [member](const X& x) { return std::to_string(x.*member); }};
-}
-template <class X>
-[[nodiscard]] parameter<X> flag(std::string name, std::string help, bool X::*member) {
-  return {
-      std::move(name), std::move(help),
-      [member](X& x, std::string_view v, const std::string& at) { x.*member = parse_bool(v, at); },
-      [member](const X& x) { return std::string(x.*member ? "true" : "false"); }};
-}
-template <class X>
 [[nodiscard]] parameter<X> mode(fidelity X::*member) {
-  return {"fidelity", "paper or as_coded",
+  return {"fidelity",
+          "paper or as_coded",
+          "paper or as_coded",
           [member](X& x, std::string_view v, const std::string& at) {
             x.*member = parse_fidelity(v, at);
           },
           [member](const X& x) {
             return std::string(x.*member == fidelity::paper ? "paper" : "as_coded");
-          }};
+          },
+          {}};
 }
 /// A parameter reached through accessor lambdas (nested members of the CFAR detectors).
 template <class X, class Get, class Set>
 [[nodiscard]] parameter<X> custom(std::string name, std::string help, Get get, Set set) {
-  return {std::move(name), std::move(help), std::move(set), std::move(get)};
+  return {std::move(name), std::move(help), "", std::move(set), std::move(get), {}};
 }
 
 }  // namespace radar_extract::extractors::detail
