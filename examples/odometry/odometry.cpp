@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   app.add_option("--preset", preset,
                  "auto (from the sequence's layout) | paper-F1 | paper-F2 | defaults (default)");
   app.add_option("--param", params, "KEY=VALUE (extractor), icp.KEY=VALUE, sim.KEY=VALUE");
+  app.footer("Odometry settings (--param icp.KEY=VALUE):\n" + odo::settings_help("icp."));
   app.add_option("--out", out, "trajectory file to write")->required();
   app.add_option("--format", format, "tum | kitti | boreas")
       ->check(CLI::IsMember({"tum", "kitti", "boreas"}));

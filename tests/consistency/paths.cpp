@@ -170,7 +170,8 @@ TEST_CASE("consistency: oxford: and file-by-file reading give the same scans and
     // Item 10: the ICP's count is the extractor's minus the points outside its range gate.
     std::size_t outside = 0;
     for (const auto& p : cloud)
-      if (p.range_m < icp.min_range_m || p.range_m > icp.max_range_m) ++outside;
+      if (p.range_m < icp.association.min_range_m || p.range_m > icp.association.max_range_m)
+        ++outside;
     if (k > 0) CHECK(r.points_used == cloud.size() - outside);
     ++k;
   }

@@ -66,13 +66,13 @@ point_cloud observe(const std::vector<Eigen::Vector2d>& world, std::int64_t t_st
 
 ct_icp::settings exact_settings() {
   ct_icp::settings s;
-  s.converge_translation_m = 1e-10;
-  s.converge_rotation_rad = 1e-10;
-  s.max_iterations = 60;
-  s.solver_iterations = 20;
-  s.velocity_prior_sigma = {1e6, 1e6, 1e6};
-  s.min_range_m = 0.0;
-  s.degeneracy_ratio = 0.0;
+  s.termination.converge_translation_m = 1e-10;
+  s.termination.converge_rotation_rad = 1e-10;
+  s.termination.max_iterations = 60;
+  s.termination.solver_iterations = 20;
+  s.prior.velocity_prior_sigma = {1e6, 1e6, 1e6};
+  s.association.min_range_m = 0.0;
+  s.fallback.degeneracy_ratio = 0.0;
   return s;
 }
 
@@ -90,7 +90,7 @@ TEST_CASE("ct_icp: noise-free synthetic scan with known motion is recovered to 1
   REQUIRE(cloud.size() > 500);
   for (auto mode : {interpolation::gp, interpolation::constant_velocity}) {
     auto s = exact_settings();
-    s.mode = mode;
+    s.prior.mode = mode;
     ct_icp icp(s);
     // Start from a wrong velocity: the scan itself must correct it.
     icp.start(t0, to_se2(pose0), Eigen::Vector3d(11.5, 0.0, 0.35), world);
@@ -115,7 +115,7 @@ TEST_CASE("ct_icp: a sequence from the first scan tracks constant motion; compen
   double err_on = 0.0, err_off = 0.0;
   for (bool compensate : {true, false}) {
     ct_icp::settings s;
-    s.motion_compensation = compensate;
+    s.association.motion_compensation = compensate;
     ct_icp icp(s);
     double worst = 0.0;
     for (int k = 0; k < 8; ++k) {
@@ -146,8 +146,8 @@ TEST_CASE("ct_icp: without compensation an Oxford-stamped scan still corrects th
     return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t - t0));
   };
   ct_icp::settings s;
-  s.motion_compensation = false;
-  s.velocity_prior_sigma = {1e3, 1e3, 1e3};
+  s.association.motion_compensation = false;
+  s.prior.velocity_prior_sigma = {1e3, 1e3, 1e3};
   ct_icp icp(s);
   const Eigen::Vector3d wrong(10.0, 0.0, 0.0);
   icp.start(t0, to_se2(vec3<double>::Zero()), wrong, world);
@@ -175,12 +175,13 @@ TEST_CASE("ct_icp: the sliding-window and dense-map options track the same motio
   };
   for (int variant = 0; variant < 3; ++variant) {
     ct_icp::settings s;
-    s.initial_search_m = 4.0;  // enough for 3 m per scan, and a quarter of the default's cost
-    s.marginalize_previous = variant != 1;
-    s.bootstrap_free_start = variant == 2;
+    s.association.initial_search_m =
+        4.0;  // enough for 3 m per scan, and a quarter of the default's cost
+    s.prior.marginalize_previous = variant != 1;
+    s.prior.bootstrap_free_start = variant == 2;
     if (variant == 1) {
-      s.max_points_per_voxel = 5;
-      s.min_point_spacing_m = 0.25;
+      s.map.max_points_per_voxel = 5;
+      s.map.min_point_spacing_m = 0.25;
     }
     ct_icp icp(s);
     double worst = 0.0;
@@ -198,9 +199,9 @@ TEST_CASE("ct_icp: the sliding-window and dense-map options track the same motio
   }
   // A map with several points per voxel holds more than one point per voxel.
   ct_icp::settings dense;
-  dense.initial_search_m = 4.0;
-  dense.max_points_per_voxel = 4;
-  dense.min_point_spacing_m = 0.2;
+  dense.association.initial_search_m = 4.0;
+  dense.map.max_points_per_voxel = 4;
+  dense.map.min_point_spacing_m = 0.2;
   ct_icp icp(dense);
   (void)icp.register_cloud(observe(jittered_grid(0.3, 30.0, 1), 0, scan_us / azimuths, truth));
   CHECK(icp.submap().size() > icp.submap().voxel_count());
@@ -262,16 +263,16 @@ TEST_CASE("ct_icp: failures are flagged, the prior carries on, nothing is NaN") 
     for (auto& p : shifted) p.x() += 1.0;
     // A weak twist prior, so the solve follows the scene and the gate has a jump to catch.
     ct_icp::settings s;
-    s.velocity_prior_sigma = {5.0, 5.0, 1.0};
-    s.max_velocity_change_mps = 2.0;
+    s.prior.velocity_prior_sigma = {5.0, 5.0, 1.0};
+    s.fallback.max_velocity_change_mps = 2.0;
     ct_icp icp(s);
     icp.start(t0, to_se2(pose0), v, shifted);
     check_prior(icp.register_cloud(observe(sparse, t0, scan_us, truth)), scan_status::diverged);
     // Without the gate the same scan is accepted and moves the estimate.
     ct_icp::settings ls;
-    ls.velocity_prior_sigma = s.velocity_prior_sigma;
-    ls.max_velocity_change_mps = 100.0;
-    ls.max_yaw_rate_change_rps = 100.0;
+    ls.prior.velocity_prior_sigma = s.prior.velocity_prior_sigma;
+    ls.fallback.max_velocity_change_mps = 100.0;
+    ls.fallback.max_yaw_rate_change_rps = 100.0;
     ct_icp loose(ls);
     loose.start(t0, to_se2(pose0), v, shifted);
     const auto r = loose.register_cloud(observe(sparse, t0, scan_us, truth));
@@ -303,34 +304,34 @@ TEST_CASE("ct_icp: failures are flagged, the prior carries on, nothing is NaN") 
 
 TEST_CASE("ct_icp: bad settings are input errors") {
   ct_icp::settings s;
-  s.max_pair_distance_m = -1.0;
+  s.association.max_pair_distance_m = -1.0;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
   s = {};
-  s.qc[1] = 0.0;
+  s.prior.qc[1] = 0.0;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
   s = {};
-  s.min_points_ratio = 1.0;
+  s.fallback.min_points_ratio = 1.0;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
   s = {};
-  s.gate_reset_after = -1;
+  s.fallback.gate_reset_after = -1;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
   s = {};
-  s.velocity_prior_sigma[2] = 0.0;
+  s.prior.velocity_prior_sigma[2] = 0.0;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
   s = {};
-  s.marginal_scale = 0.0;
+  s.prior.marginal_scale = 0.0;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
   s = {};
-  s.max_points_per_voxel = 0;
+  s.map.max_points_per_voxel = 0;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
   s = {};
-  s.min_point_spacing_m = -0.1;
+  s.map.min_point_spacing_m = -0.1;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
   s = {};
-  s.points_reference_scans = 0;
+  s.fallback.points_reference_scans = 0;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
   s = {};
-  s.previous_pose_sigma[0] = 0.0;
+  s.prior.previous_pose_sigma[0] = 0.0;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
 }
 
@@ -350,9 +351,9 @@ TEST_CASE("ct_icp: the drop-out check compares with the mean of recent scans") {
   };
   for (std::size_t reference : {std::size_t{1}, std::size_t{4}}) {
     ct_icp::settings s;
-    s.initial_search_m = 4.0;
-    s.min_points_ratio = 0.5;
-    s.points_reference_scans = reference;
+    s.association.initial_search_m = 4.0;
+    s.fallback.min_points_ratio = 0.5;
+    s.fallback.points_reference_scans = reference;
     ct_icp icp(s);
     for (int k = 0; k < 4; ++k)
       CHECK_FALSE(has(icp.register_cloud(thinned(k, 1)).status, scan_status::too_few_points));
@@ -425,7 +426,7 @@ TEST_CASE("ct_icp: injected bad scans are flagged and corrupt neither the map no
     for (bool keep_out : {true, false}) {
       CAPTURE(keep_out);
       ct_icp::settings s;
-      s.keep_flagged_scans_out_of_map = keep_out;
+      s.fallback.keep_flagged_scans_out_of_map = keep_out;
       ct_icp icp(s);
       double worst_after = 0.0;
       bool bad_flagged = false;
@@ -464,7 +465,7 @@ TEST_CASE("ct_icp: a long outage reseeds the map from the prediction") {
     return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t));
   };
   ct_icp::settings s;
-  s.reseed_map_after = 3;
+  s.fallback.reseed_map_after = 3;
   ct_icp icp(s);
   icp.start(0, {}, v, {});  // an empty map: every scan is flagged until the map is reseeded
   std::vector<scan_status> status;
@@ -513,23 +514,23 @@ TEST_CASE("ct_icp: settings out of range name the field, the value and the range
     return std::string();
   };
   ct_icp::settings s;
-  s.voxel_size_m = 1e-300;
+  s.map.voxel_size_m = 1e-300;
   const std::string m = message(s);
   CHECK(m.find("voxel_size_m") != std::string::npos);
   CHECK(m.find("1e-300") != std::string::npos);
   CHECK(m.find("[0.01, 100]") != std::string::npos);
   s = {};
-  s.initial_search_m = 1e9;  // the coarse search is quadratic in it: bounded
+  s.association.initial_search_m = 1e9;  // the coarse search is quadratic in it: bounded
   CHECK(message(s).find("initial_search_m") != std::string::npos);
   s = {};
-  s.initial_search_m = 32.0;
-  s.voxel_size_m = 0.25;  // 128 voxels: too many positions
+  s.association.initial_search_m = 32.0;
+  s.map.voxel_size_m = 0.25;  // 128 voxels: too many positions
   CHECK(message(s).find("[0, 8]") != std::string::npos);
   s = {};
-  s.max_pair_distance_m = 1e9;
+  s.association.max_pair_distance_m = 1e9;
   CHECK(message(s).find("max_pair_distance_m") != std::string::npos);
   s = {};
-  s.voxel_size_m = std::nan("");
+  s.map.voxel_size_m = std::nan("");
   CHECK(message(s).find("voxel_size_m") != std::string::npos);
   s = {};
   CHECK(message(s).empty());

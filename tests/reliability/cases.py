@@ -248,7 +248,7 @@ for i, (param, pattern, before) in enumerate([
         ("io.range_offset=1e9", r"above the upper bound 10", ""),
         ("io.range_offset=nan", RANGE, ""),
         ("io.bogus=1", r"valid io keys: range_offset, range_resolution", ""),
-        ("icp.max_iterations=4294967297", r"'4294967297' " + RANGE + r"an integer in \[0, 2147483647\]", "silent"),
+        ("icp.max_iterations=4294967297", r"'4294967297' " + RANGE + r"an integer in \[1, 1000\]", "silent"),
         ("icp.max_iterations=-1", NEG, ""),
         ("icp.max_iterations=abc", r"is not a whole number", ""),
         ("icp.map_lifetime_scans=1e3", r"is not a whole number", ""),

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+
+#include <radar_extract/odometry/gp_interpolation.hpp>
+#include <radar_extract/odometry/knot_prior.hpp>
+#include <radar_extract/odometry/point_to_point_cost.hpp>
+#include <radar_extract/odometry/scan_result.hpp>
+#include <radar_extract/odometry/se2_lie.hpp>
+
+namespace radar_extract::odometry::detail {
+
+/// A trajectory knot: time, pose and body twist.
+struct knot {
+  std::int64_t t_us = 0;
+  vec3<double> pose = vec3<double>::Zero();
+  vec3<double> vel = vec3<double>::Zero();
+};
+
+/// A solved window [t0, t1] between knot k (pose0, vel0) and knot k1 (pose1, vel1).
+struct window {
+  std::int64_t t0 = 0, t1 = 0;
+  vec3<double> pose0 = vec3<double>::Zero(), vel0 = vec3<double>::Zero();
+  vec3<double> pose1 = vec3<double>::Zero(), vel1 = vec3<double>::Zero();
+  std::size_t matches = 0;
+  int iterations = 0;
+  bool converged = false;
+  bool fallback = false;
+  double inlier_ratio = 0.0;
+  double prior_offset_m = 0.0, prior_offset_rad = 0.0;
+  scan_status status = scan_status::ok;
+  std::optional<knot_matrix> marginal;  ///< information of knot k1 (marginalize_previous)
+};
+
+/// How knot k enters a window: locked, free under a diagonal pose prior, or free under a
+/// joint pose-and-twist prior (square-root information).
+struct start_prior {
+  bool pose_free = false;
+  std::array<double, 3> pose_sigma{};
+  std::optional<knot_matrix> sqrt_info;
+};
+
+/// The body twist at window time `w` (held at a knot outside the window, else the GP's).
+[[nodiscard]] inline vec3<double> velocity_at(const window_time& w, const vec3<double>& pose0,
+                                              const vec3<double>& vel0, const vec3<double>& pose1,
+                                              const vec3<double>& vel1) {
+  switch (w.how) {
+    case window_time::kind::from_older:
+      return vel0;
+    case window_time::kind::from_newer:
+      return vel1;
+    case window_time::kind::gp:
+      break;
+  }
+  return gp_interpolate_velocity<double>(pose0, vel0, pose1, vel1, w.weights);
+}
+
+}  // namespace radar_extract::odometry::detail
