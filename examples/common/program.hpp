@@ -12,6 +12,7 @@
 #include <new>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include <CLI/CLI.hpp>
@@ -39,21 +40,12 @@ inline constexpr radar_extract::real_range range_offset{
 inline constexpr radar_extract::real_range range_metres{
     .min = 0.0, .max = 1e5, .max_reason = "a sanity bound, far beyond any radar's range"};
 
-/// A real option read strictly (whole text, range-checked, NaN only where `range` allows it).
-inline CLI::Option* add_real(CLI::App& app, const std::string& name, double& value,
-                             const radar_extract::real_range& range, const std::string& help) {
-  const std::string flag = name.substr(0, name.find(','));
-  return app.add_option_function<std::string>(
-      name,
-      [&value, flag, range](const std::string& text) {
-        value = radar_extract::parse_real(text, flag, range);
-      },
-      help + " (" + radar_extract::describe(range) + ")");
-}
-
-/// An optional real option (unset unless given).
-inline CLI::Option* add_real(CLI::App& app, const std::string& name, std::optional<double>& value,
-                             const radar_extract::real_range& range, const std::string& help) {
+/// A real option read strictly (whole text, range-checked, NaN only where `range` allows it);
+/// `value` a double or an std::optional<double> (unset unless given).
+template <class T>
+requires std::is_same_v<T, double> || std::is_same_v<T, std::optional<double>> CLI::Option*
+add_real(CLI::App& app, const std::string& name, T& value, const radar_extract::real_range& range,
+         const std::string& help) {
   const std::string flag = name.substr(0, name.find(','));
   return app.add_option_function<std::string>(
       name,

@@ -51,6 +51,21 @@ void full(const scan_points_cost& c, double const* const* x, Eigen::VectorXd& r,
         j(row, 3 * b + k) = jb[static_cast<std::size_t>(b)][static_cast<std::size_t>(row * 3 + k)];
 }
 
+// The compact cost's 13 residuals and 13 x 12 Jacobian (its four blocks side by side).
+struct compact_evaluation {
+  Eigen::Matrix<double, 13, 1> r;
+  Eigen::Matrix<double, 13, 12> j;
+};
+compact_evaluation evaluate_compact(const normal_equations_cost<scan_points_cost>& c,
+                                    double const* const* x) {
+  compact_evaluation out;
+  Eigen::Matrix<double, 13, 3, Eigen::RowMajor> jc[4];
+  double* jac[4] = {jc[0].data(), jc[1].data(), jc[2].data(), jc[3].data()};
+  REQUIRE(c.Evaluate(x, out.r.data(), jac));
+  for (int b = 0; b < 4; ++b) out.j.middleCols<3>(3 * b) = jc[b];
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("normal_equations_cost: the same cost, gradient and J^T J as the full scan cost") {
@@ -64,13 +79,7 @@ TEST_CASE("normal_equations_cost: the same cost, gradient and J^T J as the full 
     Eigen::MatrixXd j;
     full(compact.inner(), x, r, j);
 
-    double rc[13] = {};
-    Eigen::Matrix<double, 13, 3, Eigen::RowMajor> jc[4];
-    double* jac[4] = {jc[0].data(), jc[1].data(), jc[2].data(), jc[3].data()};
-    REQUIRE(compact.Evaluate(x, rc, jac));
-    Eigen::Matrix<double, 13, 12> jcomp;
-    for (int b = 0; b < 4; ++b) jcomp.middleCols<3>(3 * b) = jc[b];
-    const Eigen::Map<const Eigen::Matrix<double, 13, 1>> rcomp(rc);
+    const auto [rcomp, jcomp] = evaluate_compact(compact, x);
 
     const mat12 h_ref = j.transpose() * j;
     const vec12 g_ref = j.transpose() * r;
@@ -99,13 +108,7 @@ TEST_CASE("normal_equations_cost: a rank-deficient J keeps the gradient and the 
   Eigen::VectorXd r;
   Eigen::MatrixXd j;
   full(compact.inner(), x, r, j);
-  double rc[13] = {};
-  Eigen::Matrix<double, 13, 3, Eigen::RowMajor> jc[4];
-  double* jac[4] = {jc[0].data(), jc[1].data(), jc[2].data(), jc[3].data()};
-  REQUIRE(compact.Evaluate(x, rc, jac));
-  Eigen::Matrix<double, 13, 12> jcomp;
-  for (int b = 0; b < 4; ++b) jcomp.middleCols<3>(3 * b) = jc[b];
-  const Eigen::Map<const Eigen::Matrix<double, 13, 1>> rcomp(rc);
+  const auto [rcomp, jcomp] = evaluate_compact(compact, x);
   CHECK((jcomp.transpose() * rcomp - j.transpose() * r).norm() < 1e-9);
   CHECK(rcomp.squaredNorm() == doctest::Approx(r.squaredNorm()).epsilon(1e-12));
   CHECK(std::isfinite(rcomp.sum()));

@@ -11,6 +11,8 @@
 #include <Eigen/Eigenvalues>
 #include <ceres/cost_function.h>
 
+#include <radar_extract/odometry/knot_jacobians.hpp>
+
 namespace radar_extract::odometry {
 
 /// A least-squares cost over 12 parameters (four blocks of 3) that can form its own Gauss-Newton
@@ -44,10 +46,7 @@ class normal_equations_cost final : public ceres::CostFunction {
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    const bool want_jacobians =
-        jacobians != nullptr && (jacobians[0] != nullptr || jacobians[1] != nullptr ||
-                                 jacobians[2] != nullptr || jacobians[3] != nullptr);
-    if (!want_jacobians) {
+    if (!wants_knot_jacobians(jacobians)) {
       std::fill(residuals, residuals + 12, 0.0);
       residuals[12] = std::sqrt(inner_->squared_norm(parameters));
       return true;
@@ -72,13 +71,12 @@ class normal_equations_cost final : public ceres::CostFunction {
       jrows.row(i) = root * v.col(i).transpose();
     }
     residuals[12] = std::sqrt(std::max(0.0, rr - yy));
-    for (int b = 0; b < 4; ++b) {
-      double* jb = jacobians[b];
-      if (jb == nullptr) continue;
+    for_each_knot_jacobian(jacobians, [&](std::size_t b, double* jb) {
+      const auto col = static_cast<Eigen::Index>(3 * b);
       for (int row = 0; row < 12; ++row)
-        for (int k = 0; k < 3; ++k) jb[row * 3 + k] = jrows(row, 3 * b + k);
+        for (int k = 0; k < 3; ++k) jb[row * 3 + k] = jrows(row, col + k);
       for (int k = 0; k < 3; ++k) jb[12 * 3 + k] = 0.0;
-    }
+    });
     return true;
   }
 

@@ -11,6 +11,7 @@
 #include <ceres/jet.h>
 
 #include <radar_extract/odometry/gp_interpolation.hpp>
+#include <radar_extract/odometry/knot_jacobians.hpp>
 #include <radar_extract/odometry/point_to_point_cost.hpp>
 #include <radar_extract/odometry/se2_lie.hpp>
 
@@ -59,14 +60,7 @@ class scan_points_cost final : public ceres::CostFunction {
   /// chained once through the azimuth pose's 3x12 Jacobian.
   void normal_equations(double const* const* parameters, Eigen::Matrix<double, 12, 12>& h,
                         Eigen::Matrix<double, 12, 1>& g, double& rr) const {
-    using jet = ceres::Jet<double, 12>;
-    vec3<jet> p0, v0, p1, v1;
-    for (int k = 0; k < 3; ++k) {
-      p0[k] = jet(parameters[0][k], k);
-      v0[k] = jet(parameters[1][k], 3 + k);
-      p1[k] = jet(parameters[2][k], 6 + k);
-      v1[k] = jet(parameters[3][k], 9 + k);
-    }
+    const auto [p0, v0, p1, v1] = seeded_knots(parameters);
     h.setZero();
     g.setZero();
     rr = 0.0;
@@ -104,21 +98,11 @@ class scan_points_cost final : public ceres::CostFunction {
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    const bool want_jacobians =
-        jacobians != nullptr && (jacobians[0] != nullptr || jacobians[1] != nullptr ||
-                                 jacobians[2] != nullptr || jacobians[3] != nullptr);
-    if (!want_jacobians) {
+    if (!wants_knot_jacobians(jacobians)) {
       evaluate_values(parameters, residuals);
       return true;
     }
-    using jet = ceres::Jet<double, 12>;
-    vec3<jet> p0, v0, p1, v1;
-    for (int k = 0; k < 3; ++k) {
-      p0[k] = jet(parameters[0][k], k);
-      v0[k] = jet(parameters[1][k], 3 + k);
-      p1[k] = jet(parameters[2][k], 6 + k);
-      v1[k] = jet(parameters[3][k], 9 + k);
-    }
+    const auto [p0, v0, p1, v1] = seeded_knots(parameters);
     const shared_terms<jet> shared = shared_of(p0, p1, v1);
     for (const group& g : groups_) {
       const vec3<jet> pose = pose_of(g.when, p0, v0, p1, v1, shared);
@@ -132,16 +116,14 @@ class scan_points_cost final : public ceres::CostFunction {
         // d(world)/d(theta) of this point; d(world)/d(x, y) is the identity.
         const double dx_dth = -s * m.qx - c * m.qy;
         const double dy_dth = c * m.qx - s * m.qy;
-        for (int b = 0; b < 4; ++b) {
-          double* jb = jacobians[b];
-          if (jb == nullptr) continue;
+        for_each_knot_jacobian(jacobians, [&](std::size_t b, double* jb) {
           for (std::size_t k = 0; k < 3; ++k) {
-            const auto j = static_cast<Eigen::Index>(3 * static_cast<std::size_t>(b) + k);
+            const auto j = static_cast<Eigen::Index>(3 * b + k);
             const double dth = pose[2].v[j];
             jb[(2 * i) * 3 + k] = -m.sqrt_weight * (pose[0].v[j] + dx_dth * dth);
             jb[(2 * i + 1) * 3 + k] = -m.sqrt_weight * (pose[1].v[j] + dy_dth * dth);
           }
-        }
+        });
       }
     }
     return true;
@@ -152,6 +134,23 @@ class scan_points_cost final : public ceres::CostFunction {
     window_time when;
     std::size_t begin = 0, end = 0;  ///< range in matches_
   };
+  using jet = ceres::Jet<double, 12>;
+  /// The four parameter blocks as Jets of 12, each entry seeded with its own derivative slot
+  /// (pose_k 0-2, vel_k 3-5, pose_k1 6-8, vel_k1 9-11).
+  struct jet_knots {
+    vec3<jet> p0, v0, p1, v1;
+  };
+  [[nodiscard]] static jet_knots seeded_knots(double const* const* parameters) {
+    jet_knots out;
+    for (int k = 0; k < 3; ++k) {
+      out.p0[k] = jet(parameters[0][k], k);
+      out.v0[k] = jet(parameters[1][k], 3 + k);
+      out.p1[k] = jet(parameters[2][k], 6 + k);
+      out.v1[k] = jet(parameters[3][k], 9 + k);
+    }
+    return out;
+  }
+
   template <class T>
   struct shared_terms {
     vec3<T> xi21;
