@@ -43,6 +43,7 @@
 #include <radar_extract/eval/tuning_sweep.hpp>
 #include <radar_extract/extractors/registry.hpp>
 
+#include "io_parameters.hpp"
 #include "program.hpp"
 #include "study_report.hpp"
 #include "study_run.hpp"
@@ -244,16 +245,8 @@ int main(int argc, char** argv) {
       if (dot == std::string::npos || eq == std::string::npos || dot > eq)
         throw radar_extract::input_error("--param " + p, "expected NAME.KEY=VALUE");
       if (p.substr(0, dot) == "io") {  // the recorded scans' range, as odometry's io.*
-        const std::string key = p.substr(dot + 1, eq - dot - 1), value = p.substr(eq + 1);
-        if (key == "range_resolution")
-          io_overrides.range_resolution =
-              radar_extract::parse_real(value, "--param io." + key, program::range_resolution);
-        else if (key == "range_offset")
-          io_overrides.range_offset =
-              radar_extract::parse_real(value, "--param io." + key, program::range_offset);
-        else
-          throw radar_extract::input_error("--param " + p,
-                                           "valid io keys: range_offset, range_resolution");
+        program::apply_io_parameter(io_overrides, p.substr(dot + 1, eq - dot - 1),
+                                    p.substr(eq + 1));
         continue;
       }
       opt.params[p.substr(0, dot)].emplace_back(p.substr(dot + 1, eq - dot - 1), p.substr(eq + 1));

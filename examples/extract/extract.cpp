@@ -13,7 +13,6 @@
 #include <mutex>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -23,6 +22,7 @@
 #include <radar_extract/eval/work_queue.hpp>
 #include <radar_extract/extractors/registry.hpp>
 #include <radar_extract/io/cartesian_render.hpp>
+#include <radar_extract/io/dataset_spec.hpp>
 #include <radar_extract/io/navtech_png.hpp>
 #include <radar_extract/io/output_paths.hpp>
 #include <radar_extract/io/png_image.hpp>
@@ -35,17 +35,6 @@ namespace rx = radar_extract;
 namespace ex = rx::extractors;
 
 namespace {
-
-/// True for an input written as a dataset spec rather than a file or folder: a known form,
-/// or `WORD:...` naming no file (a typo such as `oxfrd:DIR` then gets the valid forms).
-bool is_dataset_spec(const std::string& input) {
-  for (const char* prefix : {"oxford:", "boreas:", "radiate:", "sim-"})
-    if (input.rfind(prefix, 0) == 0) return true;
-  const auto colon = input.find(':');
-  std::error_code ec;
-  return colon != std::string::npos && colon > 0 && colon < input.find('/') &&
-         !fs::exists(fs::path(input), ec);
-}
 
 std::vector<fs::path> inputs_of(const fs::path& input) {
   if (!fs::is_directory(input)) {
@@ -152,11 +141,16 @@ int main(int argc, char** argv) {
     // The scans: a dataset spec (a RADIATE folder counts as radiate:DIR), else PNG files.
     std::vector<rx::eval::frame_sequence> sequences;
     std::vector<fs::path> files;
-    if (is_dataset_spec(input) || fs::is_directory(fs::path(input) / "Navtech_Polar")) {
+    std::optional<rx::io::dataset_spec> spec;
+    if (rx::io::looks_like_dataset_spec(input))
+      spec = rx::io::parse_dataset_spec(input);
+    else if (fs::is_directory(fs::path(input) / "Navtech_Polar"))
+      spec = rx::io::parse_dataset_spec("radiate:" + input);
+    if (spec) {
       rx::eval::dataset_options o;
       o.io.range_resolution = resolution;
       o.io.range_offset = offset;
-      sequences = rx::eval::open_dataset(is_dataset_spec(input) ? input : "radiate:" + input, o);
+      sequences = rx::eval::open_dataset(*spec, o);
     } else {
       files = inputs_of(input);
     }
@@ -165,9 +159,7 @@ int main(int argc, char** argv) {
     options.range_offset = offset;
     // Outputs never overwrite the input or each other, and replace their targets only once
     // every scan has been processed (a corrupt scan leaves the old files as they were).
-    const fs::path input_path = is_dataset_spec(input) && input.rfind("sim-", 0) != 0
-                                    ? fs::path(input.substr(input.find(':') + 1))
-                                    : fs::path(is_dataset_spec(input) ? "" : input);
+    const fs::path input_path = spec ? spec->folder : fs::path(input);
     rx::io::check_output_paths({{"INPUT", input_path}}, {{"--out", out}, {"--image", image}});
     program::text_output csv(out);
     std::optional<rx::io::staged_file> image_file;

@@ -36,6 +36,7 @@
 #include <radar_extract/odometry/trajectory_output.hpp>
 #include <radar_extract/parse_value.hpp>
 
+#include "io_parameters.hpp"
 #include "program.hpp"
 
 namespace re = radar_extract;
@@ -103,14 +104,7 @@ int main(int argc, char** argv) {
           throw re::input_error("--param " + key,
                                 "valid sim keys: speed_mps, length_m, max_frames, sequence");
       } else if (key.rfind("io.", 0) == 0) {
-        const std::string k = key.substr(3);
-        if (k == "range_offset")
-          so.io.range_offset = re::parse_real(value, "--param " + key, program::range_offset);
-        else if (k == "range_resolution")
-          so.io.range_resolution =
-              re::parse_real(value, "--param " + key, program::range_resolution);
-        else
-          throw re::input_error("--param " + key, "valid io keys: range_offset, range_resolution");
+        program::apply_io_parameter(so.io, key.substr(3), value);
       } else {
         extractor_params.push_back(kv);
       }

@@ -98,6 +98,20 @@ struct dataset_spec {
   return s;
 }
 
+/// @brief True for text written as a dataset spec rather than a file or folder (for programs
+/// that take either): `sim-...`, a recorded kind's `KIND:`, or any `WORD:...` whose colon
+/// comes before the first '/' and that names no existing file, so that a typo such as
+/// `oxfrd:DIR` reaches parse_dataset_spec and gets the valid forms instead of "no such file".
+[[nodiscard]] inline bool looks_like_dataset_spec(std::string_view text) {
+  if (text.rfind("sim-", 0) == 0) return true;
+  for (const dataset_kind k : {dataset_kind::oxford, dataset_kind::boreas, dataset_kind::radiate})
+    if (text.rfind(std::string(to_string(k)) + ":", 0) == 0) return true;
+  const auto colon = text.find(':');
+  std::error_code ec;
+  return colon != std::string_view::npos && colon > 0 && colon < text.find('/') &&
+         !std::filesystem::exists(std::filesystem::path(std::string(text)), ec);
+}
+
 /// @brief True when `folder` is one sequence of a recorded kind: `radar/` (Oxford, Boreas)
 /// or `Navtech_Polar/` (RADIATE) inside it.
 [[nodiscard]] inline bool is_sequence_folder(dataset_kind kind,
