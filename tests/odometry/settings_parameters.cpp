@@ -151,14 +151,12 @@ TEST_CASE("odometry settings: each key shows its value as text that sets the sam
 
 TEST_CASE("odometry settings and the extractor registry read booleans with one grammar") {
   const auto& reg = radar_extract::extractors::registry::builtin();
-  for (const auto& [text, value] : std::vector<std::pair<std::string, bool>>{{"true", true},
-                                                                             {"1", true},
-                                                                             {"on", true},
-                                                                             {"yes", true},
-                                                                             {"false", false},
-                                                                             {"0", false},
-                                                                             {"off", false},
-                                                                             {"no", false}}) {
+  const std::vector<std::pair<std::string, bool>> spellings{
+      {"true", true},   {"1", true},  {"on", true},   {"yes", true},
+      {"false", false}, {"0", false}, {"off", false}, {"no", false}};
+  for (const auto& spelling : spellings) {
+    const std::string& text = spelling.first;
+    const bool value = spelling.second;
     CAPTURE(text);
     ct_icp_settings s;
     s.prior.bootstrap = !value;
