@@ -212,3 +212,48 @@ TEST_CASE("sim radar_simulator: moving traffic never overlaps the ego vehicle") 
       brightest(scan, static_cast<std::size_t>(5.0 / 0.05), static_cast<std::size_t>(12.0 / 0.05));
   CHECK(seen.value > 60);
 }
+
+TEST_CASE("sim radar_simulator: traffic moves between the azimuths of one sweep") {
+  // Two cars driving radially away at 20 m/s, one seen at +90 degrees (azimuth 100, 62.5 ms
+  // into the sweep), one at -90 degrees (azimuth 300, 187.5 ms). Each azimuth must see its
+  // car where it is at that azimuth's time, not where it is at mid-scan (124.4 ms): the near
+  // faces are then 1.24 m closer and farther than at mid-scan (25 bins of 0.05 m).
+  sim::scene world;
+  const auto car = [](double side) {
+    sim::box b;
+    b.centre = {0.0, 20.0 * side};
+    b.heading_rad = std::numbers::pi / 2;
+    b.travel = {0.0, 40.0 * side};
+    b.speed_mps = 20.0;
+    return b;
+  };
+  world.boxes.push_back(car(1.0));
+  world.boxes.push_back(car(-1.0));
+  auto profile = clean_profile();
+  sim::radar_simulator sim(world, profile, 5);
+  polar_scan<std::uint8_t> scan;
+  sim.simulate(still(), 0, 0, scan);
+  const double mid_s = 1e-6 * static_cast<double>(scan.timestamp_us());
+  const auto near_face = [](double t_s) { return 20.0 + 20.0 * t_s - 2.25; };
+  for (const std::size_t centre : {std::size_t{100}, std::size_t{300}}) {
+    peak p;
+    for (std::size_t a = centre - 5; a <= centre + 5; ++a)
+      for (std::size_t j = 300; j < 500; ++j)
+        if (scan.at(a, j) > p.value) p = {a, j, scan.at(a, j)};
+    CAPTURE(centre);
+    CHECK(p.value > 60);
+    const double t_s = 1e-6 * static_cast<double>(scan.timestamps_us()[p.azimuth]);
+    CHECK(std::abs(static_cast<double>(p.bin) - near_face(t_s) / 0.05) <= 2.0);
+    CHECK(std::abs(static_cast<double>(p.bin) - near_face(mid_s) / 0.05) >= 20.0);
+  }
+  // Doppler uses the closing speed, the target's velocity included: the sensor stands still
+  // and both cars recede at 20 m/s, so beta = 0.025 s puts them 0.5 m (10 bins) nearer.
+  profile.doppler_beta_s = 0.025;
+  polar_scan<std::uint8_t> shifted;
+  sim::radar_simulator(world, profile, 5).simulate(still(), 0, 0, shifted);
+  const peak a = brightest(scan, 300, 420);
+  const peak b = brightest(shifted, 280, 420);
+  CHECK(a.azimuth == doctest::Approx(static_cast<double>(b.azimuth)).epsilon(0.02));
+  CHECK(static_cast<double>(a.bin) - static_cast<double>(b.bin) ==
+        doctest::Approx(10.0).epsilon(0.15));
+}

@@ -29,8 +29,14 @@ TEST_CASE("sim scene: moving boxes travel back and forth along their path") {
   CHECK(b.centre_at(4.0).x() == doctest::Approx(30.0));
   CHECK(b.centre_at(6.0).x() == doctest::Approx(20.0));
   CHECK(b.centre_at(8.0).x() == doctest::Approx(10.0));
+  // The velocity is the derivative of the position (central differences away from the turns).
+  for (const double t : {-5.3, -1.0, 0.7, 3.1, 5.9, 9.4}) {
+    const Eigen::Vector2d numeric = (b.centre_at(t + 1e-4) - b.centre_at(t - 1e-4)) / 2e-4;
+    CHECK((b.velocity_at(t) - numeric).norm() < 1e-6);
+  }
   b.speed_mps = 0.0;
   CHECK(b.centre_at(3.0).x() == doctest::Approx(10.0));
+  CHECK(b.velocity_at(3.0).norm() == 0.0);
 }
 
 TEST_CASE("sim scene: validate names the bad item") {

@@ -80,6 +80,7 @@ class radar_simulator {
     sin_.resize(n_az);
     az_.resize(n_az);
     vel_.resize(n_az);
+    times_s_.resize(n_az);
     beam_x_.resize(n_az);
     beam_y_.resize(n_az);
     for (std::size_t a = 0; a < n_az; ++a) {
@@ -89,6 +90,7 @@ class radar_simulator {
       out.flags()[a] = p.flag_value;
       az_[a] = out.azimuths_rad()[a];
       poses_[a] = path.pose_at_us(t);
+      times_s_[a] = path.seconds_of(t);
       cos_[a] = std::cos(poses_[a].theta);
       sin_[a] = std::sin(poses_[a].theta);
       beam_x_[a] = std::cos(poses_[a].theta + az_[a]);
@@ -97,9 +99,7 @@ class radar_simulator {
       vel_[a] = Eigen::Vector2d(cos_[a], sin_[a]) * v.forward_mps;
     }
     out.set_timestamp_us(out.timestamps_us()[n_az / 2 - 1]);
-    const std::size_t mid = n_az / 2 - 1;
-    const double mid_t = path.seconds_of(out.timestamps_us()[mid]);
-    compile_dynamic(mid_t, Eigen::Vector2d(poses_[mid].x, poses_[mid].y));
+    compile_dynamic();
     cast_occlusion();
     signal_.assign(n_az * n_bins, 0.0F);
     add_scatterers(scan_index);
@@ -114,14 +114,15 @@ class radar_simulator {
 
  private:
   struct scatterer {
-    Eigen::Vector2d position;
-    Eigen::Vector2d normal;  ///< zero for isotropic scatterers
-    double strength;         ///< linear power factor (reflectivity, fixed spread)
+    Eigen::Vector2d position;  ///< for a moving box's scatterer: at mid-scan time
+    Eigen::Vector2d normal;    ///< zero for isotropic scatterers
+    double strength;           ///< linear power factor (reflectivity, fixed spread)
     std::uint32_t id;
+    std::int32_t mover;  ///< index of its moving box in this scan, -1 = static
   };
 
   void add_wall_scatterers(const wall& w, std::vector<scatterer>& dst, random_stream& rng,
-                           std::uint32_t& next_id) const {
+                           std::uint32_t& next_id, std::int32_t mover = -1) const {
     const Eigen::Vector2d e = w.b - w.a;
     const double len = e.norm();
     if (len <= 0.0) return;
@@ -137,7 +138,7 @@ class radar_simulator {
       const double tilt = rng.normal(0.0, std::min(0.6, 3.0 * w.roughness_m));
       const Eigen::Vector2d nn = std::cos(tilt) * n + std::sin(tilt) * u;
       const double spread = std::pow(10.0, rng.normal(0.0, profile_.scatterer_spread_db) / 10.0);
-      dst.push_back({pos, nn, base * spread, next_id++});
+      dst.push_back({pos, nn, base * spread, next_id++, mover});
     }
   }
 
@@ -168,8 +169,8 @@ class radar_simulator {
       }
     }
     for (const auto& pl : world.poles) {
-      scatterers_.push_back(
-          {pl.centre, Eigen::Vector2d::Zero(), std::pow(10.0, pl.reflectivity_db / 10.0), id++});
+      scatterers_.push_back({pl.centre, Eigen::Vector2d::Zero(),
+                             std::pow(10.0, pl.reflectivity_db / 10.0), id++, -1});
       occ.push_back({pl.centre, pl.centre, pl.radius_m});
     }
     for (const auto& c : world.clusters) {
@@ -180,7 +181,7 @@ class radar_simulator {
         const double phi = crng.uniform(0.0, 2.0 * std::numbers::pi);
         const double spread = std::pow(10.0, crng.normal(0.0, profile_.scatterer_spread_db) / 10.0);
         scatterers_.push_back({c.centre + r * Eigen::Vector2d(std::cos(phi), std::sin(phi)),
-                               Eigen::Vector2d::Zero(), base * spread, id++});
+                               Eigen::Vector2d::Zero(), base * spread, id++, -1});
       }
     }
     dynamic_id_base_ = id;
@@ -232,21 +233,44 @@ class radar_simulator {
     return along < 0.5 * b.length_m + ego_reach_m && across < 0.5 * b.width_m + ego_reach_m;
   }
 
-  // The moving boxes at time t_s; a box that would overlap the ego vehicle is left out of
-  // this scan (the generator places traffic without knowing the drive).
-  void compile_dynamic(double t_s, const Eigen::Vector2d& sensor) {
+  // The moving boxes of this scan, built at mid-scan time; each azimuth then sees them where
+  // they are at its own time (`mover_shift_`: displacement from the mid-scan position), so
+  // traffic moves between the azimuths of one sweep. A box that would overlap the ego vehicle
+  // at the start, middle or end of the sweep is left out of this scan (the generator places
+  // traffic without knowing the drive).
+  void compile_dynamic() {
+    const std::size_t n_az = profile_.azimuth_count;
+    const std::size_t mid = n_az / 2 - 1;
+    const double t_s = times_s_[mid];
     dynamic_.clear();
     dynamic_occ_.clear();
+    dynamic_occ_mover_.clear();
+    mover_shift_.clear();
+    mover_velocity_.clear();
+    mover_extent_.clear();
     random_stream rng(
         hash_counters(seed_, 0xD7A, static_cast<std::uint64_t>(std::llround(t_s * 1e3))));
     std::uint32_t id = dynamic_id_base_;
     for (const auto& b : boxes_) {
       if (!b.moving()) continue;
       const Eigen::Vector2d c = b.centre_at(t_s);
-      if (overlaps_ego(b, c, sensor)) continue;
+      bool hits_ego = false;
+      for (const std::size_t a : {std::size_t{0}, mid, n_az - 1})
+        hits_ego = hits_ego || overlaps_ego(b, b.centre_at(times_s_[a]),
+                                            Eigen::Vector2d(poses_[a].x, poses_[a].y));
+      if (hits_ego) continue;
+      const auto mover = static_cast<std::int32_t>(mover_extent_.size());
+      double extent = 0.0;
+      for (std::size_t a = 0; a < n_az; ++a) {
+        mover_shift_.push_back(b.centre_at(times_s_[a]) - c);
+        mover_velocity_.push_back(b.velocity_at(times_s_[a]));
+        extent = std::max(extent, mover_shift_.back().norm());
+      }
+      mover_extent_.push_back(extent + 0.05);
       for (const auto& w : box_walls(b, c)) {
-        add_wall_scatterers(w, dynamic_, rng, id);
+        add_wall_scatterers(w, dynamic_, rng, id, mover);
         dynamic_occ_.push_back({w.a, w.b, 0.0});
+        dynamic_occ_mover_.push_back(static_cast<std::size_t>(mover));
       }
     }
   }
@@ -317,7 +341,12 @@ class radar_simulator {
                            ((static_cast<double>(s) + 0.5) / occlusion_subrays - 0.5) * step;
         const Eigen::Vector2d d(std::cos(ang), std::sin(ang));
         double t = occluders_.cast(o, d, max_r + 1.0);
-        for (const auto& occ : dynamic_occ_) t = std::min(t, detail::ray_hit(occ, o, d));
+        for (std::size_t k = 0; k < dynamic_occ_.size(); ++k) {
+          const Eigen::Vector2d& shift = mover_shift_[dynamic_occ_mover_[k] * n_az + a];
+          const detail::occluder moved{dynamic_occ_[k].a + shift, dynamic_occ_[k].b + shift,
+                                       dynamic_occ_[k].radius};
+          t = std::min(t, detail::ray_hit(moved, o, d));
+        }
         occ_[a * occlusion_subrays + static_cast<std::size_t>(s)] = t;
       }
     }
@@ -373,28 +402,34 @@ class radar_simulator {
     const double step = 2.0 * std::numbers::pi / n_azd;
     const std::size_t mid = n_az / 2 - 1;
     const double max_r = p.effective_max_range_m();
+    // A moving box's scatterer is displaced per azimuth (relative to mid-scan).
+    const Eigen::Vector2d* shift =
+        s.mover < 0 ? nullptr : mover_shift_.data() + static_cast<std::size_t>(s.mover) * n_az;
+    const Eigen::Vector2d* target_velocity =
+        s.mover < 0 ? nullptr : mover_velocity_.data() + static_cast<std::size_t>(s.mover) * n_az;
+    const double extent =
+        motion_extent_ + (s.mover < 0 ? 0.0 : mover_extent_[static_cast<std::size_t>(s.mover)]);
     // Which azimuths can see it: bearing at mid-scan, widened by the motion during the scan.
     const Eigen::Vector2d dm = s.position - Eigen::Vector2d(poses_[mid].x, poses_[mid].y);
     const double rm = dm.norm();
-    if (rm > max_r + motion_extent_ || rm < 0.3) return;
+    if (rm > max_r + extent || rm < 0.3) return;
     {
       // Too weak to matter anywhere in the scan, even at the speckle maximum (~9x).
-      const double bin = std::clamp((rm - motion_extent_ - p.range_offset_m) / p.range_resolution_m,
-                                    0.0, static_cast<double>(p.bin_count - 1));
+      const double bin = std::clamp((rm - extent - p.range_offset_m) / p.range_resolution_m, 0.0,
+                                    static_cast<double>(p.bin_count - 1));
       if (s.strength * loss_[static_cast<std::size_t>(bin)] * 9.0 < min_power_) return;
     }
     const double bm = detail::fast_atan2(-sin_[mid] * dm.x() + cos_[mid] * dm.y(),
                                          cos_[mid] * dm.x() + sin_[mid] * dm.y());
-    if (rm > 4.0 * motion_extent_ + 2.0) {
+    if (rm > 4.0 * extent + 2.0) {
       // Hidden from the whole scan: behind the farthest occluder seen near its bearing.
       const double nk = static_cast<double>(occ_.size());
       const double kb = (bm < 0 ? bm + 2.0 * std::numbers::pi : bm) / (2.0 * std::numbers::pi) * nk;
       const auto k = static_cast<std::size_t>(std::clamp(kb, 0.0, nk - 1.0));
-      if (rm - 2.0 * motion_extent_ > occ_window_max_[k] + occlusion_tolerance_) return;
+      if (rm - 2.0 * extent > occ_window_max_[k] + occlusion_tolerance_) return;
     }
-    const double widen =
-        (rm > motion_extent_ ? std::asin(std::min(1.0, motion_extent_ / rm)) : std::numbers::pi) +
-        rotation_extent_ + window_ + step;
+    const double widen = (rm > extent ? std::asin(std::min(1.0, extent / rm)) : std::numbers::pi) +
+                         rotation_extent_ + window_ + step;
     long lo = 0, hi = static_cast<long>(n_az) - 1;
     if (widen < std::numbers::pi) {
       const double centre = (bm < 0 ? bm + 2.0 * std::numbers::pi : bm) / step;
@@ -408,7 +443,8 @@ class radar_simulator {
     for (long ai = lo; ai <= hi; ++ai) {
       const auto a = static_cast<std::size_t>(
           ((ai % static_cast<long>(n_az)) + static_cast<long>(n_az)) % static_cast<long>(n_az));
-      const Eigen::Vector2d d = s.position - Eigen::Vector2d(poses_[a].x, poses_[a].y);
+      const Eigen::Vector2d d = (shift == nullptr ? s.position : s.position + shift[a]) -
+                                Eigen::Vector2d(poses_[a].x, poses_[a].y);
       const double r = d.norm();
       if (r > max_r || r < 0.3) continue;
       // Offset from the beam axis without atan2: |offset| < window is a few degrees, where
@@ -436,7 +472,12 @@ class radar_simulator {
         power *= p.incidence_diffuse * ci + p.incidence_specular * c16;
       }
       double range = r;
-      if (p.doppler_beta_s != 0.0) range += p.doppler_beta_s * vel_[a].dot(d) / r;
+      if (p.doppler_beta_s != 0.0) {
+        // Closing speed: the sensor's velocity minus the target's, along the line of sight.
+        const Eigen::Vector2d closing =
+            target_velocity == nullptr ? vel_[a] : vel_[a] - target_velocity[a];
+        range += p.doppler_beta_s * closing.dot(d) / r;
+      }
       const double fb = (range - p.range_offset_m) / p.range_resolution_m;
       const double centre_bin = std::floor(fb + 0.5);
       if (centre_bin < 0.0 || centre_bin >= static_cast<double>(p.bin_count)) continue;
@@ -624,6 +665,10 @@ class radar_simulator {
   std::vector<scatterer> scatterers_;
   std::vector<scatterer> dynamic_;
   std::vector<detail::occluder> dynamic_occ_;
+  std::vector<std::size_t> dynamic_occ_mover_;   ///< moving box of each dynamic occluder
+  std::vector<Eigen::Vector2d> mover_shift_;     ///< per (moving box, azimuth): from mid-scan
+  std::vector<Eigen::Vector2d> mover_velocity_;  ///< per (moving box, azimuth)
+  std::vector<double> mover_extent_;             ///< per moving box: largest shift in the scan
   std::uint32_t dynamic_id_base_ = 0;
   detail::occluder_grid occluders_;
   std::vector<std::uint32_t> grid_start_;
@@ -655,7 +700,7 @@ class radar_simulator {
   double rotation_extent_ = 0.0;
   // Per-scan scratch.
   std::vector<se2> poses_;
-  std::vector<double> cos_, sin_, az_, beam_x_, beam_y_;
+  std::vector<double> cos_, sin_, az_, beam_x_, beam_y_, times_s_;
   std::vector<Eigen::Vector2d> vel_;
   std::vector<double> occ_;
   std::vector<double> occ_window_max_;

@@ -46,6 +46,14 @@ struct box {
     const double u = s <= len ? s / len : 2.0 - s / len;
     return centre + u * travel;
   }
+  /// The velocity at time t seconds (the derivative of `centre_at`; zero when parked).
+  [[nodiscard]] Eigen::Vector2d velocity_at(double t_s) const noexcept {
+    if (!moving()) return Eigen::Vector2d::Zero();
+    const double len = travel.norm();
+    const double s = std::fmod(std::abs(t_s * speed_mps), 2.0 * len);
+    const double sign = (s <= len) == (t_s >= 0.0) ? 1.0 : -1.0;
+    return sign * speed_mps / len * travel;
+  }
 };
 
 /// @brief A pole (lamp post, sign, tree trunk): a strong isotropic reflector that occludes.
