@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include <radar_extract/io/navtech_png.hpp>
+#include <radar_extract/sim/band_summary.hpp>
 #include <radar_extract/sim/dataset.hpp>
 #include <radar_extract/sim/point_count_survey.hpp>
 #include <radar_extract/sim/scan_statistics.hpp>
@@ -27,26 +28,6 @@ namespace re = radar_extract;
 namespace sim = radar_extract::sim;
 
 namespace {
-
-const std::vector<std::array<double, 2>> target_bands = {{2, 10}, {10, 20}, {20, 40}, {40, 80}};
-
-/// Band statistics averaged over scans (each scan's median / p90 / p99, then the mean).
-struct band_means {
-  std::vector<std::array<double, 3>> sums = std::vector<std::array<double, 3>>(target_bands.size());
-  std::size_t scans = 0;
-  void add(const re::polar_scan_view<std::uint8_t>& scan) {
-    const auto s = sim::compute_scan_statistics(scan, re::cfar::dataset::f2, target_bands);
-    for (std::size_t b = 0; b < target_bands.size(); ++b) {
-      sums[b][0] += s.bands[b].median;
-      sums[b][1] += s.bands[b].p90;
-      sums[b][2] += s.bands[b].p99;
-    }
-    ++scans;
-  }
-  [[nodiscard]] double at(std::size_t band, std::size_t q) const {
-    return scans > 0 ? sums[band][q] / static_cast<double>(scans) : 0.0;
-  }
-};
 
 std::vector<std::filesystem::path> real_files(const std::string& arg) {
   std::filesystem::path p(arg);
@@ -132,18 +113,21 @@ void apply_profile_json(const std::string& file, sim::sensor_profile& p) {
   sim::validate(p);
 }
 
-void print_bands(const std::string& label, const band_means& m, const band_means* real) {
-  fmt::print("{} ({} scans)\n  band      median       p90       p99\n", label, m.scans);
-  for (std::size_t b = 0; b < target_bands.size(); ++b) {
-    fmt::print("  {:>2.0f}-{:<3.0f} m", target_bands[b][0], target_bands[b][1]);
-    for (std::size_t q = 0; q < 3; ++q) {
+void print_bands(const std::string& label, const sim::band_summary& m,
+                 const sim::band_summary* real) {
+  fmt::print("{} ({} scans)\n  band      median       p90       p99\n", label, m.scans());
+  const auto bands = sim::calibration_bands();
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    fmt::print("  {:>2.0f}-{:<3.0f} m", bands[b][0], bands[b][1]);
+    for (std::size_t q = 0; q < sim::band_summary::quantiles; ++q) {
       if (real != nullptr && real->at(b, q) > 0.0)
-        fmt::print(" {:5.1f}{:+4.0f}%", m.at(b, q), 100.0 * (m.at(b, q) / real->at(b, q) - 1.0));
+        fmt::print(" {:5.1f}{:+4.0f}%", m.at(b, q), 100.0 * m.relative_error(*real, b, q));
       else
         fmt::print("     {:5.1f}", m.at(b, q));
     }
     fmt::print("\n");
   }
+  if (real != nullptr) fmt::print("  within 15 %: {} of 12\n", m.within(*real, 0.15));
 }
 
 }  // namespace
@@ -178,7 +162,7 @@ int main(int argc, char** argv) {
     if (specs.empty()) throw re::input_error("--split", "no " + split + " sequence in " + d.name);
     const auto firmware = specs.front().sensor.range_resolution_m > 0.05 ? re::cfar::dataset::f1
                                                                          : re::cfar::dataset::f2;
-    band_means real_bands;
+    sim::band_summary real_bands;
     sim::point_count_survey real_points(firmware);
     for (const auto& arg : real)
       for (const auto& f : real_files(arg)) {
@@ -186,7 +170,7 @@ int main(int argc, char** argv) {
         real_bands.add(scan.view());
         if (points) real_points.add(scan.view());
       }
-    band_means sim_bands;
+    sim::band_summary sim_bands;
     sim::point_count_survey sim_points(firmware);
     sim::simulated_scan s;
     for (const auto& spec : specs) {
@@ -200,18 +184,19 @@ int main(int argc, char** argv) {
       }
       std::fprintf(stderr, "\n");
     }
-    if (real_bands.scans > 0) print_bands("real", real_bands, nullptr);
+    if (real_bands.scans() > 0) print_bands("real", real_bands, nullptr);
     print_bands(d.name + " " + split + " (% against real)", sim_bands,
-                real_bands.scans > 0 ? &real_bands : nullptr);
+                real_bands.scans() > 0 ? &real_bands : nullptr);
     if (points) {
       fmt::print("\nmean points per scan, paper-{} presets (Table I \"Avg # Points\")\n",
                  firmware == re::cfar::dataset::f1 ? "F1" : "F2");
-      fmt::print("  extractor   sim  paper  sim/paper{}\n", real_bands.scans > 0 ? "   real" : "");
+      fmt::print("  extractor   sim  paper  sim/paper{}\n",
+                 real_bands.scans() > 0 ? "   real" : "");
       for (std::size_t k = 0; k < sim::paper_point_counts.size(); ++k) {
         const auto& p = sim::paper_point_counts[k];
         fmt::print("  {:<9} {:5.0f}  {:5.0f}  {:+7.1f}%", p.extractor, sim_points.mean(k),
                    sim::paper_points(p.extractor, firmware), 100.0 * sim_points.relative_error(k));
-        if (real_bands.scans > 0) fmt::print("  {:5.0f}", real_points.mean(k));
+        if (real_bands.scans() > 0) fmt::print("  {:5.0f}", real_points.mean(k));
         fmt::print("\n");
       }
       fmt::print("  within 15 %: {} of 13\n", sim_points.within(0.15));

@@ -215,21 +215,22 @@ namespace detail {
 }  // namespace detail
 
 /// Boreas CIR204 firmware before 2021-09-21 (paper dataset F1): 0.0596 m x 3360 bins,
-/// offset -0.31 m, uneven azimuth spacing, a lower noise floor than F2 (median 27-36 bytes in
-/// 2-80 m against F2's 37-56) and coarser, more diffuse returns (wider range lobe). No real
-/// F1 scan is available: levels follow the paper (F1's lower floor, K-strongest z_min 0.25
-/// "just above the noise"), the F2 model scaled down, and Table I's point counts
-/// (docs/simulator.md says which are met).
+/// offset -0.31 m, uneven azimuth spacing, a lower noise floor than F2 (band medians 19-27
+/// bytes in 2-80 m against F2's 37-56, so that BFAR's static 0.15 = 38 bytes sits above most
+/// of the floor, as the paper's F1 preset implies) and coarser, more diffuse returns (wider
+/// range lobe), with weaker and less spread targets than F2 (reference byte 86, 6 dB). No real
+/// F1 scan is available: levels follow the paper (F1's lower floor, Fig. A) and Table I's point
+/// counts (docs/simulator.md says which are met).
 [[nodiscard]] inline sensor_profile profile_f1() {
   sensor_profile p = detail::boreas_profile("F1", 0.0596);
   p.encoder_wobble_counts = 1.5;
-  p.reference_byte = 100.0;
-  p.scatterer_spread_db = 8.0;
+  p.reference_byte = 86.0;
+  p.scatterer_spread_db = 6.0;
   p.range_lobe_m = 0.4;
-  p.noise_floor = {{0.0, 70.0},  {1.0, 55.0},  {2.0, 28.0},   {6.0, 26.0},
-                   {30.0, 24.0}, {60.0, 22.0}, {120.0, 19.0}, {200.0, 17.0}};
-  p.clutter_floor = {{2.0, 18.0},  {8.0, 22.0},  {11.0, 34.0}, {20.0, 32.0},
-                     {30.0, 26.0}, {60.0, 24.0}, {120.0, 12.0}};
+  p.noise_floor = {{0.0, 62.0},  {1.0, 47.0},  {2.0, 20.0},   {6.0, 18.0},
+                   {30.0, 16.0}, {60.0, 14.0}, {120.0, 11.0}, {200.0, 9.0}};
+  p.clutter_floor = {{2.0, 10.0},  {8.0, 14.0},  {11.0, 26.0}, {20.0, 24.0},
+                     {30.0, 18.0}, {60.0, 16.0}, {120.0, 4.0}};
   p.clutter_spread_db = 8.0;
   p.clutter_cell_m = 4.0;
   p.noise_azimuth_spread_db = 1.0;

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Target 2 of the simulator calibration (docs/simulator.md): per-range-band byte median / p90 /
+// p99 of simulated scans against the real ones, on the scans `sim_statistics` samples.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include <radar_extract/io/navtech_png.hpp>
+#include <radar_extract/sim/band_summary.hpp>
+#include <radar_extract/sim/dataset.hpp>
+
+#include "support/data.hpp"
+
+using namespace radar_extract;
+
+namespace {
+
+// Plain reference of one band's lower quantile: sort the band's bytes.
+double sorted_quantile(const polar_scan_view<std::uint8_t>& scan, double lo_m, double hi_m,
+                       double q) {
+  std::vector<int> v;
+  for (std::size_t a = 0; a < scan.azimuth_count; ++a)
+    for (std::size_t j = 0; j < scan.bin_count; ++j) {
+      const double r = static_cast<double>(j) * scan.range_resolution + scan.range_offset;
+      if (r >= lo_m && r < hi_m) v.push_back(scan.at(a, j));
+    }
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1)))];
+}
+
+#ifdef NDEBUG  // the dataset surveys run in Release only
+/// `per_sequence` scans of every testing sequence, spread as `sim_statistics --scans` does.
+sim::band_summary simulated(const std::string& name, std::size_t per_sequence) {
+  sim::band_summary out;
+  sim::simulated_scan scan;
+  for (const auto& spec : sim::dataset(name).of(sim::split::testing)) {
+    sim::sequence seq(spec);
+    const std::size_t n = std::min(per_sequence, seq.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      seq.render(k * seq.size() / n + seq.size() / (2 * n), scan);
+      out.add(scan.scan.view());
+    }
+  }
+  return out;
+}
+
+/// Every cell within `tolerance` of the real one, except the listed (band, quantile) cells,
+/// which are held within `loose` (what the model does not reach yet, docs/simulator.md).
+void check_bands(const sim::band_summary& sim, const sim::band_summary& real, double tolerance,
+                 const std::vector<std::array<std::size_t, 2>>& exceptions, double loose) {
+  const char* names[] = {"median", "p90", "p99"};
+  for (std::size_t b = 0; b < real.band_count(); ++b)
+    for (std::size_t q = 0; q < sim::band_summary::quantiles; ++q) {
+      const bool excepted = std::find(exceptions.begin(), exceptions.end(),
+                                      std::array<std::size_t, 2>{b, q}) != exceptions.end();
+      INFO("band " << sim::calibration_bands()[b][0] << "-" << sim::calibration_bands()[b][1]
+                   << " m " << names[q] << ": simulated " << sim.at(b, q) << ", real "
+                   << real.at(b, q));
+      CHECK(std::abs(sim.relative_error(real, b, q)) <= (excepted ? loose : tolerance));
+    }
+  CHECK(sim.within(real, tolerance) >= 12 - exceptions.size());
+}
+#endif
+
+}  // namespace
+
+TEST_CASE("sim band statistics: band quantiles equal a plain sorted reference") {
+  auto spec = sim::dataset("sim-F2-short").sequences.at(0).spec;
+  sim::sequence seq(spec);
+  sim::simulated_scan scan;
+  seq.render(3, scan);
+  sim::band_summary s;
+  s.add(scan.scan.view());
+  s.add(scan.scan.view());  // the mean of two equal scans is the scan's value
+  const auto bands = sim::calibration_bands();
+  const double qs[] = {0.5, 0.9, 0.99};
+  for (std::size_t b = 0; b < bands.size(); ++b)
+    for (std::size_t q = 0; q < 3; ++q)
+      CHECK(s.at(b, q) == sorted_quantile(scan.scan.view(), bands[b][0], bands[b][1], qs[q]));
+  CHECK(s.within(s, 0.0) == 12);
+  CHECK_THROWS_AS((void)sim::band_summary().at(0, 0), input_error);
+}
+
+#ifdef NDEBUG
+TEST_CASE("sim band statistics: sim-F2 against the real newer-firmware scan") {
+  const auto dir = test::data_dir("boreas_rt_frame");
+  if (!dir) return;
+  sim::band_summary real;
+  real.add(io::read_navtech_png(*dir / "test_frame.png").view());
+  const auto s = simulated("sim-F2", 2);
+  // Not met: the 2-10 m p90 and p99 (near-range returns are kept inside the 2 m gate).
+  check_bands(s, real, 0.15, {{0, 1}, {0, 2}}, 0.35);
+}
+
+TEST_CASE("sim band statistics: sim-oxford against the 11 Oxford scans") {
+  const auto dir = test::data_dir("oxford_tiny");
+  if (!dir) return;
+  sim::band_summary real;
+  for (const auto& f : std::filesystem::directory_iterator(*dir / "radar"))
+    if (f.path().extension() == ".png") real.add(io::read_navtech_png(f.path()).view());
+  REQUIRE(real.scans() == 11);
+  const auto s = simulated("sim-oxford", 8);
+  // Not met: the 2-10 m p90 (+26 %: more kerbs and parked cars near the sensor).
+  check_bands(s, real, 0.15, {{0, 1}}, 0.35);
+}
+#endif
