@@ -103,8 +103,9 @@ void apply_profile_json(const std::string& file, sim::sensor_profile& p) {
             {v[0].get<double>(), v[1].get<double>(), v[2].get<double>(), v[3].get<double>()});
       }
     } else {
+      const std::string name = key;  // clang 14 cannot capture a structured binding
       const auto it = std::find_if(numbers.begin(), numbers.end(),
-                                   [&](const auto& n) { return key == n.first; });
+                                   [&](const auto& n) { return name == n.first; });
       if (it == numbers.end() || !value.is_number())
         throw re::input_error(where, "unknown profile field or not a number");
       *it->second = value.get<double>();
