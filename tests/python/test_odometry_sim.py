@@ -78,5 +78,7 @@ def test_odometry_settings_and_bad_input():
         rx.Odometry("kstrong", loss="tukey")
     with pytest.raises(ValueError, match="kstrong.r: unknown parameter"):
         rx.Odometry("kstrong", extractor_params={"r": 1.0})
-    with pytest.raises(ValueError, match="ct_icp::settings"):
+    # The range is checked as the keyword is read, naming the keyword (the same range the
+    # C++ settings' validate() checks).
+    with pytest.raises(ValueError, match=r"odometry parameter 'voxel_size_m': '-1.0' is out of range \(allowed: a number in \[0.01, 100\]\)"):
         rx.Odometry("kstrong", voxel_size_m=-1.0)
