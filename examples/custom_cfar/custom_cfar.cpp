@@ -3,8 +3,13 @@
 //  1. compose a new variant from shipped policies (an OS detector with BFAR's static floor
 //     that reports each run at its strongest bin);
 //  2. write a new clutter estimator in a few lines (a lead-weighted cell average), with the
-//     optional running-sum fast path, and check it against its own generic form.
+//     optional running-sum fast path, and check it against its own generic form;
+//  3. write a new threshold rule S = T*Z + b (margin_threshold.hpp) that declares itself
+//     linear, so OS gets the linear pre-screen with it, and check it against the per-cell
+//     definition (tests/cfar/user_linear_rule.cpp checks it on real scans and more estimators).
 // Exits non-zero if any check fails (registered with ctest).
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <random>
 
@@ -13,6 +18,8 @@
 #include <radar_extract/cfar/run_max_grouping.hpp>
 #include <radar_extract/cfar/variants.hpp>
 #include <radar_extract/concepts.hpp>
+
+#include "margin_threshold.hpp"
 
 namespace cfar = radar_extract::cfar;
 
@@ -50,6 +57,29 @@ static_assert(cfar::ClutterEstimator<weighted_average_generic> &&
 using weighted_cfar = cfar::detector<weighted_average>;
 static_assert(radar_extract::Extractor<weighted_cfar, std::uint8_t> &&
               radar_extract::Extractor<os_with_floor, float>);
+
+/// 3. OS with the user's linear rule, and its per-cell definition.
+using os_margin = cfar::detector<cfar::order_statistic, example::margin_threshold>;
+using os_margin_definition =
+    cfar::detector<example::per_cell<cfar::order_statistic>, example::opaque_margin_threshold>;
+static_assert(cfar::LinearRule<cfar::bound_rule_t<example::margin_threshold, cfar::square_law>> &&
+              cfar::MonotoneRule<cfar::bound_rule_t<example::margin_threshold, cfar::square_law>>);
+static_assert(
+    !cfar::MonotoneRule<cfar::bound_rule_t<example::opaque_margin_threshold, cfar::square_law>> &&
+    !cfar::RankedEstimator<example::per_cell<cfar::order_statistic>>);
+
+/// Milliseconds per call of `f` (best of 3).
+template <class F>
+double best_ms(F&& f) {
+  double best = 1e300;
+  for (int r = 0; r < 3; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    const std::chrono::duration<double, std::milli> dt = std::chrono::steady_clock::now() - t0;
+    best = std::min(best, dt.count());
+  }
+  return best;
+}
 
 int main() {
   // A synthetic scan: noise around byte 60, one 3-bin target per azimuth at bin 700 + a.
@@ -90,5 +120,24 @@ int main() {
   expect(same, "new estimator: running-sum fast path equals its generic form");
   fmt::print("composed variant: {} points; weighted average: {} points\n", os_points.size(),
              a.size());
+
+  // b = 10^5.5 in square-law power is the power of byte 55, just under the noise floor
+  const example::margin_threshold margin{.scale = 8.0, .margin = 3.16e5};
+  const os_margin os_fast{.estimator = {.k = 50}, .threshold = margin};
+  const os_margin_definition os_def{.estimator = {.inner = {.k = 50}},
+                                    .threshold = {.inner = margin}};
+  radar_extract::point_cloud fast_points;
+  radar_extract::point_cloud def_points;
+  const double fast_ms =
+      best_ms([&] { fast_points = radar_extract::extract(os_fast, scan.view()); });
+  const double def_ms = best_ms([&] { def_points = radar_extract::extract(os_def, scan.view()); });
+  bool equal = fast_points.size() == def_points.size() && !fast_points.empty();
+  for (std::size_t i = 0; equal && i < fast_points.size(); ++i)
+    equal = fast_points[i].azimuth_index == def_points[i].azimuth_index &&
+            fast_points[i].range_m == def_points[i].range_m &&
+            fast_points[i].intensity == def_points[i].intensity;
+  expect(equal, "user rule T*Z + b: OS's linear fast path equals the per-cell definition");
+  fmt::print("user linear rule with OS: {} points, {:.2f} ms fast path vs {:.2f} ms per cell\n",
+             fast_points.size(), fast_ms, def_ms);
   return failures == 0 ? 0 : 1;
 }

@@ -436,14 +436,10 @@ struct opaque_grouping {
 
 // The shipped groupings declare that they read detected bins' power only (OS/TM then skip the
 // row's conversion); the wrapper does not, so it gets the whole converted row.
-template <class G>
-concept reads_detected_power_only = requires {
-  requires G::reads_detected_power_only;
-};
-static_assert(reads_detected_power_only<cfar::mean_bin_grouping> &&
-              reads_detected_power_only<cfar::run_max_grouping> &&
-              reads_detected_power_only<cfar::every_bin_grouping>);
-static_assert(!reads_detected_power_only<opaque_grouping<cfar::mean_bin_grouping>>);
+static_assert(cfar::DetectedPowerGrouping<cfar::mean_bin_grouping> &&
+              cfar::DetectedPowerGrouping<cfar::run_max_grouping> &&
+              cfar::DetectedPowerGrouping<cfar::every_bin_grouping>);
+static_assert(!cfar::DetectedPowerGrouping<opaque_grouping<cfar::mean_bin_grouping>>);
 
 /// Same points, in order, with the same range, azimuth and intensity.
 std::size_t exact_mismatches(const point_cloud& a, const point_cloud& b) {

@@ -3,6 +3,7 @@
 
 #include <radar_extract/cfar/cell_state.hpp>
 #include <radar_extract/cfar/fidelity.hpp>
+#include <radar_extract/cfar/linear_form.hpp>
 
 namespace radar_extract::cfar {
 
@@ -32,6 +33,8 @@ struct affine_threshold {
     }
     /// The threshold S for clutter z (lets the detector spot near-ties).
     [[nodiscard]] double level(double z) const noexcept { return scale * z + offset; }
+    /// S = T*Z + b, skipping below b as coded: a LinearRule (the linear fast paths).
+    [[nodiscard]] linear_form linear() const noexcept { return {scale, offset, skip_below_offset}; }
   };
   template <class Law>
   [[nodiscard]] bound bind(const Law& law, fidelity mode) const {

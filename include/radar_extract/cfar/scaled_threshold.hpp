@@ -3,6 +3,7 @@
 
 #include <radar_extract/cfar/cell_state.hpp>
 #include <radar_extract/cfar/fidelity.hpp>
+#include <radar_extract/cfar/linear_form.hpp>
 
 namespace radar_extract::cfar {
 
@@ -19,6 +20,8 @@ struct scaled_threshold {
     }
     /// The threshold S for clutter z (lets the detector spot near-ties).
     [[nodiscard]] double level(double z) const noexcept { return scale * z; }
+    /// S = T*Z + 0: a LinearRule (the detector's linear fast paths).
+    [[nodiscard]] linear_form linear() const noexcept { return {scale, 0.0, false}; }
   };
   template <class Law>
   [[nodiscard]] bound bind(const Law& /*law*/, fidelity /*mode*/) const noexcept {

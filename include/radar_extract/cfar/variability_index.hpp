@@ -62,7 +62,7 @@ struct variability_index {
   /// its tie is re-decided by `estimate` on the cells, in the references' order.
   void estimate_row(const row_context& r, std::span<double> z) const;
   /// The same for the detector deciding with `rule`: VI's Z is never below the smaller half
-  /// mean, so for a rule S = T*Z (+ b) with T >= 0 a CUT at or below S of that mean (lowered
+  /// mean, so for a LinearRule S = T*Z (+ b) with T >= 0 a CUT at or below S of that mean (lowered
   /// by a rounding margin) is not detected whatever the switch decides; such a CUT gets that
   /// lower bound as z (its decision is the exact one) and skips the sums of squares and the
   /// switch. Every other CUT gets Z as above; other rules, T < 0 or negative powers: as above.
@@ -70,10 +70,11 @@ struct variability_index {
   void estimate_row(const row_context& r, std::span<double> z, const Rule& rule) const;
 
   static constexpr bool decides_rows = true;  ///< the detector may call decide_row
-  /// The row's states for `scaled_threshold` directly: the CUTs the bound settles are clear,
-  /// every other CUT i is decided by `decide(i, Z)` (the detector's per-cell decision, near
-  /// ties re-decided on the cells). Returns false (nothing written that counts) for other
-  /// rules, T < 0 or negative powers: the detector then takes estimate_row.
+  /// The row's states for a LinearRule S = T*Z (offset 0, no skipping) directly: the CUTs the
+  /// bound settles are clear, every other CUT i is decided by `decide(i, Z)` (the detector's
+  /// per-cell decision, near ties re-decided on the cells). Returns false (nothing written
+  /// that counts) for other rules, T < 0 or negative powers: the detector then takes
+  /// estimate_row.
   template <class Rule, class Decide>
   bool decide_row(const row_context& r, const Rule& rule, std::span<cell_state> states,
                   Decide&& decide) const;

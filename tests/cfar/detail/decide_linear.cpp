@@ -24,7 +24,7 @@ struct plain {
 };
 
 // The per-cell definition (the detector's decide_checked with an exact Z).
-plain decide_plain(const detail::linear_rule& r, bool offset, double cut, double z) {
+plain decide_plain(const cfar::linear_form& r, bool offset, double cut, double z) {
   const double s = offset ? r.scale * z + r.offset : r.scale * z;
   const bool near = std::abs(cut - s) <= tol * std::max(std::abs(cut), std::abs(s));
   cfar::cell_state st = cut > s ? cfar::cell_state::detected : cfar::cell_state::clear;
@@ -33,7 +33,7 @@ plain decide_plain(const detail::linear_rule& r, bool offset, double cut, double
 }
 
 // Cuts and Zs with exact ties, near ties, NaN, infinities, zeros and values about the offset.
-void make_cells(std::size_t n, const detail::linear_rule& r, std::uint32_t seed,
+void make_cells(std::size_t n, const cfar::linear_form& r, std::uint32_t seed,
                 std::vector<double>& cut, std::vector<double>& z) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> e(-3.0, 12.0);
@@ -82,7 +82,7 @@ void make_cells(std::size_t n, const detail::linear_rule& r, std::uint32_t seed,
 }
 
 template <bool Offset>
-void check_rule(const detail::linear_rule& r) {
+void check_rule(const cfar::linear_form& r) {
   for (const std::size_t n : {0U, 1U, 3U, 4U, 5U, 7U, 8U, 9U, 15U, 16U, 17U, 203U, 1000U}) {
     std::vector<double> cut, z;
     make_cells(n, r, static_cast<std::uint32_t>(n + 17U), cut, z);

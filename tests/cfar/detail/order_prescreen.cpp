@@ -8,9 +8,12 @@
 
 #include <doctest/doctest.h>
 
+#include <radar_extract/cfar/affine_threshold.hpp>
+#include <radar_extract/cfar/concepts.hpp>
 #include <radar_extract/cfar/detail/order_prescreen.hpp>
 #include <radar_extract/cfar/detector_law.hpp>
 #include <radar_extract/cfar/identity_law.hpp>
+#include <radar_extract/cfar/scaled_threshold.hpp>
 
 namespace cfar = radar_extract::cfar;
 namespace d = radar_extract::cfar::detail;
@@ -55,9 +58,9 @@ void check_os(const Rule& rule, const table& v, const std::string& what) {
 }  // namespace
 
 TEST_CASE("the shipped threshold rules are trusted as monotone, others are not") {
-  static_assert(d::monotone_rule<cfar::scaled_threshold::bound>);
-  static_assert(d::monotone_rule<cfar::affine_threshold::bound>);
-  static_assert(!d::monotone_rule<odd_rule>);
+  static_assert(cfar::MonotoneRule<cfar::scaled_threshold::bound>);
+  static_assert(cfar::MonotoneRule<cfar::affine_threshold::bound>);
+  static_assert(!cfar::MonotoneRule<odd_rule>);
   CHECK(odd_rule{}.decide(5.0, 2.0) == cfar::cell_state::detected);  // (and it is not monotone)
   CHECK(odd_rule{}.decide(5.0, 3.0) == cfar::cell_state::clear);
   CHECK(odd_rule{}.decide(5.0, 4.0) == cfar::cell_state::detected);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-// The detector's decide loop for the linear rules (`scaled_threshold`, `affine_threshold`),
+// The detector's decide loop for a LinearRule (cfar/concepts.hpp: `S = T*Z + b`),
 // eight cells per step with SSE2. Decisions equal the per-cell ones: a cell is detected when
 // cut > S with S = scale*z (+ offset), and every near tie (|cut - S| <= tol * max(|cut|, |S|),
 // the per-cell test) is handed back to the per-cell path, so the re-decision on the actual cells is
@@ -14,6 +14,7 @@
 #include <cstring>
 
 #include <radar_extract/cfar/cell_state.hpp>
+#include <radar_extract/cfar/linear_form.hpp>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -21,19 +22,12 @@
 
 namespace radar_extract::cfar::detail {
 
-/// A linear threshold rule S = scale*z + offset (offset 0 and unused when !Offset); with
-/// `skip_below_offset` a CUT below the offset is `skipped` (it takes precedence).
-struct linear_rule {
-  double scale = 1.0;
-  double offset = 0.0;
-  bool skip_below_offset = false;
-};
-
 /// Writes st[i] for cut[i] against z[i], i in [0, n). `tol` is the relative near-tie
 /// tolerance; `per_cell(i)` must decide cell i the slow way (it is called for every near tie,
 /// after the fast loop wrote its group, and for the tail).
+/// With !Offset the rule's offset must be 0 and skip_below_offset false (S = scale*z).
 template <bool Offset, class PerCell>
-inline void decide_linear(const linear_rule& rule, const double* cut, const double* z,
+inline void decide_linear(const linear_form& rule, const double* cut, const double* z,
                           std::size_t n, double tol, cell_state* st, PerCell&& per_cell) {
   std::size_t i = 0;
 #if defined(__SSE2__)

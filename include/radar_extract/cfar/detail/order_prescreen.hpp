@@ -11,23 +11,10 @@
 #include <emmintrin.h>
 #endif
 
-#include <radar_extract/cfar/affine_threshold.hpp>
 #include <radar_extract/cfar/cell_state.hpp>
 #include <radar_extract/cfar/detail/count_below.hpp>
-#include <radar_extract/cfar/scaled_threshold.hpp>
 
 namespace radar_extract::cfar::detail {
-
-/// True for bound threshold rules whose decision, for a fixed CUT, changes at most once as
-/// Z grows (S is a monotone function of Z, compared with the CUT): if `decide(cut, z1)` and
-/// `decide(cut, z3)` agree, every z2 between gets the same state. The OS/TM pre-screen
-/// relies on it; other rules always take the exact path.
-template <class Rule>
-inline constexpr bool monotone_rule = false;
-template <>
-inline constexpr bool monotone_rule<scaled_threshold::bound> = true;
-template <>
-inline constexpr bool monotone_rule<affine_threshold::bound> = true;
 
 /// @brief Early decisions for the ranked (OS/TM) fast path on 8-bit scans. For a CUT of
 /// level b: when the lowest rank of the estimate is known to lie at a level >= `from[b]`
@@ -85,9 +72,9 @@ inline constexpr std::size_t prescreen_block = 16;
   return need <= 255 && count_below(b + j0 - reach, 2 * reach + prescreen_block, need) <= first;
 }
 
-/// Builds the pre-screen for a monotone `rule` and level powers `v` (non-decreasing), for a
-/// clutter estimate that is the mean of `terms` values at levels in [c, 255].
-/// With `terms == 1` (OS) Z is exactly a table value. Otherwise (TM) the computed mean of
+/// Builds the pre-screen for a `MonotoneRule` (cfar/concepts.hpp) and level powers `v`
+/// (non-decreasing), for a clutter estimate that is the mean of `terms` values at levels in [c,
+/// 255]. With `terms == 1` (OS) Z is exactly a table value. Otherwise (TM) the computed mean of
 /// values in [v[lo], v[hi]], in any summation order, lies within a relative
 /// `(terms + 2) * 2^-52` of that interval (non-negative terms), so each level's interval is
 /// widened by it; a table with negative values gets no early decisions for TM.

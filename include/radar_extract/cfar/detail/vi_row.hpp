@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <vector>
 
+#include <radar_extract/cfar/concepts.hpp>
 #include <radar_extract/cfar/detail/switching_simd.hpp>
 #include <radar_extract/cfar/detail/switching_split_sums.hpp>
 #include <radar_extract/cfar/detail/vi_screen.hpp>
@@ -76,7 +77,7 @@ inline void variability_index::estimate_row(const row_context& r, std::span<doub
 template <bool StoreBound, class Rule, class Out>
 inline bool variability_index::screen_row(const row_context& r, const Rule& rule,
                                           std::span<double> z, Out&& out) const {
-  constexpr bool affine = std::is_same_v<Rule, affine_threshold::bound>;
+  const linear_form f = rule.linear();
   const std::size_t g = r.window.guard;
   const std::size_t w = r.window.cells;
   const std::size_t first = r.cuts.first;
@@ -84,7 +85,7 @@ inline bool variability_index::screen_row(const row_context& r, const Rule& rule
   const std::size_t lo = first - g - w;  // first bin any window touches
   const std::size_t hi = r.cuts.last + g + w;
   const double* const p = r.power.data();
-  if (count == 0 || !(rule.scale >= 0.0)) return false;
+  if (count == 0 || !(f.scale >= 0.0)) return false;
   // The bound needs non-negative values (sums without cancellation, within their rounding
   // bound of the references' sums) and a threshold that does not decrease with Z.
   const detail::value_range v = r.table != nullptr && !r.levels.empty()
@@ -107,17 +108,10 @@ inline bool variability_index::screen_row(const row_context& r, const Rule& rule
   const std::size_t a1 = first - g - w;  // lag window start of the first CUT
   const std::size_t a2 = first + g + 1;  // its lead window start
   const double wd = static_cast<double>(w);
-  const double offset = [&] {
-    if constexpr (affine) {
-      return rule.offset;
-    } else {
-      return 0.0;
-    }
-  }();
   const double bound_scale = (1.0 - detail::vi_screen_margin(w)) / wd;
   // 2w times the largest value finite: no window sum can overflow, no check per CUT
   const bool finite = v.max <= std::numeric_limits<double>::max() / (2.0 * wd + 2.0);
-  const auto screen = [&](auto check) {
+  const auto screen = [&](auto with_offset, auto check) {
     const detail::vi_screen_input in{.lag_suffix = suf + a1,
                                      .lag_prefix = pre + a1 + w,
                                      .lead_suffix = suf + a2,
@@ -125,11 +119,17 @@ inline bool variability_index::screen_row(const row_context& r, const Rule& rule
                                      .cut = p + first,
                                      .count = count,
                                      .bound_scale = bound_scale,
-                                     .scale = rule.scale,
-                                     .offset = offset};
-    return detail::vi_screen<affine, decltype(check)::value, StoreBound>(in, z.data(), need.data());
+                                     .scale = f.scale,
+                                     .offset = f.offset};
+    return detail::vi_screen<decltype(with_offset)::value, decltype(check)::value, StoreBound>(
+        in, z.data(), need.data());
   };
-  const bool any_left = finite ? screen(std::false_type{}) : screen(std::true_type{});
+  // (S = T*Z + 0 is S = T*Z: a zero offset takes the kernel without the add)
+  const auto screen_sums = [&](auto with_offset) {
+    return finite ? screen(with_offset, std::false_type{}) : screen(with_offset, std::true_type{});
+  };
+  const bool any_left =
+      f.offset != 0.0 ? screen_sums(std::true_type{}) : screen_sums(std::false_type{});
   if (!any_left) return true;  // the bound settled every CUT
 
   // The CUTs the bound does not settle: sums of squares of their windows, the switch with
@@ -166,7 +166,7 @@ inline bool variability_index::screen_row(const row_context& r, const Rule& rule
 template <class Rule>
 inline void variability_index::estimate_row(const row_context& r, std::span<double> z,
                                             const Rule& rule) const {
-  if constexpr (detail::vi_screen_rule<Rule>) {
+  if constexpr (LinearRule<Rule>) {
     if (screen_row<true>(r, rule, z, [&](std::size_t i, double zi) { z[i] = zi; })) return;
   }
   estimate_row(r, z);
@@ -175,10 +175,13 @@ inline void variability_index::estimate_row(const row_context& r, std::span<doub
 template <class Rule, class Decide>
 inline bool variability_index::decide_row(const row_context& r, const Rule& rule,
                                           std::span<cell_state> states, Decide&& decide) const {
-  if constexpr (std::is_same_v<Rule, scaled_threshold::bound>) {
-    // a CUT the bound settles is clear (cut <= T*z): every state starts clear
-    std::fill(states.begin(), states.end(), cell_state::clear);
-    if (screen_row<false>(r, rule, {}, decide)) return true;
+  if constexpr (LinearRule<Rule>) {
+    // S = T*Z only: a CUT the bound settles is clear (cut <= T*z), so every state starts clear
+    const linear_form f = rule.linear();
+    if (f.offset == 0.0 && !f.skip_below_offset) {
+      std::fill(states.begin(), states.end(), cell_state::clear);
+      if (screen_row<false>(r, rule, {}, decide)) return true;
+    }
   }
   return false;
 }

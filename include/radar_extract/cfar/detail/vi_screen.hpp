@@ -14,15 +14,7 @@
 
 #include <xsimd/xsimd.hpp>
 
-#include <radar_extract/cfar/affine_threshold.hpp>
-#include <radar_extract/cfar/scaled_threshold.hpp>
-
 namespace radar_extract::cfar::detail {
-
-/// Rules the pre-screen accepts: S = scale*z (+ offset); the scale is checked (>= 0) per row.
-template <class Rule>
-inline constexpr bool vi_screen_rule =
-    std::is_same_v<Rule, scaled_threshold::bound> || std::is_same_v<Rule, affine_threshold::bound>;
 
 /// Relative margin by which the screen's lower bound is lowered below the computed smaller
 /// half mean. The fast window sums (each value passes through at most w additions) and any

@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+#include <radar_extract/cfar/concepts.hpp>
+#include <radar_extract/cfar/detail/count_below.hpp>
+#include <radar_extract/cfar/detail/level_histogram.hpp>
+#include <radar_extract/cfar/detail/order_prescreen.hpp>
+
+namespace radar_extract::cfar::strategy {
+
+/// @brief For a RankedEstimator (OS, TM) on 8-bit scans with a MonotoneLaw: exact order
+/// statistics / trimmed means of each row from a sliding 256-level histogram (ranking bytes
+/// ranks powers). With a MonotoneRule a pre-screen decides most CUTs from a lower bound of
+/// the rank's level, without the exact Z (detail/order_prescreen.hpp); with a
+/// DetectedPowerGrouping a row whose early decisions are never `detected` is not even
+/// converted to power (each exactly decided CUT stores its own).
+///
+/// The histogram covers the whole span [j-g-n, j+g+n] (window, guard cells and CUT): two
+/// updates per step instead of four. Counting the span over-counts the window, so the cursor
+/// kept on the span's rank `first` is a *lower bound* of the window's level there, which is
+/// all the pre-screen needs to clear most CUTs. Only the remaining CUTs take the guard cells
+/// out, settle the cursor exactly on the window and compute Z exactly (a trimmed mean sums
+/// its ranks in rank order).
+template <class Job, class Grouping>
+class ranked_histogram {
+  using Law = typename Job::law_type;
+  using Rule = typename Job::rule_type;
+
+ public:
+  explicit ranked_histogram(const Job& job) : job_(job), screen_(make_prescreen(job)) {
+    if constexpr (Job::authors_tie_policy) {
+      if (job.authors_ties()) leave_authors_ties_to_exact_path();
+    }
+    reads_power_ = !(DetectedPowerGrouping<Grouping> && screen_.uniform &&
+                     screen_.uniform_state != cell_state::detected);
+  }
+
+  /// False when the grouping gets each detected CUT's power from the exact path.
+  [[nodiscard]] bool reads_power() const noexcept { return reads_power_; }
+
+  /// One row at a time: interleaving rows does not pay for histograms (measured).
+  template <class Group>
+  void decide(std::size_t a0, std::size_t nb, Group&& group) const {
+    for (std::size_t r = 0; r < nb; ++r) row(a0 + r, r);
+    for (std::size_t r = 0; r < nb; ++r) group(a0 + r, r, job_.block_states(r));
+  }
+
+ private:
+  /// The pre-screen; a rule not known to be monotone in Z gets none.
+  [[nodiscard]] static detail::order_prescreen make_prescreen(const Job& job) {
+    if constexpr (MonotoneRule<Rule>) {
+      const rank_range rr = job.estimator.ranks(2 * job.window.cells, job.mode);
+      return detail::make_order_prescreen(job.rule, Law::table(), rr.last - rr.first);
+    } else {
+      detail::order_prescreen p;
+      p.from.fill(256);
+      p.block_from.fill(256);
+      return p;
+    }
+  }
+
+  /// The pre-screen decides early on exact powers: a CUT level whose first early level `from`
+  /// is an authors' near tie is moved one level up, so that cell reaches the exact path.
+  /// Above the band the two tests agree (levels are 0.5 dB apart), so one step suffices.
+  void leave_authors_ties_to_exact_path() noexcept {
+    const auto& v = Law::table();
+    for (std::size_t b = 0; b < 256; ++b)
+      while (screen_.from[b] <= 255 && job_.near_authors_tie(v[b], v[screen_.from[b]]))
+        ++screen_.from[b];
+    detail::set_block_from(screen_);
+  }
+
+  /// Decides the CUTs of scan azimuth a (block row r) into the block's states.
+  void row(std::size_t a, std::size_t r) const {
+    const detail::order_prescreen& screen = screen_;
+    const bin_span cuts = job_.cuts;
+    const std::size_t g = job_.window.guard;
+    const std::size_t n = job_.window.cells;
+    const rank_range rr = job_.estimator.ranks(2 * n, job_.mode);
+    const bool single = rr.last == rr.first + 1;
+    const auto& v = Law::table();
+    const std::uint8_t* b = job_.scan.row(a).data();
+    double* p = job_.power(r);
+    cell_state* st = job_.block_states(r).data();
+    auto& c = job_.ws.counts[0];
+    c.fill(0);
+    const std::size_t j0 = cuts.first - 1;
+    for (std::size_t i = j0 - g - n; i <= j0 + g + n; ++i) ++c[b[i]];
+    detail::rank_cursor<false> lo;
+    lo.reset(rr.first);
+    lo.settle_down(c, v);
+    const double denom = static_cast<double>(rr.last - rr.first);
+    const std::size_t reach = g + n;  // the span of CUT j is [j - reach, j + reach]
+    const std::size_t span = 2 * reach + 1;
+    std::size_t at = j0;  // the histogram holds the span of CUT `at`
+    // One CUT: the span slides from j - 1 to j, the bound follows, and the CUT is
+    // decided early or exactly. (Forced inline: g++ 12 otherwise calls it per CUT for OS,
+    // 15 % slower, measured.)
+    const auto step = [&](std::size_t j, auto uniform_tag) __attribute__((always_inline)) {
+      constexpr bool uniform = decltype(uniform_tag)::value;
+      const std::uint8_t out = b[j - reach - 1];
+      const std::uint8_t in = b[j + reach];
+      --c[out];
+      ++c[in];
+      lo.on_remove(out, v);
+      lo.on_add(in, v);
+      lo.settle_down_with_room(c, v);
+      const std::uint8_t cut_level = b[j];
+      if (lo.level >= screen.from[cut_level]) {
+        if constexpr (!uniform) st[j - cuts.first] = screen.state[cut_level];
+        return;
+      }
+      for (std::size_t i = j - g; i <= j + g; ++i) {  // the window alone
+        --c[b[i]];
+        lo.on_remove(b[i], v);
+      }
+      lo.settle(c, v);
+      // Ranks [first, last) summed one by one in rank order from the cursor: bit-equal to
+      // the plain estimate over the sorted window (the CUT's power is v[b[j]]), so decided
+      // directly.
+      const double z =
+          single ? v[lo.level]
+                 : detail::ranked_sum(c, v, lo.level, lo.below, rr.first, rr.last) / denom;
+      const double cut = v[b[j]];
+      p[j] = cut;  // (the row's power may not be converted: see reads_power)
+      cell_state decision = job_.rule.decide(cut, z);
+      if constexpr (Job::authors_tie_policy) {
+        if (single && job_.authors_ties() && job_.near_authors_tie(cut, z))
+          decision = job_.authors_decision(static_cast<float>(b[j]), static_cast<float>(lo.level));
+      }
+      st[j - cuts.first] = decision;
+      for (std::size_t i = j - g; i <= j + g; ++i) {
+        ++c[b[i]];
+        lo.on_add(b[i], v);
+      }
+      lo.settle_down(c, v);
+    };
+    if (!screen.uniform) {
+      for (std::size_t j = cuts.first; j < cuts.last; ++j) step(j, std::false_type{});
+      return;
+    }
+    // With one early state for all (the usual case: `clear`), the row is filled with it
+    // first and the common case stores nothing. Blocks of 16 CUTs are screened at once
+    // without the histogram: when the union of their spans holds at most `first` cells
+    // below `block_from[strongest CUT]`, every CUT's window has its rank `first` at or
+    // above its own `from` level. The histogram skips such blocks and catches up (slides,
+    // or is rebuilt after a long skip) only where a CUT needs it; the cursor keeps its
+    // level and recounts the cells below it from the bytes.
+    std::memset(st, static_cast<int>(screen.uniform_state), cuts.size());
+    constexpr std::size_t block = detail::prescreen_block;
+    const auto catch_up = [&](std::size_t to) {  // the histogram to the span of CUT `to`
+      if (to == at) return;
+      if (2 * (to - at) > span + 64) {
+        c.fill(0);
+        for (std::size_t i = to - reach; i <= to + reach; ++i) ++c[b[i]];
+      } else {
+        for (std::size_t k = at + 1; k <= to; ++k) {
+          --c[b[k - reach - 1]];
+          ++c[b[k + reach]];
+        }
+      }
+      at = to;
+      lo.below = detail::count_below(b + to - reach, span, lo.level);
+      lo.settle_down(c, v);
+    };
+    std::size_t j = cuts.first;
+    for (; j + block <= cuts.last; j += block) {
+      if (detail::block_decided(screen, b, j, reach, rr.first)) continue;
+      catch_up(j - 1);
+      for (std::size_t k = j; k < j + block; ++k) step(k, std::true_type{});
+      at = j + block - 1;
+    }
+    if (j < cuts.last) catch_up(j - 1);
+    for (; j < cuts.last; ++j) step(j, std::true_type{});
+  }
+
+  Job job_;
+  detail::order_prescreen screen_;
+  bool reads_power_ = true;
+};
+
+}  // namespace radar_extract::cfar::strategy
