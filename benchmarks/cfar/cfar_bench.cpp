@@ -16,6 +16,7 @@
 
 #include "cfar/reference/as_coded.hpp"
 #include "cfar/reference/scans.hpp"
+#include "support/data_files.hpp"
 
 namespace cfar = radar_extract::cfar;
 namespace ref = radar_extract::test::as_coded;
@@ -24,19 +25,11 @@ namespace {
 
 const radar_extract::polar_scan<std::uint8_t>& bench_scan() {
   static const radar_extract::polar_scan<std::uint8_t> scan = [] {
-    std::filesystem::path root = RADAR_EXTRACT_DEFAULT_DATA_DIR;
-    if (const char* env = std::getenv("RADAR_EXTRACT_DATA"); env != nullptr && *env != '\0')
-      root = env;
-    const auto dir = root / "oxford_tiny" / "radar";
-    if (std::filesystem::is_directory(dir)) {
-      std::vector<std::filesystem::path> files;
-      for (const auto& e : std::filesystem::directory_iterator(dir))
-        if (e.path().extension() == ".png") files.push_back(e.path());
-      std::sort(files.begin(), files.end());
-      if (!files.empty()) {
-        fmt::print("cfar_bench: real Oxford scan {}\n", files.front().filename().string());
-        return radar_extract::io::read_navtech_png(files.front());
-      }
+    const auto dir = radar_extract::test::data_root() / "oxford_tiny" / "radar";
+    const auto files = radar_extract::test::sorted_png_files(dir);
+    if (!files.empty()) {
+      fmt::print("cfar_bench: real Oxford scan {}\n", files.front().filename().string());
+      return radar_extract::io::read_navtech_png(files.front());
     }
     fmt::print("cfar_bench: NOTE real data not found at {}; using a synthetic 400x3768 scan\n",
                dir.string());

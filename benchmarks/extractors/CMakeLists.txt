@@ -21,6 +21,7 @@ target_link_libraries(all_rows_benchmark PRIVATE radar_extract::io benchmark::be
 # One row's instructions per scan under callgrind (needs valgrind's client header).
 if(EXISTS /usr/include/valgrind/callgrind.h)
   add_executable(instructions_per_scan instructions_per_scan.cpp)
+  target_include_directories(instructions_per_scan PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(instructions_per_scan PRIVATE
     RADAR_EXTRACT_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   target_link_libraries(instructions_per_scan PRIVATE radar_extract::io fmt::fmt

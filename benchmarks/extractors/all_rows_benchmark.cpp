@@ -30,6 +30,7 @@
 #include "extractors/reference/cen2019.hpp"
 #include "extractors/reference/cfear.hpp"
 #include "extractors/reference/k_strongest.hpp"
+#include "support/data_files.hpp"
 
 namespace rx = radar_extract;
 namespace ex = rx::extractors;
@@ -42,15 +43,8 @@ using scan_list = std::vector<rx::polar_scan<std::uint8_t>>;
 
 const scan_list& scans() {
   static const scan_list all = [] {
-    const char* env = std::getenv("RADAR_EXTRACT_DATA");
-    const std::filesystem::path root =
-        env != nullptr && *env != '\0' ? env : RADAR_EXTRACT_DEFAULT_DATA_DIR;
-    const auto dir = root / "oxford_tiny" / "radar";
-    std::vector<std::filesystem::path> files;
-    if (std::filesystem::is_directory(dir))
-      for (const auto& e : std::filesystem::directory_iterator(dir))
-        if (e.path().extension() == ".png") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
+    const auto dir = rx::test::data_root() / "oxford_tiny" / "radar";
+    const auto files = rx::test::sorted_png_files(dir);
     scan_list out;
     for (const auto& f : files) out.push_back(rx::io::read_navtech_png(f));
     if (out.empty()) {

@@ -17,6 +17,7 @@
 #include "extractors/reference/cen2019.hpp"
 #include "extractors/reference/cfear.hpp"
 #include "extractors/reference/k_strongest.hpp"
+#include "support/data_files.hpp"
 
 namespace rx = radar_extract;
 namespace ex = rx::extractors;
@@ -25,17 +26,11 @@ using rx::cfar::dataset;
 namespace {
 
 rx::polar_scan<std::uint8_t> load_scan() {
-  const char* env = std::getenv("RADAR_EXTRACT_DATA");
-  const std::filesystem::path root =
-      env != nullptr && *env != '\0' ? env : RADAR_EXTRACT_DEFAULT_DATA_DIR;
-  const auto dir = root / "oxford_tiny" / "radar";
-  if (std::filesystem::is_directory(dir)) {
-    for (const auto& e : std::filesystem::directory_iterator(dir)) {
-      if (e.path().extension() == ".png") {
-        fmt::print("extractors benchmark: real Oxford scan {}\n", e.path().string());
-        return rx::io::read_navtech_png(e.path());
-      }
-    }
+  const auto root = rx::test::data_root();
+  const auto files = rx::test::sorted_png_files(root / "oxford_tiny" / "radar");
+  if (!files.empty()) {
+    fmt::print("extractors benchmark: real Oxford scan {}\n", files.front().string());
+    return rx::io::read_navtech_png(files.front());
   }
   fmt::print("extractors benchmark: NOTE real data not found under {}; using a synthetic scan\n",
              root.string());

@@ -17,6 +17,8 @@
 #include <radar_extract/extractors/registry.hpp>
 #include <radar_extract/io/navtech_png.hpp>
 
+#include "support/data_files.hpp"
+
 namespace rx = radar_extract;
 
 int main(int argc, char** argv) {
@@ -25,19 +27,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::size_t wanted = argc > 4 ? std::stoul(argv[4]) : 3;
-  const char* env = std::getenv("RADAR_EXTRACT_DATA");
-  const std::filesystem::path root =
-      env != nullptr && *env != '\0' ? env : RADAR_EXTRACT_DEFAULT_DATA_DIR;
-  const auto dir = root / "oxford_tiny" / "radar";
-  std::vector<std::filesystem::path> files;
-  if (std::filesystem::is_directory(dir))
-    for (const auto& e : std::filesystem::directory_iterator(dir))
-      if (e.path().extension() == ".png") files.push_back(e.path());
+  const auto dir = rx::test::data_root() / "oxford_tiny" / "radar";
+  auto files = rx::test::sorted_png_files(dir);
   if (files.empty()) {
     fmt::print(stderr, "instructions_per_scan: no Oxford scans under {}\n", dir.string());
     return 1;
   }
-  std::sort(files.begin(), files.end());
   files.resize(std::min(files.size(), wanted));
   std::vector<rx::polar_scan<std::uint8_t>> scans;
   for (const auto& f : files) scans.push_back(rx::io::read_navtech_png(f));

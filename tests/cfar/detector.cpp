@@ -237,13 +237,7 @@ namespace {
 
 /// The real Oxford scans (sorted), or none when the data folder is absent.
 std::vector<std::filesystem::path> oxford_scans() {
-  std::vector<std::filesystem::path> files;
-  const auto dir = radar_extract::test::data_dir("oxford_tiny");
-  if (!dir) return files;
-  for (const auto& e : std::filesystem::directory_iterator(*dir / "radar"))
-    if (e.path().extension() == ".png") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  return files;
+  return radar_extract::test::oxford_scan_files();
 }
 
 /// A threshold rule the OS/TM pre-screen does not know (so it takes the exact path for

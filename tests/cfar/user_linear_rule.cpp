@@ -101,12 +101,8 @@ TEST_CASE("a user's linear rule T*Z + b equals the per-cell definition on random
 }
 
 TEST_CASE("a user's linear rule T*Z + b equals the per-cell definition on real Oxford scans") {
-  const auto dir = radar_extract::test::data_dir("oxford_tiny");
-  if (!dir) return;
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(*dir / "radar"))
-    if (e.path().extension() == ".png") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const auto files = radar_extract::test::oxford_scan_files();
+  if (files.empty()) return;
   REQUIRE(!files.empty());
 #ifdef NDEBUG
   const std::size_t use = std::min<std::size_t>(files.size(), 2);

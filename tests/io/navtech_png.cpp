@@ -213,12 +213,8 @@ TEST_CASE("navtech_png: every bad input throws input_error naming the file and t
 }
 
 TEST_CASE("navtech_png: real Oxford scans load as documented") {
-  const auto dir = radar_extract::test::data_dir("oxford_tiny");
-  if (!dir) return;
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(*dir / "radar"))
-    if (e.path().extension() == ".png") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const auto files = radar_extract::test::oxford_scan_files();
+  if (files.empty()) return;
   REQUIRE(files.size() == 11);
   std::int64_t previous_last = 0;
   for (const auto& f : files) {

@@ -90,12 +90,8 @@ TEST_CASE("sim scan_statistics: compare_statistics bands") {
 }
 
 TEST_CASE("sim scan_statistics: simulated Oxford-profile scans match the real oxford_tiny scans") {
-  const auto dir = test::data_dir("oxford_tiny");
-  if (!dir) return;
-  std::vector<std::filesystem::path> files;
-  for (const auto& f : std::filesystem::directory_iterator(*dir / "radar"))
-    if (f.path().extension() == ".png") files.push_back(f.path());
-  std::sort(files.begin(), files.end());
+  const auto files = test::oxford_scan_files();
+  if (files.empty()) return;
   REQUIRE(files.size() == 11);
   std::vector<sim::scan_statistics> real, simulated;
   for (const auto& f : files)

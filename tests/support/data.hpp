@@ -1,21 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <doctest/doctest.h>
 
-namespace radar_extract::test {
+#include "support/data_files.hpp"
 
-/// The shared real-data folder: $RADAR_EXTRACT_DATA, else ../shared/data beside the checkout.
-inline std::filesystem::path data_root() {
-  if (const char* env = std::getenv("RADAR_EXTRACT_DATA"); env != nullptr && *env != '\0')
-    return env;
-  return RADAR_EXTRACT_DEFAULT_DATA_DIR;
-}
+namespace radar_extract::test {
 
 /// `data_root()/sub` if it exists; otherwise reports the skip and returns nothing.
 /// Use: `const auto dir = test::data_dir("oxford_tiny"); if (!dir) return;`
@@ -25,6 +20,13 @@ inline std::optional<std::filesystem::path> data_dir(const std::string& sub) {
   MESSAGE("SKIPPED: real data not found at "
           << dir.string() << " (set RADAR_EXTRACT_DATA to the shared data folder)");
   return std::nullopt;
+}
+
+/// The 11 real Oxford scans of `oxford_tiny/radar`, sorted by time; empty (and the skip
+/// reported) when the shared data is absent.
+inline std::vector<std::filesystem::path> oxford_scan_files() {
+  const auto dir = data_dir("oxford_tiny");
+  return dir ? sorted_png_files(*dir / "radar") : std::vector<std::filesystem::path>{};
 }
 
 /// A folder for files the tests write (images to look at, temporary files).

@@ -97,12 +97,7 @@ void check_small_windows(const E& e, std::size_t min_cells) {
 inline const std::vector<polar_scan<std::uint8_t>>& oxford_scans() {
   static const std::vector<polar_scan<std::uint8_t>> scans = [] {
     std::vector<polar_scan<std::uint8_t>> out;
-    const auto dir = radar_extract::test::data_dir("oxford_tiny");
-    if (!dir) return out;
-    std::vector<std::filesystem::path> files;
-    for (const auto& f : std::filesystem::directory_iterator(*dir / "radar"))
-      if (f.path().extension() == ".png") files.push_back(f.path());
-    std::sort(files.begin(), files.end());
+    const auto files = radar_extract::test::oxford_scan_files();
 #ifdef NDEBUG
     for (const auto& f : files) out.push_back(radar_extract::io::read_navtech_png(f));
 #else

@@ -75,12 +75,7 @@ inline polar_scan<float> to_float(const polar_scan<std::uint8_t>& in, unsigned s
 /// Up to `max_count` real Oxford scans, or none (with a SKIPPED message) without the data.
 inline std::vector<polar_scan<std::uint8_t>> oxford_scans(std::size_t max_count) {
   std::vector<polar_scan<std::uint8_t>> scans;
-  const auto dir = data_dir("oxford_tiny");
-  if (!dir) return scans;
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(*dir / "radar"))
-    if (e.path().extension() == ".png") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const auto files = oxford_scan_files();
   for (const auto& f : files) {
     if (scans.size() >= max_count) break;
     scans.push_back(io::read_navtech_png(f));
