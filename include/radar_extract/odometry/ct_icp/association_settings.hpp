@@ -23,6 +23,12 @@ struct association_settings {
   /// (and headings within `initial_search_rad`) for the best overlap first; 0 turns it off.
   double initial_search_m = 8.0;
   double initial_search_rad = 0.1;  ///< heading half-range of that search
+  /// Merge the returns of one target smeared over neighbouring azimuth rows into one point at
+  /// the smear's centre before anything else (`detail::desmear_azimuth`), so the scan and the
+  /// map both hold a target by its centre, not by one end of its arc.
+  bool desmear_azimuth = false;
+  double desmear_range_m = 0.5;   ///< returns of neighbouring rows this close in range merge
+  double desmear_span_deg = 3.0;  ///< an arc spanning more bearing is cut into pieces
 
   /// The coarse search visits (2 r / half a voxel)^2 translations: at most 32 m and at most
   /// 32 voxels (8 m with 0.25 m voxels, ~5 s); 0.3 rad of heading (61 steps).
@@ -58,6 +64,13 @@ struct association_settings {
                           &s::initial_search_m, {.min = 0.0, .max = max_initial_search_m}),
         real_parameter<s>("initial_search_rad", "heading half-range of that search (rad)",
                           &s::initial_search_rad, {.min = 0.0, .max = max_initial_search_rad}),
+        flag_parameter<s>("desmear_azimuth",
+                          "merge a target's returns of neighbouring azimuths into its centre",
+                          &s::desmear_azimuth),
+        real_parameter<s>("desmear_range_m", "de-smear: range tolerance between rows (m)",
+                          &s::desmear_range_m, {.min = 0.0, .max = 100.0}),
+        real_parameter<s>("desmear_span_deg", "de-smear: widest arc merged into one point (deg)",
+                          &s::desmear_span_deg, {.min = 0.0, .max = 90.0}),
     };
   }
 };

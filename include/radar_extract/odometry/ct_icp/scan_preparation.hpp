@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 #include <radar_extract/error.hpp>
 #include <radar_extract/odometry/ct_icp/association_settings.hpp>
+#include <radar_extract/odometry/ct_icp/azimuth_desmear.hpp>
 #include <radar_extract/odometry/se2_lie.hpp>
 #include <radar_extract/point_cloud.hpp>
 
@@ -69,6 +71,14 @@ struct prepared {
           return a->timestamp_us < b->timestamp_us;
         });
     t_rigid = (*lo)->timestamp_us + ((*hi)->timestamp_us - (*lo)->timestamp_us) / 2;
+  }
+  // De-smeared points live here; `pts` then points into it.
+  std::vector<radar_point> merged;
+  if (assoc.desmear_azimuth) {
+    merged = desmear_azimuth(pts, assoc.desmear_range_m,
+                             assoc.desmear_span_deg * std::numbers::pi / 180.0);
+    pts.clear();
+    for (const radar_point& p : merged) pts.push_back(&p);
   }
   auto time_of = [&](const radar_point* p) {
     return assoc.motion_compensation ? p->timestamp_us : t_rigid;
