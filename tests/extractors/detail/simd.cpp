@@ -10,10 +10,10 @@
 #include <radar_extract/extractors/detail/simd.hpp>
 
 namespace ex = radar_extract::extractors;
-using ex::detail::simd_level;
+namespace simd = radar_extract::detail::simd;
 
 namespace {
-constexpr simd_level all_levels[] = {simd_level::scalar, simd_level::sse2, simd_level::best};
+constexpr simd::path all_levels[] = {simd::path::scalar, simd::path::vector};
 }  // namespace
 
 namespace {
@@ -40,8 +40,9 @@ TEST_CASE("first_at_least finds the first byte at or above the floor") {
           ref = i - start;
           break;
         }
-      CHECK(ex::detail::first_at_least(v.data() + start, v.size() - start,
-                                       static_cast<std::uint8_t>(t)) == ref);
+      for (const auto level : all_levels)
+        CHECK(ex::detail::first_at_least(v.data() + start, v.size() - start,
+                                         static_cast<std::uint8_t>(t), level) == ref);
     }
   }
 }
@@ -71,7 +72,7 @@ TEST_CASE("byte_sum and moments_at_or_below are exact") {
     const auto v = random_bytes(n, static_cast<unsigned>(n) + 3);
     std::uint64_t sum = 0;
     for (const auto b : v) sum += b;
-    CHECK(ex::detail::byte_sum(v.data(), n) == sum);
+    for (const auto level : all_levels) CHECK(ex::detail::byte_sum(v.data(), n, level) == sum);
     for (const int c : {0, 1, 60, 128, 254, 255}) {
       ex::detail::byte_moments ref;
       for (const auto b : v) {
@@ -81,10 +82,13 @@ TEST_CASE("byte_sum and moments_at_or_below are exact") {
         ref.sum += d;
         ref.sum_sq += d * d;
       }
-      const auto m = ex::detail::moments_at_or_below(v.data(), n, static_cast<std::uint8_t>(c));
-      CHECK(m.count == ref.count);
-      CHECK(m.sum == ref.sum);
-      CHECK(m.sum_sq == ref.sum_sq);
+      for (const auto level : all_levels) {
+        const auto m =
+            ex::detail::moments_at_or_below(v.data(), n, static_cast<std::uint8_t>(c), level);
+        CHECK(m.count == ref.count);
+        CHECK(m.sum == ref.sum);
+        CHECK(m.sum_sq == ref.sum_sq);
+      }
     }
   }
   // Long rows flush the 32-bit square sums before they overflow.
@@ -95,10 +99,12 @@ TEST_CASE("byte_sum and moments_at_or_below are exact") {
 
 TEST_CASE("bytes_affine converts every byte") {
   const auto v = random_bytes(70, 4);
-  std::vector<float> out(v.size());
-  ex::detail::bytes_affine(v.data(), v.size(), 0.5F, -31.25F, out.data());
-  for (std::size_t i = 0; i < v.size(); ++i)
-    CHECK(out[i] == static_cast<float>(v[i]) * 0.5F - 31.25F);
+  for (const auto level : all_levels) {
+    std::vector<float> out(v.size());
+    ex::detail::bytes_affine(v.data(), v.size(), 0.5F, -31.25F, out.data(), level);
+    for (std::size_t i = 0; i < v.size(); ++i)
+      CHECK(out[i] == static_cast<float>(v[i]) * 0.5F - 31.25F);
+  }
 }
 
 TEST_CASE("extrema_step is the max/min of pairs half apart") {
@@ -165,23 +171,19 @@ TEST_CASE("fixed_band_screen (SIMD) flags exactly the cells the scalar sums flag
   }
 }
 
-TEST_CASE("blur16 is the symmetric blur of 16 cells on every path") {
+TEST_CASE("symmetric_blur rounds alike on the vector loop and the scalar tail") {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(-60.0F, 90.0F);
   for (const std::size_t mu : {1UL, 2UL, 9UL, 30UL}) {
-    std::vector<float> c(16 + 2 * mu);
+    std::vector<float> c(40 + 2 * mu);
     for (auto& x : c) x = u(rng);
     std::vector<float> w(mu + 1);
     for (std::size_t k = 0; k <= mu; ++k) w[k] = 1.0F / static_cast<float>(2 * k + 3);
-    std::vector<float> ref(16);
-    ex::detail::symmetric_blur(c.data() + mu, 16, w.data(), mu, ref.data());
-    for (const auto level : all_levels) {
-      std::vector<float> out(16);
-      ex::detail::blur16(c.data() + mu, w.data(), mu, out.data(), level);
-      for (std::size_t i = 0; i < 16; ++i)
-        CHECK(static_cast<double>(out[i]) ==
-              doctest::Approx(static_cast<double>(ref[i])).epsilon(1e-5));
-    }
+    std::vector<float> ref(40);
+    std::vector<float> out(40);
+    ex::detail::symmetric_blur(c.data() + mu, 40, w.data(), mu, ref.data(), simd::path::scalar);
+    ex::detail::symmetric_blur(c.data() + mu, 40, w.data(), mu, out.data(), simd::path::vector);
+    CHECK(out == ref);  // bit for bit: same taps, same order, no FMA
   }
 }
 
@@ -197,6 +199,9 @@ TEST_CASE("bound_mask16 flags the cells whose attenuation bound exceeds the limi
     const float margin = 0.01F;
     const float h = 1.0F / (2.0F * 9.0F);
     const float limit = 8.0F;
+    // the same float expression on both paths: the same bits
+    CHECK(ex::detail::bound_mask16(q.data(), p.data(), margin, h, limit, simd::path::scalar) ==
+          ex::detail::bound_mask16(q.data(), p.data(), margin, h, limit, simd::path::vector));
     for (const auto level : all_levels) {
       const std::uint32_t mask =
           ex::detail::bound_mask16(q.data(), p.data(), margin, h, limit, level);

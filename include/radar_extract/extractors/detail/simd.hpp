@@ -1,49 +1,35 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-// The only place the extractors layer touches xsimd (Debian's 8.1 API) or intrinsics.
+// The extractors layer's vector kernels (K-strongest, Cen 2018), each written once over the
+// toolkit's batches (detail/simd/) with its scalar tail; `simd::path::scalar` runs the tail
+// over the whole range, which the tests compare with the vector loop.
 #include <algorithm>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
-#include <xsimd/xsimd.hpp>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
-#endif
+#include <radar_extract/detail/simd/batch.hpp>
+#include <radar_extract/detail/simd/bits.hpp>
+#include <radar_extract/detail/simd/bytes.hpp>
 
 namespace radar_extract::extractors::detail {
 
-/// Instruction sets the kernels below may use: `simd_level::best` picks AVX2+FMA at run time
-/// when the CPU has them (the library is built for baseline x86-64), else SSE2; tests pass
-/// lower levels to check each path against the scalar code.
-enum class simd_level { scalar = 0, sse2 = 1, best = 2 };
-
-/// Whether this CPU runs AVX2 and FMA (checked once).
-[[nodiscard]] inline bool cpu_has_avx2_fma() noexcept {
-#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
-  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return yes;
-#else
-  return false;
-#endif
-}
+namespace simd = radar_extract::detail::simd;
 
 /// Index of the first byte of p[0, n) that is >= t, or n. Skips whole SIMD blocks of weak
 /// bins, which is most of a radar row.
 [[nodiscard]] inline std::size_t first_at_least(const std::uint8_t* p, std::size_t n,
-                                                std::uint8_t t) noexcept {
-  using batch = xsimd::batch<std::uint8_t>;
+                                                std::uint8_t t,
+                                                simd::path path = simd::path::vector) noexcept {
+  using batch = simd::batch<std::uint8_t>;
   constexpr std::size_t w = batch::size;
   const batch threshold(t);
   std::size_t i = 0;
-  for (; i + w <= n; i += w) {
-    if (xsimd::any(batch::load_unaligned(p + i) >= threshold)) break;
+  for (; path == simd::path::vector && i + w <= n; i += w) {
+    if (xsimd::any(simd::at_least_u8(batch::load_unaligned(p + i), threshold))) break;
   }
   for (; i < n; ++i) {
     if (p[i] >= t) return i;
@@ -52,15 +38,16 @@ enum class simd_level { scalar = 0, sse2 = 1, best = 2 };
 }
 
 /// dst[i] = w[0] c[i] + sum_{k=1..mu} w[k] (c[i-k] + c[i+k]) for i in [0, n): the symmetric
-/// blur of Cen 2018, taps in that order. Blocks of four batches keep their accumulators in
-/// registers across all taps; `c` must be readable over [-mu, n + mu).
+/// blur of Cen 2018, taps in that order (the vector loop and the tail round alike). Blocks of
+/// four batches keep their accumulators in registers across all taps; `c` must be readable
+/// over [-mu, n + mu).
 inline void symmetric_blur(const float* c, std::size_t n, const float* w, std::size_t mu,
-                           float* dst) noexcept {
-  using batch = xsimd::batch<float>;
+                           float* dst, simd::path path = simd::path::vector) noexcept {
+  using batch = simd::batch<float>;
   constexpr std::size_t bw = batch::size;
   constexpr std::size_t blk = 4 * bw;
   std::size_t i = 0;
-  for (; i + blk <= n; i += blk) {
+  for (; path == simd::path::vector && i + blk <= n; i += blk) {
     const float* p = c + i;
     const batch w0(w[0]);
     batch a0 = w0 * batch::load_unaligned(p);
@@ -89,120 +76,47 @@ inline void symmetric_blur(const float* c, std::size_t n, const float* w, std::s
   }
 }
 
-#if defined(__x86_64__) || defined(__i386__)
-/// AVX2+FMA blur of 16 cells (same sum as symmetric_blur up to float rounding: FMA and the
-/// split of the taps into two chains round differently).
-__attribute__((target("avx2,fma"))) inline void blur16_avx2(const float* c, const float* w,
-                                                            std::size_t mu, float* dst) noexcept {
-  const __m256 w0 = _mm256_set1_ps(w[0]);
-  __m256 a0 = _mm256_mul_ps(w0, _mm256_loadu_ps(c));
-  __m256 a1 = _mm256_mul_ps(w0, _mm256_loadu_ps(c + 8));
-  __m256 b0 = _mm256_setzero_ps();
-  __m256 b1 = _mm256_setzero_ps();
-  std::size_t k = 1;
-  for (; k + 1 <= mu; k += 2) {  // two chains per half: FMA latency, not throughput, binds
-    const __m256 wk = _mm256_set1_ps(w[k]);
-    const __m256 wl = _mm256_set1_ps(w[k + 1]);
-    const float* lo = c - k;
-    const float* hi = c + k;
-    a0 = _mm256_fmadd_ps(wk, _mm256_add_ps(_mm256_loadu_ps(lo), _mm256_loadu_ps(hi)), a0);
-    a1 = _mm256_fmadd_ps(wk, _mm256_add_ps(_mm256_loadu_ps(lo + 8), _mm256_loadu_ps(hi + 8)), a1);
-    b0 = _mm256_fmadd_ps(wl, _mm256_add_ps(_mm256_loadu_ps(lo - 1), _mm256_loadu_ps(hi + 1)), b0);
-    b1 = _mm256_fmadd_ps(wl, _mm256_add_ps(_mm256_loadu_ps(lo + 7), _mm256_loadu_ps(hi + 9)), b1);
+/// Cen 2018 attenuation bound of one cell (V = float) or of a batch of cells, in float: with
+/// x1 = max(q - p + margin, 0) and x2 = max(p + margin, 0), `x1 min(1, x1^2 h) + x2 min(1,
+/// x2^2 h)` (h = 1 / (2 sigma_q^2)); the same expression in the same order for both.
+template <class V>
+[[nodiscard]] inline V attenuation_bound(const V& q, const V& p, const V& margin,
+                                         const V& h) noexcept {
+  const V zero(0.0F);
+  const V one(1.0F);
+  if constexpr (std::is_same_v<V, float>) {
+    const float x1 = std::max(q - p + margin, zero);
+    const float x2 = std::max(p + margin, zero);
+    return x1 * std::min(one, x1 * x1 * h) + x2 * std::min(one, x2 * x2 * h);
+  } else {
+    const V x1 = xsimd::max(q - p + margin, zero);
+    const V x2 = xsimd::max(p + margin, zero);
+    return x1 * xsimd::min(one, x1 * x1 * h) + x2 * xsimd::min(one, x2 * x2 * h);
   }
-  if (k <= mu) {
-    const __m256 wk = _mm256_set1_ps(w[k]);
-    a0 = _mm256_fmadd_ps(wk, _mm256_add_ps(_mm256_loadu_ps(c - k), _mm256_loadu_ps(c + k)), a0);
-    a1 = _mm256_fmadd_ps(wk, _mm256_add_ps(_mm256_loadu_ps(c + 8 - k), _mm256_loadu_ps(c + 8 + k)),
-                         a1);
-  }
-  _mm256_storeu_ps(dst, _mm256_add_ps(a0, b0));
-  _mm256_storeu_ps(dst + 8, _mm256_add_ps(a1, b1));
-}
-#endif
-
-/// symmetric_blur of exactly 16 cells, on AVX2+FMA when the CPU has it. Only a pre-screen
-/// uses it, so the rounding may differ between machines; the error bound does not.
-inline void blur16(const float* c, const float* w, std::size_t mu, float* dst,
-                   simd_level level = simd_level::best) noexcept {
-#if defined(__x86_64__) || defined(__i386__)
-  if (level == simd_level::best && cpu_has_avx2_fma()) {
-    blur16_avx2(c, w, mu, dst);
-    return;
-  }
-#endif
-  symmetric_blur(c, 16, w, mu, dst);
 }
 
-/// Scalar Cen 2018 attenuation bound of one cell, in float: with x1 = max(q - p + margin, 0) and
-/// x2 = max(p + margin, 0), `x1 min(1, x1^2 h) + x2 min(1, x2^2 h)` (h = 1 / (2 sigma_q^2)).
-[[nodiscard]] inline float attenuation_bound(float q, float p, float margin, float h) noexcept {
-  const float x1 = std::max(q - p + margin, 0.0F);
-  const float x2 = std::max(p + margin, 0.0F);
-  return x1 * std::min(1.0F, x1 * x1 * h) + x2 * std::min(1.0F, x2 * x2 * h);
-}
-
-#if defined(__x86_64__) || defined(__i386__)
-/// AVX2 body of bound_mask16.
-__attribute__((target("avx2"))) inline std::uint32_t bound_mask16_avx2(const float* q,
-                                                                       const float* p, float margin,
-                                                                       float h,
-                                                                       float limit) noexcept {
-  const __m256 m = _mm256_set1_ps(margin);
-  const __m256 hh = _mm256_set1_ps(h);
-  const __m256 one = _mm256_set1_ps(1.0F);
-  const __m256 zero = _mm256_setzero_ps();
-  const __m256 lim = _mm256_set1_ps(limit);
-  std::uint32_t mask = 0;
-  for (std::size_t t = 0; t < 16; t += 8) {
-    const __m256 qv = _mm256_loadu_ps(q + t);
-    const __m256 pv = _mm256_loadu_ps(p + t);
-    const __m256 x1 = _mm256_max_ps(_mm256_add_ps(_mm256_sub_ps(qv, pv), m), zero);
-    const __m256 x2 = _mm256_max_ps(_mm256_add_ps(pv, m), zero);
-    const __m256 f1 =
-        _mm256_mul_ps(x1, _mm256_min_ps(one, _mm256_mul_ps(_mm256_mul_ps(x1, x1), hh)));
-    const __m256 f2 =
-        _mm256_mul_ps(x2, _mm256_min_ps(one, _mm256_mul_ps(_mm256_mul_ps(x2, x2), hh)));
-    const __m256 gt = _mm256_cmp_ps(_mm256_add_ps(f1, f2), lim, _CMP_GT_OQ);
-    mask |= static_cast<std::uint32_t>(_mm256_movemask_ps(gt)) << t;
-  }
-  return mask;
-}
-#endif
-
-/// Bit t of the result (t < 16) is set when attenuation_bound(q[t], p[t], ...) > limit. The
-/// vector paths evaluate the same float expression in the same order.
+/// Bit t of the result (t < 16) is set when attenuation_bound(q[t], p[t], ...) > limit.
 [[nodiscard]] inline std::uint32_t bound_mask16(const float* q, const float* p, float margin,
                                                 float h, float limit,
-                                                simd_level level = simd_level::best) noexcept {
-#if defined(__x86_64__) || defined(__i386__)
-  if (level == simd_level::best && cpu_has_avx2_fma())
-    return bound_mask16_avx2(q, p, margin, h, limit);
-#endif
-  std::uint32_t mask = 0;
-#if defined(__SSE2__)
-  if (level != simd_level::scalar) {
-    const __m128 m = _mm_set1_ps(margin);
-    const __m128 hh = _mm_set1_ps(h);
-    const __m128 one = _mm_set1_ps(1.0F);
-    const __m128 zero = _mm_setzero_ps();
-    const __m128 lim = _mm_set1_ps(limit);
-    for (std::size_t t = 0; t < 16; t += 4) {
-      const __m128 qv = _mm_loadu_ps(q + t);
-      const __m128 pv = _mm_loadu_ps(p + t);
-      const __m128 x1 = _mm_max_ps(_mm_add_ps(_mm_sub_ps(qv, pv), m), zero);
-      const __m128 x2 = _mm_max_ps(_mm_add_ps(pv, m), zero);
-      const __m128 f1 = _mm_mul_ps(x1, _mm_min_ps(one, _mm_mul_ps(_mm_mul_ps(x1, x1), hh)));
-      const __m128 f2 = _mm_mul_ps(x2, _mm_min_ps(one, _mm_mul_ps(_mm_mul_ps(x2, x2), hh)));
-      const __m128 gt = _mm_cmpgt_ps(_mm_add_ps(f1, f2), lim);
-      mask |= static_cast<std::uint32_t>(_mm_movemask_ps(gt)) << t;
+                                                simd::path path = simd::path::vector) noexcept {
+  using batch = simd::batch<float>;
+  constexpr std::size_t bw = batch::size;
+  static_assert(16 % bw == 0 || bw > 16);
+  std::uint64_t mask = 0;
+  if (path == simd::path::vector && bw <= 16) {
+    const batch m(margin);
+    const batch hh(h);
+    const batch lim(limit);
+    for (std::size_t t = 0; t < 16; t += bw) {
+      const batch b =
+          attenuation_bound(batch::load_unaligned(q + t), batch::load_unaligned(p + t), m, hh);
+      mask |= simd::bits(b > lim) << t;
     }
-    return mask;
+  } else {
+    for (std::size_t t = 0; t < 16; ++t)
+      if (attenuation_bound(q[t], p[t], margin, h) > limit) mask |= std::uint64_t{1} << t;
   }
-#endif
-  for (std::size_t t = 0; t < 16; ++t)
-    if (attenuation_bound(q[t], p[t], margin, h) > limit) mask |= 1U << t;
-  return mask;
+  return static_cast<std::uint32_t>(mask);
 }
 
 /// One box of the Cen 2018 band screen in fixed point: the box `[i - radius, i + radius]` is the
@@ -233,54 +147,6 @@ inline void fixed_band_sums(const std::uint8_t* v, std::size_t i,
   }
 }
 
-#if defined(__x86_64__) || defined(__i386__)
-/// AVX2 body of fixed_band_screen: 32 cells per step from `i`; returns where it stopped.
-__attribute__((target("avx2"))) inline std::size_t fixed_band_screen_avx2(
-    const std::uint8_t* v, std::size_t i, std::size_t last, const std::vector<fixed_band>& bands,
-    std::uint16_t upper_limit, std::uint16_t spread_limit, std::vector<std::uint32_t>& out) {
-  const __m256i zero = _mm256_setzero_si256();
-  const __m256i lu = _mm256_set1_epi16(static_cast<short>(upper_limit));
-  const __m256i ls = _mm256_set1_epi16(static_cast<short>(spread_limit));
-  const __m256i w0 = _mm256_set1_epi16(static_cast<short>(bands[0].weight));
-  for (; i + 32 <= last; i += 32) {
-    const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i));
-    // In-lane unpacks: a0 holds cells 0-7 and 16-23, a1 cells 8-15 and 24-31; the in-lane
-    // pack at the end restores cell order.
-    __m256i a0 = _mm256_mulhi_epu16(_mm256_unpacklo_epi8(zero, vi), w0);
-    __m256i a1 = _mm256_mulhi_epu16(_mm256_unpackhi_epi8(zero, vi), w0);
-    __m256i s0 = zero;
-    __m256i s1 = zero;
-    for (std::size_t k = 1; k < bands.size(); ++k) {
-      const fixed_band& b = bands[k];
-      const std::size_t x = i - b.radius;
-      const __m256i mx =
-          _mm256_max_epu8(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.hi + x)),
-                          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.hi + x + b.shift)));
-      const __m256i mn =
-          _mm256_min_epu8(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.lo + x)),
-                          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.lo + x + b.shift)));
-      const __m256i d = _mm256_subs_epu8(vi, mn);
-      const __m256i wk = _mm256_set1_epi16(static_cast<short>(b.weight));
-      a0 = _mm256_add_epi16(a0, _mm256_mulhi_epu16(_mm256_unpacklo_epi8(zero, mx), wk));
-      a1 = _mm256_add_epi16(a1, _mm256_mulhi_epu16(_mm256_unpackhi_epi8(zero, mx), wk));
-      s0 = _mm256_add_epi16(s0, _mm256_mulhi_epu16(_mm256_unpacklo_epi8(zero, d), wk));
-      s1 = _mm256_add_epi16(s1, _mm256_mulhi_epu16(_mm256_unpackhi_epi8(zero, d), wk));
-    }
-    const __m256i x0 = _mm256_or_si256(_mm256_subs_epu16(a0, lu), _mm256_subs_epu16(s0, ls));
-    const __m256i x1 = _mm256_or_si256(_mm256_subs_epu16(a1, lu), _mm256_subs_epu16(s1, ls));
-    const __m256i ok =
-        _mm256_packs_epi16(_mm256_cmpeq_epi16(x0, zero), _mm256_cmpeq_epi16(x1, zero));
-    auto cand = ~static_cast<std::uint32_t>(_mm256_movemask_epi8(ok));
-    while (cand != 0) {
-      out.push_back(
-          static_cast<std::uint32_t>(i + static_cast<std::size_t>(std::countr_zero(cand))));
-      cand &= cand - 1;
-    }
-  }
-  return i;
-}
-#endif
-
 /// Cen 2018 band screen of the 8-bit cells [first, last) of `v`: appends (ascending) each cell i
 /// whose fixed-point sums exceed a limit, `upper(i) > upper_limit` or `spread(i) >
 /// spread_limit`, where upper = sum_k floor(256 w_k max_k) and spread = sum_{k>=1} floor(256 w_k
@@ -289,51 +155,48 @@ __attribute__((target("avx2"))) inline std::size_t fixed_band_screen_avx2(
 inline void fixed_band_screen(const std::uint8_t* v, std::size_t first, std::size_t last,
                               const std::vector<fixed_band>& bands, std::uint32_t upper_limit,
                               std::uint32_t spread_limit, std::vector<std::uint32_t>& out,
-                              simd_level level = simd_level::best) {
+                              simd::path path = simd::path::vector) {
+  using bytes = simd::batch<std::uint8_t>;
+  using words = simd::batch<std::uint16_t>;
+  constexpr std::size_t bw = bytes::size;
   std::size_t i = first;
-  const auto lu16 = static_cast<std::uint16_t>(std::min<std::uint32_t>(upper_limit, 65535));
-  const auto ls16 = static_cast<std::uint16_t>(std::min<std::uint32_t>(spread_limit, 65535));
-#if defined(__x86_64__) || defined(__i386__)
-  if (level == simd_level::best && cpu_has_avx2_fma())
-    i = fixed_band_screen_avx2(v, i, last, bands, lu16, ls16, out);
-#endif
-#if defined(__SSE2__)
-  const __m128i zero = _mm_setzero_si128();
-  const auto lu = _mm_set1_epi16(static_cast<short>(lu16));
-  const auto ls = _mm_set1_epi16(static_cast<short>(ls16));
-  const auto load = [](const std::uint8_t* p) {
-    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
-  };
-  const auto w0 = _mm_set1_epi16(static_cast<short>(bands[0].weight));
-  for (; level != simd_level::scalar && i + 16 <= last; i += 16) {
-    const __m128i vi = load(v + i);
-    __m128i a0 = _mm_mulhi_epu16(_mm_unpacklo_epi8(zero, vi), w0);
-    __m128i a1 = _mm_mulhi_epu16(_mm_unpackhi_epi8(zero, vi), w0);
-    __m128i s0 = zero;
-    __m128i s1 = zero;
-    for (std::size_t k = 1; k < bands.size(); ++k) {
-      const fixed_band& b = bands[k];
-      const std::size_t x = i - b.radius;
-      const __m128i mx = _mm_max_epu8(load(b.hi + x), load(b.hi + x + b.shift));
-      const __m128i d = _mm_subs_epu8(vi, _mm_min_epu8(load(b.lo + x), load(b.lo + x + b.shift)));
-      const auto wk = _mm_set1_epi16(static_cast<short>(b.weight));
-      a0 = _mm_add_epi16(a0, _mm_mulhi_epu16(_mm_unpacklo_epi8(zero, mx), wk));
-      a1 = _mm_add_epi16(a1, _mm_mulhi_epu16(_mm_unpackhi_epi8(zero, mx), wk));
-      s0 = _mm_add_epi16(s0, _mm_mulhi_epu16(_mm_unpacklo_epi8(zero, d), wk));
-      s1 = _mm_add_epi16(s1, _mm_mulhi_epu16(_mm_unpackhi_epi8(zero, d), wk));
-    }
-    // Excluded lanes: both sums at or below their limits (unsigned: saturating difference 0).
-    const __m128i x0 = _mm_or_si128(_mm_subs_epu16(a0, lu), _mm_subs_epu16(s0, ls));
-    const __m128i x1 = _mm_or_si128(_mm_subs_epu16(a1, lu), _mm_subs_epu16(s1, ls));
-    const __m128i ok = _mm_packs_epi16(_mm_cmpeq_epi16(x0, zero), _mm_cmpeq_epi16(x1, zero));
-    auto cand = ~static_cast<unsigned>(_mm_movemask_epi8(ok)) & 0xFFFFU;
-    while (cand != 0) {
-      out.push_back(
-          static_cast<std::uint32_t>(i + static_cast<std::size_t>(std::countr_zero(cand))));
-      cand &= cand - 1;
+  if (path == simd::path::vector) {
+    const words lu(static_cast<std::uint16_t>(std::min<std::uint32_t>(upper_limit, 65535)));
+    const words ls(static_cast<std::uint16_t>(std::min<std::uint32_t>(spread_limit, 65535)));
+    const words zero(std::uint16_t{0});
+    const words w0(bands[0].weight);
+    // (x << 8) * w / 65536 per term, as fixed_band_sums
+    const auto term = [](const words& x, const words& w) { return simd::mulhi_u16(x << 8, w); };
+    for (; i + bw <= last; i += bw) {
+      const bytes vi = bytes::load_unaligned(v + i);
+      words a0 = term(simd::widen_u8<false>(vi), w0);
+      words a1 = term(simd::widen_u8<true>(vi), w0);
+      words s0 = zero;
+      words s1 = zero;
+      for (std::size_t k = 1; k < bands.size(); ++k) {
+        const fixed_band& b = bands[k];
+        const std::size_t x = i - b.radius;
+        const bytes mx = simd::max_u8(bytes::load_unaligned(b.hi + x),
+                                      bytes::load_unaligned(b.hi + x + b.shift));
+        const bytes mn = simd::min_u8(bytes::load_unaligned(b.lo + x),
+                                      bytes::load_unaligned(b.lo + x + b.shift));
+        const bytes d = xsimd::ssub(vi, mn);
+        const words wk(b.weight);
+        a0 += term(simd::widen_u8<false>(mx), wk);
+        a1 += term(simd::widen_u8<true>(mx), wk);
+        s0 += term(simd::widen_u8<false>(d), wk);
+        s1 += term(simd::widen_u8<true>(d), wk);
+      }
+      // Excluded lanes: both sums at or below their limits (saturating differences 0).
+      const auto ok0 = (xsimd::ssub(a0, lu) | xsimd::ssub(s0, ls)) == zero;
+      const auto ok1 = (xsimd::ssub(a1, lu) | xsimd::ssub(s1, ls)) == zero;
+      std::uint64_t cand = ~simd::bits_of_halves(ok0, ok1);
+      if constexpr (bw < 64) cand &= (std::uint64_t{1} << bw) - 1;
+      for (; cand != 0; cand &= cand - 1)
+        out.push_back(
+            static_cast<std::uint32_t>(i + static_cast<std::size_t>(std::countr_zero(cand))));
     }
   }
-#endif
   for (; i < last; ++i) {
     std::uint32_t up = 0;
     std::uint32_t sp = 0;
@@ -342,45 +205,20 @@ inline void fixed_band_screen(const std::uint8_t* v, std::size_t first, std::siz
   }
 }
 
-#if defined(__x86_64__) || defined(__i386__)
-/// AVX2 body of extrema_step from `x`; returns where it stopped.
-__attribute__((target("avx2"))) inline std::size_t extrema_step_avx2(
-    const std::uint8_t* ph, const std::uint8_t* pl, std::size_t half, std::size_t x,
-    std::size_t count, std::uint8_t* h, std::uint8_t* l) noexcept {
-  // No lambdas here: they would not inherit the target attribute.
-  for (; x + 32 <= count; x += 32) {
-    const __m256i h0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ph + x));
-    const __m256i h1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ph + x + half));
-    const __m256i l0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pl + x));
-    const __m256i l1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pl + x + half));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(h + x), _mm256_max_epu8(h0, h1));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(l + x), _mm256_min_epu8(l0, l1));
-  }
-  return x;
-}
-#endif
-
 /// Sliding maxima and minima ladder step over bytes: h[x] = max(ph[x], ph[x + half]),
 /// l[x] = min(pl[x], pl[x + half]) for x < count.
 inline void extrema_step(const std::uint8_t* ph, const std::uint8_t* pl, std::size_t half,
                          std::size_t count, std::uint8_t* h, std::uint8_t* l,
-                         simd_level level = simd_level::best) noexcept {
+                         simd::path path = simd::path::vector) noexcept {
+  using bytes = simd::batch<std::uint8_t>;
+  constexpr std::size_t bw = bytes::size;
   std::size_t x = 0;
-#if defined(__x86_64__) || defined(__i386__)
-  if (level == simd_level::best && cpu_has_avx2_fma())
-    x = extrema_step_avx2(ph, pl, half, x, count, h, l);
-#endif
-#if defined(__SSE2__)
-  const auto load = [](const std::uint8_t* p) {
-    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
-  };
-  for (; level != simd_level::scalar && x + 16 <= count; x += 16) {
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(h + x),
-                     _mm_max_epu8(load(ph + x), load(ph + x + half)));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(l + x),
-                     _mm_min_epu8(load(pl + x), load(pl + x + half)));
+  for (; path == simd::path::vector && x + bw <= count; x += bw) {
+    simd::max_u8(bytes::load_unaligned(ph + x), bytes::load_unaligned(ph + x + half))
+        .store_unaligned(h + x);
+    simd::min_u8(bytes::load_unaligned(pl + x), bytes::load_unaligned(pl + x + half))
+        .store_unaligned(l + x);
   }
-#endif
   for (; x < count; ++x) {
     h[x] = std::max(ph[x], ph[x + half]);
     l[x] = std::min(pl[x], pl[x + half]);
@@ -388,19 +226,16 @@ inline void extrema_step(const std::uint8_t* ph, const std::uint8_t* pl, std::si
 }
 
 /// Exact sum of the bytes p[0, n).
-[[nodiscard]] inline std::uint64_t byte_sum(const std::uint8_t* p, std::size_t n) noexcept {
-  std::uint64_t sum = 0;
+[[nodiscard]] inline std::uint64_t byte_sum(const std::uint8_t* p, std::size_t n,
+                                            simd::path path = simd::path::vector) noexcept {
+  using bytes = simd::batch<std::uint8_t>;
+  using sums = simd::batch<std::uint64_t>;
+  constexpr std::size_t bw = bytes::size;
+  sums acc(std::uint64_t{0});
   std::size_t i = 0;
-#if defined(__SSE2__)
-  const __m128i zero = _mm_setzero_si128();
-  __m128i acc = zero;
-  for (; i + 16 <= n; i += 16)
-    acc = _mm_add_epi64(
-        acc, _mm_sad_epu8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i)), zero));
-  alignas(16) std::uint64_t lanes[2];
-  _mm_store_si128(reinterpret_cast<__m128i*>(lanes), acc);
-  sum = lanes[0] + lanes[1];
-#endif
+  for (; path == simd::path::vector && i + bw <= n; i += bw)
+    acc += simd::sum8_u8(bytes::load_unaligned(p + i));
+  std::uint64_t sum = xsimd::hadd(acc);
   for (; i < n; ++i) sum += p[i];
   return sum;
 }
@@ -413,38 +248,41 @@ struct byte_moments {
 };
 
 /// byte_moments of p[0, n) below or at `c`.
-[[nodiscard]] inline byte_moments moments_at_or_below(const std::uint8_t* p, std::size_t n,
-                                                      std::uint8_t c) noexcept {
+[[nodiscard]] inline byte_moments moments_at_or_below(
+    const std::uint8_t* p, std::size_t n, std::uint8_t c,
+    simd::path path = simd::path::vector) noexcept {
+  using bytes = simd::batch<std::uint8_t>;
+  using words = simd::batch<std::uint16_t>;
+  using sums = simd::batch<std::uint64_t>;
+  using squares = simd::batch<std::uint32_t>;
+  constexpr std::size_t bw = bytes::size;
   byte_moments m;
   std::size_t i = 0;
-#if defined(__SSE2__)
-  const __m128i zero = _mm_setzero_si128();
-  const __m128i one = _mm_set1_epi8(1);
-  const __m128i cv = _mm_set1_epi8(static_cast<char>(c));
-  while (i + 16 <= n) {
-    __m128i cnt = zero;
-    __m128i sum = zero;
-    __m128i sq = zero;  // 32-bit lanes: at most 2 * 2 * 255^2 per step, flushed every 4096 steps
-    for (std::size_t steps = 0; steps < 4096 && i + 16 <= n; ++steps, i += 16) {
-      const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i));
-      const __m128i in = _mm_cmpeq_epi8(_mm_min_epu8(b, cv), b);
-      const __m128i d = _mm_subs_epu8(cv, b);
-      cnt = _mm_add_epi64(cnt, _mm_sad_epu8(_mm_and_si128(in, one), zero));
-      sum = _mm_add_epi64(sum, _mm_sad_epu8(d, zero));
-      const __m128i dl = _mm_unpacklo_epi8(d, zero);
-      const __m128i dh = _mm_unpackhi_epi8(d, zero);
-      sq = _mm_add_epi32(sq, _mm_add_epi32(_mm_madd_epi16(dl, dl), _mm_madd_epi16(dh, dh)));
+  const bytes cv(c);
+  const bytes one(std::uint8_t{1});
+  const bytes zero(std::uint8_t{0});
+  while (path == simd::path::vector && i + bw <= n) {
+    sums cnt(std::uint64_t{0});
+    sums sum(std::uint64_t{0});
+    squares sq(std::uint32_t{0});  // at most 4 * 255^2 per lane and step: flushed every 4096
+    for (std::size_t steps = 0; steps < 4096 && i + bw <= n; ++steps, i += bw) {
+      const bytes b = bytes::load_unaligned(p + i);
+      const bytes d = xsimd::ssub(cv, b);  // 0 above c
+      cnt += simd::sum8_u8(xsimd::select(simd::at_least_u8(cv, b), one, zero));
+      sum += simd::sum8_u8(d);
+      const words dl = simd::widen_u8<false>(d);
+      const words dh = simd::widen_u8<true>(d);
+      const words ql = dl * dl;  // d^2 <= 65025 fits 16 bits
+      const words qh = dh * dh;
+      sq += simd::widen_u16<false>(ql) + simd::widen_u16<true>(ql) + simd::widen_u16<false>(qh) +
+            simd::widen_u16<true>(qh);
     }
-    alignas(16) std::uint64_t l64[2];
-    alignas(16) std::uint32_t l32[4];
-    _mm_store_si128(reinterpret_cast<__m128i*>(l64), cnt);
-    m.count += l64[0] + l64[1];
-    _mm_store_si128(reinterpret_cast<__m128i*>(l64), sum);
-    m.sum += l64[0] + l64[1];
-    _mm_store_si128(reinterpret_cast<__m128i*>(l32), sq);
-    m.sum_sq += std::uint64_t{l32[0]} + l32[1] + l32[2] + l32[3];
+    m.count += xsimd::hadd(cnt);
+    m.sum += xsimd::hadd(sum);
+    alignas(64) std::uint32_t lanes[squares::size];
+    sq.store_aligned(lanes);
+    for (const std::uint32_t v : lanes) m.sum_sq += v;
   }
-#endif
   for (; i < n; ++i) {
     if (p[i] <= c) {
       const std::uint64_t d = c - p[i];
@@ -459,25 +297,28 @@ struct byte_moments {
 /// out[i] = float(p[i]) * scale + offset for i in [0, n) (one rounding after the exact product
 /// for scale 0.5).
 inline void bytes_affine(const std::uint8_t* p, std::size_t n, float scale, float offset,
-                         float* out) noexcept {
+                         float* out, simd::path path = simd::path::vector) noexcept {
+  using bytes = simd::batch<std::uint8_t>;
+  using words = simd::batch<std::uint16_t>;
+  using floats = simd::batch<float>;
+  constexpr std::size_t bw = bytes::size;
+  constexpr std::size_t fw = floats::size;
+  const floats sc(scale);
+  const floats of(offset);
+  const auto put = [&](const simd::batch<std::uint32_t>& w32, std::size_t at) {
+    const floats f = xsimd::to_float(xsimd::bitwise_cast<simd::batch<std::int32_t>>(w32));
+    (f * sc + of).store_unaligned(out + at);
+  };
   std::size_t i = 0;
-#if defined(__SSE2__)
-  const __m128i zero = _mm_setzero_si128();
-  const __m128 sc = _mm_set1_ps(scale);
-  const __m128 of = _mm_set1_ps(offset);
-  for (; i + 16 <= n; i += 16) {
-    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i));
-    const __m128i lo = _mm_unpacklo_epi8(b, zero);
-    const __m128i hi = _mm_unpackhi_epi8(b, zero);
-    const auto put = [&](__m128i w32, std::size_t at) {
-      _mm_storeu_ps(out + at, _mm_add_ps(_mm_mul_ps(_mm_cvtepi32_ps(w32), sc), of));
-    };
-    put(_mm_unpacklo_epi16(lo, zero), i);
-    put(_mm_unpackhi_epi16(lo, zero), i + 4);
-    put(_mm_unpacklo_epi16(hi, zero), i + 8);
-    put(_mm_unpackhi_epi16(hi, zero), i + 12);
+  for (; path == simd::path::vector && i + bw <= n; i += bw) {
+    const bytes b = bytes::load_unaligned(p + i);
+    const words lo = simd::widen_u8<false>(b);
+    const words hi = simd::widen_u8<true>(b);
+    put(simd::widen_u16<false>(lo), i);
+    put(simd::widen_u16<true>(lo), i + fw);
+    put(simd::widen_u16<false>(hi), i + 2 * fw);
+    put(simd::widen_u16<true>(hi), i + 3 * fw);
   }
-#endif
   for (; i < n; ++i) out[i] = static_cast<float>(p[i]) * scale + offset;
 }
 
