@@ -11,7 +11,7 @@
 namespace cfar = radar_extract::cfar;
 namespace detail = radar_extract::cfar::detail;
 
-TEST_CASE("IS level table: x < below[c] exactly when v[x] < alpha * v[c]") {
+TEST_CASE("IS level table: x < below[c] exactly when v[x] < alpha * v[c] (<= if inclusive)") {
   for (const double alpha : {0.003, 0.075, 0.5, 1.0, 2.0}) {
     for (const auto* v : {&cfar::square_law::table(), &cfar::linear_law::table(),
                           &cfar::log_law::table(), &cfar::identity_law::table()}) {
@@ -19,6 +19,11 @@ TEST_CASE("IS level table: x < below[c] exactly when v[x] < alpha * v[c]") {
       for (std::size_t c = 0; c < 256; ++c)
         for (std::size_t x = 0; x < 256; ++x)
           REQUIRE((x < t.below[c]) == ((*v)[x] < alpha * (*v)[c]));
+      // the paper's clean cells: not above alpha*CUT
+      const detail::is_level_table clean = detail::make_is_levels(*v, alpha, true);
+      for (std::size_t c = 0; c < 256; ++c)
+        for (std::size_t x = 0; x < 256; ++x)
+          REQUIRE((x < clean.below[c]) == !((*v)[x] > alpha * (*v)[c]));
       if (t.affine) {
         for (std::size_t c = 0; c < 256; ++c)
           REQUIRE(t.below[c] == (c > t.shift ? c - t.shift : 0));
@@ -48,4 +53,9 @@ TEST_CASE("IS level table cache follows the table and alpha") {
   const auto& c = detail::is_levels(cfar::linear_law::table(), 0.075);
   CHECK(c.alpha == 0.075);
   CHECK(c.below == detail::make_is_levels(cfar::linear_law::table(), 0.075).below);
+  // the inclusive (paper) table is cached beside the strict one, not in its place
+  const auto& d = detail::is_levels(cfar::linear_law::table(), 0.075, true);
+  CHECK(d.inclusive);
+  CHECK(d.below == detail::make_is_levels(cfar::linear_law::table(), 0.075, true).below);
+  CHECK_FALSE(detail::is_levels(cfar::linear_law::table(), 0.075).inclusive);
 }
