@@ -2,9 +2,11 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -311,7 +313,7 @@ class radar_simulator {
     // The clutter field is sampled every `clutter_knot_bins_` bins (about a quarter cell).
     clutter_knot_bins_ = std::max<std::size_t>(
         4, static_cast<std::size_t>(p.clutter_cell_m / 4.0 / p.range_resolution_m));
-    row_mean_.resize(n);
+    row_mean_.resize(row_block * n);
     // The field's mean linear factor, so that clutter_floor is the mean clutter level.
     double sum = 0.0;
     const std::size_t samples = 20000;
@@ -386,11 +388,14 @@ class radar_simulator {
         const std::size_t a = dir == 0 ? idx : n_az - 1 - idx;
         const float* sig = signal_.data() + a * n_bins;
         float* sm = smear_.data() + a * n_bins;
-        const bool write = k >= warm;
-        for (std::size_t j = 0; j < n_bins; ++j) {
-          if (write) sm[j] = (dir == 0 ? 0.0F : sm[j]) + gain * acc_[j];
-          acc_[j] = acc_[j] * decay + sig[j] * (1.0F - decay);
+        float* acc = acc_.data();
+        // Branch-free inner loops (they vectorise): write, add, or only warm the accumulator.
+        if (k >= warm && dir == 0) {
+          for (std::size_t j = 0; j < n_bins; ++j) sm[j] = gain * acc[j];
+        } else if (k >= warm) {
+          for (std::size_t j = 0; j < n_bins; ++j) sm[j] += gain * acc[j];
         }
+        for (std::size_t j = 0; j < n_bins; ++j) acc[j] = acc[j] * decay + sig[j] * (1.0F - decay);
       }
     }
   }
@@ -440,18 +445,19 @@ class radar_simulator {
     const std::uint64_t speckle_base = hash_counters(seed_ ^ 0x5BEC1EULL, scan_index, s.id);
     const float* kern = nullptr;
     const int half = kernel_.half;
-    for (long ai = lo; ai <= hi; ++ai) {
-      const auto a = static_cast<std::size_t>(
-          ((ai % static_cast<long>(n_az)) + static_cast<long>(n_az)) % static_cast<long>(n_az));
+    // Azimuth index of `lo`, wrapped once; then stepped (no division per visit).
+    const long n_azl = static_cast<long>(n_az);
+    auto a = static_cast<std::size_t>(((lo % n_azl) + n_azl) % n_azl);
+    for (long ai = lo; ai <= hi; ++ai, a = a + 1 == n_az ? 0 : a + 1) {
       const Eigen::Vector2d d = (shift == nullptr ? s.position : s.position + shift[a]) -
                                 Eigen::Vector2d(poses_[a].x, poses_[a].y);
-      const double r = d.norm();
-      if (r > max_r || r < 0.3) continue;
       // Offset from the beam axis without atan2: |offset| < window is a few degrees, where
-      // atan(t) = t - t^3/3 + t^5/5 is exact to 1e-9 rad.
+      // atan(t) = t - t^3/3 + t^5/5 is exact to 1e-9 rad. Tested before the range (sqrt).
       const double along = beam_x_[a] * d.x() + beam_y_[a] * d.y();
       const double cross = beam_x_[a] * d.y() - beam_y_[a] * d.x();
       if (!(along > 0.0) || std::abs(cross) >= along * tan_window_) continue;
+      const double r = d.norm();
+      if (r > max_r || r < 0.3) continue;
       const double t = cross / along;
       const double t2 = t * t;
       const double off = t * (1.0 - t2 * (1.0 / 3.0 - t2 * 0.2));
@@ -460,8 +466,11 @@ class radar_simulator {
       // Occlusion: the sub-ray nearest to the scatterer's bearing.
       const long k = static_cast<long>(a) * occlusion_subrays +
                      static_cast<long>(std::floor((off / step + 0.5) * occlusion_subrays));
+      // k is within a few sub-rays of [0, nk): wrap by one turn, no division.
       const long nk = static_cast<long>(occ_.size());
-      if (r > occ_[static_cast<std::size_t>(((k % nk) + nk) % nk)] + occlusion_tolerance_) continue;
+      const long kw = k < 0 ? k + nk : (k >= nk ? k - nk : k);
+      const long kk = kw >= 0 && kw < nk ? kw : ((k % nk) + nk) % nk;
+      if (r > occ_[static_cast<std::size_t>(kk)] + occlusion_tolerance_) continue;
       double power = s.strength * beam_[static_cast<std::size_t>(aoff / window_ * 1024.0)];
       if (s.normal.x() != 0.0 || s.normal.y() != 0.0) {
         const double ci = std::abs(s.normal.dot(d)) / r;
@@ -600,7 +609,7 @@ class radar_simulator {
     }
     if (knots_per_row_ == 0) return;
     // Mean of 10^(s v / 10) for v the interpolated value noise: normalise empirically once.
-    const double s = p.clutter_spread_db / 10.0;
+    const double s_ln10 = p.clutter_spread_db / 10.0 * std::numbers::ln10;  // 10^(s v) = e^(..)
     for (std::size_t a = 0; a < n_az; ++a) {
       for (std::size_t k = 0; k < knots_per_row_; ++k) {
         const double r =
@@ -608,53 +617,97 @@ class radar_simulator {
         const double x = poses_[a].x + r * beam_x_[a];
         const double y = poses_[a].y + r * beam_y_[a];
         field_[a * knots_per_row_ + k] =
-            static_cast<float>(std::pow(10.0, s * clutter_value(x, y)) * field_norm_);
+            static_cast<float>(std::exp(s_ln10 * clutter_value(x, y)) * field_norm_);
       }
     }
   }
 
+  /// Rows are rendered in blocks of this many azimuths: the blooming tail is a serial
+  /// recursion along range, and running the block's rows side by side hides its latency.
+  static constexpr std::size_t row_block = 8;
+
   void render_rows(std::uint64_t scan_index, polar_scan<std::uint8_t>& out) {
     const auto& p = profile_;
+    const std::size_t n_az = p.azimuth_count;
     const std::size_t n_bins = p.bin_count;
+    row_mean_.resize(row_block * n_bins);
+    // n_az >= 8 (validated): the last block overlaps the one before; rows rendered twice come
+    // out the same (every row depends only on its own inputs).
+    for (std::size_t b = 0; b < n_az; b += row_block) {
+      const std::size_t a0 = std::min(b, n_az - row_block);
+      row_rng_.clear();
+      for (std::size_t r = 0; r < row_block; ++r) {
+        row_rng_.emplace_back(hash_counters(seed_, scan_index, a0 + r, 0x0015E));
+        row_noise_mean(a0 + r, row_rng_[r], row_mean_.data() + r * n_bins);
+      }
+      add_blooming(a0);
+      for (std::size_t r = 0; r < row_block; ++r)
+        quantise_row(a0 + r, row_rng_[r], row_mean_.data() + r * n_bins, out.row(a0 + r).data());
+    }
+  }
+
+  /// Row `a`'s noise mean per bin: thermal floor times the azimuth gain, an interference line
+  /// (drawn first from the row's stream), plus the clutter field.
+  void row_noise_mean(std::size_t a, random_stream& rng, float* mean) const {
+    const auto& p = profile_;
+    const std::size_t n_bins = p.bin_count;
+    float extra = 0.0F;
+    if (p.interference_probability > 0.0 && rng.uniform() < p.interference_probability) {
+      const double level = rng.uniform(p.interference_min_byte, p.interference_max_byte);
+      extra = static_cast<float>(std::pow(10.0, level / 20.0));
+    }
+    const float gain = gain_[a];
+    for (std::size_t j = 0; j < n_bins; ++j) mean[j] = noise_[j] * gain + extra;
+    if (knots_per_row_ == 0) return;
+    // Linear interpolation between the field's knots, one knot interval at a time.
+    const float* f = field_.data() + a * knots_per_row_;
+    const float inv = 1.0F / static_cast<float>(clutter_knot_bins_);
+    for (std::size_t k = 0, j0 = 0; j0 < n_bins; ++k, j0 += clutter_knot_bins_) {
+      const float f0 = f[k], df = f[k + 1] - f[k];
+      const std::size_t j1 = std::min(n_bins, j0 + clutter_knot_bins_);
+      for (std::size_t j = j0; j < j1; ++j) {
+        const float u = static_cast<float>(j - j0) * inv;
+        mean[j] += clutter_[j] * (f0 + u * df);
+      }
+    }
+  }
+
+  /// Blooming: an exponential tail of earlier returns, fluctuating like noise, added to the
+  /// noise mean of the block's rows (starting at azimuth `a0`), their recursions side by side.
+  void add_blooming(std::size_t a0) {
+    const std::size_t n_bins = profile_.bin_count;
+    const float gain = tail_gain_, decay = tail_decay_;
+    const float* sig = signal_.data() + a0 * n_bins;
+    float* mean = row_mean_.data();
+    std::array<float, row_block> tail{};
+    for (std::size_t j = 0; j < n_bins; ++j) {
+      for (std::size_t r = 0; r < row_block; ++r) {
+        mean[r * n_bins + j] += gain * tail[r];
+        tail[r] = tail[r] * decay + sig[r * n_bins + j];
+      }
+    }
+  }
+
+  /// Row `a`'s bytes: speckled noise mean plus the signal and its far sidelobes, receiver
+  /// compression, quantisation.
+  void quantise_row(std::size_t a, random_stream& rng, const float* mean, std::uint8_t* row) const {
+    const std::size_t n_bins = profile_.bin_count;
     const auto& expo = detail::exponential_table();
     const auto& q = detail::quantiser::instance();
-    for (std::size_t a = 0; a < p.azimuth_count; ++a) {
-      random_stream rng(hash_counters(seed_, scan_index, a, 0x0015E));
-      const float* sig = signal_.data() + a * n_bins;
-      const float* sm = smeared_ ? smear_.data() + a * n_bins : zeros_.data();
-      auto row = out.row(a);
-      float extra = 0.0F;
-      if (p.interference_probability > 0.0 && rng.uniform() < p.interference_probability) {
-        const double level = rng.uniform(p.interference_min_byte, p.interference_max_byte);
-        extra = static_cast<float>(std::pow(10.0, level / 20.0));
-      }
-      // This row's noise mean: thermal floor times the azimuth gain, plus clutter.
-      float* mean = row_mean_.data();
-      for (std::size_t j = 0; j < n_bins; ++j) mean[j] = noise_[j] * gain_[a] + extra;
-      if (knots_per_row_ > 0) {
-        const float* f = field_.data() + a * knots_per_row_;
-        const float inv = 1.0F / static_cast<float>(clutter_knot_bins_);
-        for (std::size_t j = 0; j < n_bins; ++j) {
-          const std::size_t k = j / clutter_knot_bins_;
-          const float u = static_cast<float>(j - k * clutter_knot_bins_) * inv;
-          mean[j] += clutter_[j] * (f[k] + u * (f[k + 1] - f[k]));
-        }
-      }
-      float tail = 0.0F;
-      std::size_t j = 0;
-      while (j < n_bins) {
-        std::uint64_t bits = rng.next_u64();
-        for (int k = 0; k < 5 && j < n_bins; ++k, ++j) {
-          const float e = expo[static_cast<std::size_t>(bits & 0xFFFU)];
-          bits >>= 12U;
-          // Blooming: an exponential tail of earlier returns, fluctuating like noise.
-          float power = (mean[j] + tail_gain_ * tail) * e + sig[j] + sm[j];
-          tail = tail * tail_decay_ + sig[j];
-          // Receiver compression near full scale.
-          if (saturation_power_ > 0.0F && power > 0.01F * saturation_power_)
-            power = power * saturation_power_ / (power + saturation_power_);
-          row[j] = q.byte_of(power);
-        }
+    const float* sig = signal_.data() + a * n_bins;
+    const float* sm = smeared_ ? smear_.data() + a * n_bins : zeros_.data();
+    const float sat = saturation_power_;
+    const float compress_above = sat > 0.0F ? 0.01F * sat : std::numeric_limits<float>::max();
+    std::size_t j = 0;
+    while (j < n_bins) {
+      std::uint64_t bits = rng.next_u64();
+      for (int k = 0; k < 5 && j < n_bins; ++k, ++j) {
+        const float e = expo[static_cast<std::size_t>(bits & 0xFFFU)];
+        bits >>= 12U;
+        float power = mean[j] * e + sig[j] + sm[j];
+        // Receiver compression near full scale.
+        if (power > compress_above) power = power * sat / (power + sat);
+        row[j] = q.byte_of(power);
       }
     }
   }
@@ -679,10 +732,11 @@ class radar_simulator {
   std::vector<double> beam_;
   std::vector<double> loss_;
   std::vector<float> noise_;
-  std::vector<float> clutter_;  ///< mean clutter power per bin (before the field)
-  std::vector<float> field_;    ///< per scan: clutter field factor per (azimuth, knot)
-  std::vector<float> gain_;     ///< per scan: receiver gain per azimuth
-  std::vector<float> row_mean_;
+  std::vector<float> clutter_;          ///< mean clutter power per bin (before the field)
+  std::vector<float> field_;            ///< per scan: clutter field factor per (azimuth, knot)
+  std::vector<float> gain_;             ///< per scan: receiver gain per azimuth
+  std::vector<float> row_mean_;         ///< noise mean of one block of rows
+  std::vector<random_stream> row_rng_;  ///< noise streams of one block of rows
   std::size_t clutter_knot_bins_ = 8;
   std::size_t knots_per_row_ = 0;
   double field_norm_ = 1.0;
