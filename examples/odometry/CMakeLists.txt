@@ -16,6 +16,24 @@ set_tests_properties(odometry_sim_short PROPERTIES LABELS "odometry" TIMEOUT 600
                      PASS_REGULAR_EXPRESSION "frame-to-frame error")
 
 
+# The azimuth-smear heading bias (docs/odometry.md, "The Oxford heading bias"): the whole
+# sim-F2-short drive (77 scans, one 90 deg left turn) must end within 1 deg of the ground
+# truth's heading (+0.20 deg measured), and the same drive with the insertion order reversed,
+# which keeps every voxel's point at the late end of its smear, must not (+4.2 deg): the
+# simulator smears targets over the beam like the real sensor, so a change of the map's point
+# choice that brings the bias back fails here. About 15 s each in Release: labelled "long".
+add_test(NAME odometry_sim_heading
+         COMMAND odometry --dataset sim-F2-short --extractor kstrong --preset paper-F2
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/sim_heading.tum" --format tum --quiet
+                 --max-end-heading-error-deg 1.0)
+set_tests_properties(odometry_sim_heading PROPERTIES LABELS "odometry;long" TIMEOUT 900)
+add_test(NAME odometry_sim_heading_latest_azimuth
+         COMMAND odometry --dataset sim-F2-short --extractor kstrong --preset paper-F2
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/sim_heading_latest.tum" --format tum --quiet
+                 --param icp.map_insert_order=latest_azimuth --max-end-heading-error-deg 1.0)
+set_tests_properties(odometry_sim_heading_latest_azimuth PROPERTIES LABELS "odometry;long"
+                     TIMEOUT 900 PASS_REGULAR_EXPRESSION "FAILED: end heading error")
+
 # Issue 6's simulated target: K-strongest (paper-F2) over the first sim-F2 testing sequence
 # (493 scans, ~1 km) must reach a KITTI translational error of at most 1.6 % (was 1.0 %: since
 # sim-F2 gained the real sensor's ground clutter, receiver gain spread and vehicle returns,

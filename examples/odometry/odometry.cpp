@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Radar odometry: an extractor + continuous-time ICP over a sequence"};
   std::string dataset, extractor, preset, out, format = "tum", plot;
   std::vector<std::string> params;
-  std::optional<double> max_kitti_percent;
+  std::optional<double> max_kitti_percent, max_end_heading_error_deg;
   bool quiet = false, per_scan = false, skip_bad_scans = false;
   app.add_option("--dataset", dataset, std::string(re::io::dataset_spec_forms))->required();
   app.add_option("--extractor", extractor, "registry name (kstrong, ca, cfear, ...)")->required();
@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
   app.add_option("--plot", plot, "SVG of the estimate over the ground truth");
   program::add_real(app, "--max-kitti-percent", max_kitti_percent, re::positive,
                     "exit non-zero if the KITTI translational error exceeds this (checks)");
+  program::add_real(app, "--max-end-heading-error-deg", max_end_heading_error_deg, re::positive,
+                    "exit non-zero if the end heading (in the first frame) is farther than this "
+                    "from the ground truth's (checks)");
   app.add_flag("--skip-bad-scans", skip_bad_scans,
                "skip a scan that cannot be read (reported) instead of stopping");
   app.add_flag("--quiet", quiet, "no progress lines");
@@ -265,6 +268,16 @@ int main(int argc, char** argv) {
           "({:.2f}, {:.2f}, {:.2f} deg)\n",
           e_end.x, e_end.y, e_end.theta * 180.0 / std::numbers::pi, g_end.x, g_end.y,
           g_end.theta * 180.0 / std::numbers::pi);
+      const double end_heading_error_deg =
+          std::remainder(e_end.theta - g_end.theta, 2.0 * std::numbers::pi) * 180.0 /
+          std::numbers::pi;
+      fmt::print("end heading error: {:+.2f} deg\n", end_heading_error_deg);
+      if (max_end_heading_error_deg &&
+          std::abs(end_heading_error_deg) > *max_end_heading_error_deg) {
+        fmt::print("FAILED: end heading error |{:.2f}| deg > {:.2f} deg\n", end_heading_error_deg,
+                   *max_end_heading_error_deg);
+        rc = 1;
+      }
       fmt::print("frame-to-frame error: {:.2f} cm, {:.4f} deg (mean over {} pairs)\n",
                  100.0 * sum_t / n, sum_r / n * 180.0 / std::numbers::pi, gt.size() - 1);
       // KITTI drift, radar-style: first frames every 4 scans (1 s at 4 Hz, as pyboreas 2D).
@@ -299,7 +312,7 @@ int main(int argc, char** argv) {
       }
     } else {
       fmt::print("no ground truth: errors not computed\n");
-      if (max_kitti_percent) rc = 1;
+      if (max_kitti_percent || max_end_heading_error_deg) rc = 1;
     }
     return rc;
   });
