@@ -231,7 +231,7 @@ void cen2018::extract(const polar_scan_view<Sample>& scan, point_cloud& out) con
       if (i >= block_end) {
         block_first = i;
         block_end = i + block;
-        detail::symmetric_blur(qf + mu + i, block, wf.data(), mu, ws.pf.data());
+        detail::blur16(qf + mu + i, wf.data(), mu, ws.pf.data());
         pass = detail::bound_mask16(qf + mu + i, ws.pf.data(), margin_f, h_f, bound_limit);
       }
       if ((pass >> (i - block_first) & 1U) == 0) continue;

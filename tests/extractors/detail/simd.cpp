@@ -13,7 +13,7 @@ namespace ex = radar_extract::extractors;
 namespace simd = radar_extract::detail::simd;
 
 namespace {
-constexpr simd::path all_levels[] = {simd::path::scalar, simd::path::vector};
+constexpr simd::path all_levels[] = {simd::path::scalar, simd::path::vector, simd::path::best};
 }  // namespace
 
 namespace {
@@ -187,6 +187,27 @@ TEST_CASE("symmetric_blur rounds alike on the vector loop and the scalar tail") 
   }
 }
 
+TEST_CASE("blur16 is the symmetric blur of 16 cells on every path") {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(-60.0F, 90.0F);
+  for (const std::size_t mu : {1UL, 2UL, 9UL, 30UL}) {
+    std::vector<float> c(16 + 2 * mu);
+    for (auto& x : c) x = u(rng);
+    std::vector<float> w(mu + 1);
+    for (std::size_t k = 0; k <= mu; ++k) w[k] = 1.0F / static_cast<float>(2 * k + 3);
+    std::vector<float> ref(16);
+    ex::detail::symmetric_blur(c.data() + mu, 16, w.data(), mu, ref.data(), simd::path::scalar);
+    for (const auto level : all_levels) {
+      std::vector<float> out(16);
+      ex::detail::blur16(c.data() + mu, w.data(), mu, out.data(), level);
+      if (level != simd::path::best) CHECK(out == ref);  // the batch loop rounds as the tail
+      for (std::size_t i = 0; i < 16; ++i)               // AVX2+FMA: two chains and fused rounding
+        CHECK(static_cast<double>(out[i]) ==
+              doctest::Approx(static_cast<double>(ref[i])).epsilon(1e-5));
+    }
+  }
+}
+
 TEST_CASE("bound_mask16 flags the cells whose attenuation bound exceeds the limit") {
   std::mt19937 rng(8);
   std::uniform_real_distribution<float> u(-30.0F, 60.0F);
@@ -200,8 +221,10 @@ TEST_CASE("bound_mask16 flags the cells whose attenuation bound exceeds the limi
     const float h = 1.0F / (2.0F * 9.0F);
     const float limit = 8.0F;
     // the same float expression on both paths: the same bits
-    CHECK(ex::detail::bound_mask16(q.data(), p.data(), margin, h, limit, simd::path::scalar) ==
-          ex::detail::bound_mask16(q.data(), p.data(), margin, h, limit, simd::path::vector));
+    const std::uint32_t scalar =
+        ex::detail::bound_mask16(q.data(), p.data(), margin, h, limit, simd::path::scalar);
+    for (const auto level : all_levels)
+      CHECK(ex::detail::bound_mask16(q.data(), p.data(), margin, h, limit, level) == scalar);
     for (const auto level : all_levels) {
       const std::uint32_t mask =
           ex::detail::bound_mask16(q.data(), p.data(), margin, h, limit, level);

@@ -7,10 +7,12 @@
 // once here (bits.hpp, bytes.hpp).
 //
 // `arch` is xsimd's default architecture of the translation unit: SSE2 in the library's
-// baseline x86-64 build, AVX2 when a user compiles with -mavx2 / -march=native. There is no
-// run-time dispatch to AVX2: xsimd 8.1 declares its AVX2 batch types only when the TU is
-// compiled with __AVX2__, so a `target("avx2")` function cannot hold one, and the former
-// hand-written AVX2 copies of four kernels were not measurably faster than their SSE2 form
+// baseline x86-64 build (no -march flag: users' binaries run on any x86-64), AVX2 when a user
+// compiles with -mavx2 / -march=native. xsimd 8.1 declares its AVX2 batch types only when the
+// TU is compiled with __AVX2__, so a `target("avx2")` function cannot hold one: the few AVX2
+// variants that measurably pay (Cen 2018's blur, bound, band screen and extrema ladder,
+// extractors/detail/simd.hpp) are written in intrinsics and chosen at run time
+// (cpu_has_avx2_fma, path::best); every other kernel has its batch loop only
 // (docs/performance.md, "SIMD").
 #include <cstddef>
 
@@ -42,8 +44,9 @@ using batch128 = xsimd::batch<T, arch128>;
 template <class T>
 inline constexpr std::size_t lanes = batch<T>::size;
 
-/// Which loop of a kernel runs: the vector loop (then the scalar tail), or the scalar tail
-/// over the whole range (tests compare the two).
-enum class path { scalar, vector };
+/// Which loop of a kernel runs: the run-time best (an AVX2 variant where the kernel has one
+/// and the CPU runs it, else the batch loop), the batch loop (then the scalar tail), or the
+/// scalar tail over the whole range. Kernels default to the best; tests compare all three.
+enum class path { scalar, vector, best };
 
 }  // namespace radar_extract::detail::simd

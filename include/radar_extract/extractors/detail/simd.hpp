@@ -2,8 +2,12 @@
 #pragma once
 
 // The extractors layer's vector kernels (K-strongest, Cen 2018), each written once over the
-// toolkit's batches (detail/simd/) with its scalar tail; `simd::path::scalar` runs the tail
-// over the whole range, which the tests compare with the vector loop.
+// toolkit's batches (detail/simd/) with its scalar tail. Four Cen 2018 kernels also have an
+// AVX2 variant of their vector loop, chosen at run time (`simd::path::best`): measured,
+// Cen 2018 takes 1.65 ms per Oxford scan without them and 1.32 ms with them
+// (docs/performance.md, "SIMD"), and xsimd 8.1 has no AVX2 batch in the library's baseline
+// x86-64 build, so these loops are written in AVX2 intrinsics. `simd::path::vector` runs
+// the batch loop and `simd::path::scalar` the tail alone; the tests compare all three.
 #include <algorithm>
 #include <bit>
 #include <cstddef>
@@ -14,6 +18,11 @@
 #include <radar_extract/detail/simd/batch.hpp>
 #include <radar_extract/detail/simd/bits.hpp>
 #include <radar_extract/detail/simd/bytes.hpp>
+#include <radar_extract/detail/simd/cpu.hpp>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace radar_extract::extractors::detail {
 
@@ -28,7 +37,7 @@ namespace simd = radar_extract::detail::simd;
   constexpr std::size_t w = batch::size;
   const batch threshold(t);
   std::size_t i = 0;
-  for (; path == simd::path::vector && i + w <= n; i += w) {
+  for (; path != simd::path::scalar && i + w <= n; i += w) {
     if (xsimd::any(simd::at_least_u8(batch::load_unaligned(p + i), threshold))) break;
   }
   for (; i < n; ++i) {
@@ -47,7 +56,7 @@ inline void symmetric_blur(const float* c, std::size_t n, const float* w, std::s
   constexpr std::size_t bw = batch::size;
   constexpr std::size_t blk = 4 * bw;
   std::size_t i = 0;
-  for (; path == simd::path::vector && i + blk <= n; i += blk) {
+  for (; path != simd::path::scalar && i + blk <= n; i += blk) {
     const float* p = c + i;
     const batch w0(w[0]);
     batch a0 = w0 * batch::load_unaligned(p);
@@ -76,6 +85,51 @@ inline void symmetric_blur(const float* c, std::size_t n, const float* w, std::s
   }
 }
 
+#if defined(__x86_64__) || defined(__i386__)
+/// AVX2+FMA blur of 16 cells (same sum as symmetric_blur up to float rounding: FMA and the
+/// split of the taps into two chains round differently).
+__attribute__((target("avx2,fma"))) inline void blur16_avx2(const float* c, const float* w,
+                                                            std::size_t mu, float* dst) noexcept {
+  const __m256 w0 = _mm256_set1_ps(w[0]);
+  __m256 a0 = _mm256_mul_ps(w0, _mm256_loadu_ps(c));
+  __m256 a1 = _mm256_mul_ps(w0, _mm256_loadu_ps(c + 8));
+  __m256 b0 = _mm256_setzero_ps();
+  __m256 b1 = _mm256_setzero_ps();
+  std::size_t k = 1;
+  for (; k + 1 <= mu; k += 2) {  // two chains per half: FMA latency, not throughput, binds
+    const __m256 wk = _mm256_set1_ps(w[k]);
+    const __m256 wl = _mm256_set1_ps(w[k + 1]);
+    const float* lo = c - k;
+    const float* hi = c + k;
+    a0 = _mm256_fmadd_ps(wk, _mm256_add_ps(_mm256_loadu_ps(lo), _mm256_loadu_ps(hi)), a0);
+    a1 = _mm256_fmadd_ps(wk, _mm256_add_ps(_mm256_loadu_ps(lo + 8), _mm256_loadu_ps(hi + 8)), a1);
+    b0 = _mm256_fmadd_ps(wl, _mm256_add_ps(_mm256_loadu_ps(lo - 1), _mm256_loadu_ps(hi + 1)), b0);
+    b1 = _mm256_fmadd_ps(wl, _mm256_add_ps(_mm256_loadu_ps(lo + 7), _mm256_loadu_ps(hi + 9)), b1);
+  }
+  if (k <= mu) {
+    const __m256 wk = _mm256_set1_ps(w[k]);
+    a0 = _mm256_fmadd_ps(wk, _mm256_add_ps(_mm256_loadu_ps(c - k), _mm256_loadu_ps(c + k)), a0);
+    a1 = _mm256_fmadd_ps(wk, _mm256_add_ps(_mm256_loadu_ps(c + 8 - k), _mm256_loadu_ps(c + 8 + k)),
+                         a1);
+  }
+  _mm256_storeu_ps(dst, _mm256_add_ps(a0, b0));
+  _mm256_storeu_ps(dst + 8, _mm256_add_ps(a1, b1));
+}
+#endif
+
+/// symmetric_blur of exactly 16 cells, on AVX2+FMA when the CPU has it (path::best). Only
+/// a pre-screen uses it, so the rounding may differ between machines; the error bound does not.
+inline void blur16(const float* c, const float* w, std::size_t mu, float* dst,
+                   simd::path path = simd::path::best) noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  if (path == simd::path::best && simd::cpu_has_avx2_fma()) {
+    blur16_avx2(c, w, mu, dst);
+    return;
+  }
+#endif
+  symmetric_blur(c, 16, w, mu, dst, path == simd::path::scalar ? path : simd::path::vector);
+}
+
 /// Cen 2018 attenuation bound of one cell (V = float) or of a batch of cells, in float: with
 /// x1 = max(q - p + margin, 0) and x2 = max(p + margin, 0), `x1 min(1, x1^2 h) + x2 min(1,
 /// x2^2 h)` (h = 1 / (2 sigma_q^2)); the same expression in the same order for both.
@@ -95,15 +149,47 @@ template <class V>
   }
 }
 
+#if defined(__x86_64__) || defined(__i386__)
+/// AVX2 body of bound_mask16.
+__attribute__((target("avx2"))) inline std::uint32_t bound_mask16_avx2(const float* q,
+                                                                       const float* p, float margin,
+                                                                       float h,
+                                                                       float limit) noexcept {
+  const __m256 m = _mm256_set1_ps(margin);
+  const __m256 hh = _mm256_set1_ps(h);
+  const __m256 one = _mm256_set1_ps(1.0F);
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 lim = _mm256_set1_ps(limit);
+  std::uint32_t mask = 0;
+  for (std::size_t t = 0; t < 16; t += 8) {
+    const __m256 qv = _mm256_loadu_ps(q + t);
+    const __m256 pv = _mm256_loadu_ps(p + t);
+    const __m256 x1 = _mm256_max_ps(_mm256_add_ps(_mm256_sub_ps(qv, pv), m), zero);
+    const __m256 x2 = _mm256_max_ps(_mm256_add_ps(pv, m), zero);
+    const __m256 f1 =
+        _mm256_mul_ps(x1, _mm256_min_ps(one, _mm256_mul_ps(_mm256_mul_ps(x1, x1), hh)));
+    const __m256 f2 =
+        _mm256_mul_ps(x2, _mm256_min_ps(one, _mm256_mul_ps(_mm256_mul_ps(x2, x2), hh)));
+    const __m256 gt = _mm256_cmp_ps(_mm256_add_ps(f1, f2), lim, _CMP_GT_OQ);
+    mask |= static_cast<std::uint32_t>(_mm256_movemask_ps(gt)) << t;
+  }
+  return mask;
+}
+#endif
+
 /// Bit t of the result (t < 16) is set when attenuation_bound(q[t], p[t], ...) > limit.
 [[nodiscard]] inline std::uint32_t bound_mask16(const float* q, const float* p, float margin,
                                                 float h, float limit,
-                                                simd::path path = simd::path::vector) noexcept {
+                                                simd::path path = simd::path::best) noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  if (path == simd::path::best && simd::cpu_has_avx2_fma())
+    return bound_mask16_avx2(q, p, margin, h, limit);
+#endif
   using batch = simd::batch<float>;
   constexpr std::size_t bw = batch::size;
   static_assert(16 % bw == 0 || bw > 16);
   std::uint64_t mask = 0;
-  if (path == simd::path::vector && bw <= 16) {
+  if (path != simd::path::scalar && bw <= 16) {
     const batch m(margin);
     const batch hh(h);
     const batch lim(limit);
@@ -133,7 +219,7 @@ struct fixed_band {
 inline void fixed_band_sums(const std::uint8_t* v, std::size_t i,
                             const std::vector<fixed_band>& bands, std::uint32_t& upper,
                             std::uint32_t& spread) noexcept {
-  // floor((x << 8) * weight / 65536) per term, as _mm_mulhi_epu16 rounds.
+  // floor((x << 8) * weight / 65536) per term, as simd::mulhi_u16 rounds.
   const auto term = [](unsigned x, std::uint16_t w) { return ((x << 8) * w) >> 16; };
   upper = term(v[i], bands[0].weight);
   spread = 0;
@@ -147,6 +233,54 @@ inline void fixed_band_sums(const std::uint8_t* v, std::size_t i,
   }
 }
 
+#if defined(__x86_64__) || defined(__i386__)
+/// AVX2 body of fixed_band_screen: 32 cells per step from `i`; returns where it stopped.
+__attribute__((target("avx2"))) inline std::size_t fixed_band_screen_avx2(
+    const std::uint8_t* v, std::size_t i, std::size_t last, const std::vector<fixed_band>& bands,
+    std::uint16_t upper_limit, std::uint16_t spread_limit, std::vector<std::uint32_t>& out) {
+  const __m256i zero = _mm256_setzero_si256();
+  const __m256i lu = _mm256_set1_epi16(static_cast<short>(upper_limit));
+  const __m256i ls = _mm256_set1_epi16(static_cast<short>(spread_limit));
+  const __m256i w0 = _mm256_set1_epi16(static_cast<short>(bands[0].weight));
+  for (; i + 32 <= last; i += 32) {
+    const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(v + i));
+    // In-lane unpacks: a0 holds cells 0-7 and 16-23, a1 cells 8-15 and 24-31; the in-lane
+    // pack at the end restores cell order.
+    __m256i a0 = _mm256_mulhi_epu16(_mm256_unpacklo_epi8(zero, vi), w0);
+    __m256i a1 = _mm256_mulhi_epu16(_mm256_unpackhi_epi8(zero, vi), w0);
+    __m256i s0 = zero;
+    __m256i s1 = zero;
+    for (std::size_t k = 1; k < bands.size(); ++k) {
+      const fixed_band& b = bands[k];
+      const std::size_t x = i - b.radius;
+      const __m256i mx =
+          _mm256_max_epu8(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.hi + x)),
+                          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.hi + x + b.shift)));
+      const __m256i mn =
+          _mm256_min_epu8(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.lo + x)),
+                          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.lo + x + b.shift)));
+      const __m256i d = _mm256_subs_epu8(vi, mn);
+      const __m256i wk = _mm256_set1_epi16(static_cast<short>(b.weight));
+      a0 = _mm256_add_epi16(a0, _mm256_mulhi_epu16(_mm256_unpacklo_epi8(zero, mx), wk));
+      a1 = _mm256_add_epi16(a1, _mm256_mulhi_epu16(_mm256_unpackhi_epi8(zero, mx), wk));
+      s0 = _mm256_add_epi16(s0, _mm256_mulhi_epu16(_mm256_unpacklo_epi8(zero, d), wk));
+      s1 = _mm256_add_epi16(s1, _mm256_mulhi_epu16(_mm256_unpackhi_epi8(zero, d), wk));
+    }
+    const __m256i x0 = _mm256_or_si256(_mm256_subs_epu16(a0, lu), _mm256_subs_epu16(s0, ls));
+    const __m256i x1 = _mm256_or_si256(_mm256_subs_epu16(a1, lu), _mm256_subs_epu16(s1, ls));
+    const __m256i ok =
+        _mm256_packs_epi16(_mm256_cmpeq_epi16(x0, zero), _mm256_cmpeq_epi16(x1, zero));
+    auto cand = ~static_cast<std::uint32_t>(_mm256_movemask_epi8(ok));
+    while (cand != 0) {
+      out.push_back(
+          static_cast<std::uint32_t>(i + static_cast<std::size_t>(std::countr_zero(cand))));
+      cand &= cand - 1;
+    }
+  }
+  return i;
+}
+#endif
+
 /// Cen 2018 band screen of the 8-bit cells [first, last) of `v`: appends (ascending) each cell i
 /// whose fixed-point sums exceed a limit, `upper(i) > upper_limit` or `spread(i) >
 /// spread_limit`, where upper = sum_k floor(256 w_k max_k) and spread = sum_{k>=1} floor(256 w_k
@@ -155,14 +289,20 @@ inline void fixed_band_sums(const std::uint8_t* v, std::size_t i,
 inline void fixed_band_screen(const std::uint8_t* v, std::size_t first, std::size_t last,
                               const std::vector<fixed_band>& bands, std::uint32_t upper_limit,
                               std::uint32_t spread_limit, std::vector<std::uint32_t>& out,
-                              simd::path path = simd::path::vector) {
+                              simd::path path = simd::path::best) {
   using bytes = simd::batch<std::uint8_t>;
   using words = simd::batch<std::uint16_t>;
   constexpr std::size_t bw = bytes::size;
   std::size_t i = first;
-  if (path == simd::path::vector) {
-    const words lu(static_cast<std::uint16_t>(std::min<std::uint32_t>(upper_limit, 65535)));
-    const words ls(static_cast<std::uint16_t>(std::min<std::uint32_t>(spread_limit, 65535)));
+  const auto lu16 = static_cast<std::uint16_t>(std::min<std::uint32_t>(upper_limit, 65535));
+  const auto ls16 = static_cast<std::uint16_t>(std::min<std::uint32_t>(spread_limit, 65535));
+#if defined(__x86_64__) || defined(__i386__)
+  if (path == simd::path::best && simd::cpu_has_avx2_fma())
+    i = fixed_band_screen_avx2(v, i, last, bands, lu16, ls16, out);
+#endif
+  if (path != simd::path::scalar) {
+    const words lu(lu16);
+    const words ls(ls16);
     const words zero(std::uint16_t{0});
     const words w0(bands[0].weight);
     // (x << 8) * w / 65536 per term, as fixed_band_sums
@@ -205,15 +345,37 @@ inline void fixed_band_screen(const std::uint8_t* v, std::size_t first, std::siz
   }
 }
 
+#if defined(__x86_64__) || defined(__i386__)
+/// AVX2 body of extrema_step from `x`; returns where it stopped.
+__attribute__((target("avx2"))) inline std::size_t extrema_step_avx2(
+    const std::uint8_t* ph, const std::uint8_t* pl, std::size_t half, std::size_t x,
+    std::size_t count, std::uint8_t* h, std::uint8_t* l) noexcept {
+  // No lambdas here: they would not inherit the target attribute.
+  for (; x + 32 <= count; x += 32) {
+    const __m256i h0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ph + x));
+    const __m256i h1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ph + x + half));
+    const __m256i l0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pl + x));
+    const __m256i l1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pl + x + half));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(h + x), _mm256_max_epu8(h0, h1));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(l + x), _mm256_min_epu8(l0, l1));
+  }
+  return x;
+}
+#endif
+
 /// Sliding maxima and minima ladder step over bytes: h[x] = max(ph[x], ph[x + half]),
 /// l[x] = min(pl[x], pl[x + half]) for x < count.
 inline void extrema_step(const std::uint8_t* ph, const std::uint8_t* pl, std::size_t half,
                          std::size_t count, std::uint8_t* h, std::uint8_t* l,
-                         simd::path path = simd::path::vector) noexcept {
+                         simd::path path = simd::path::best) noexcept {
   using bytes = simd::batch<std::uint8_t>;
   constexpr std::size_t bw = bytes::size;
   std::size_t x = 0;
-  for (; path == simd::path::vector && x + bw <= count; x += bw) {
+#if defined(__x86_64__) || defined(__i386__)
+  if (path == simd::path::best && simd::cpu_has_avx2_fma())
+    x = extrema_step_avx2(ph, pl, half, x, count, h, l);
+#endif
+  for (; path != simd::path::scalar && x + bw <= count; x += bw) {
     simd::max_u8(bytes::load_unaligned(ph + x), bytes::load_unaligned(ph + x + half))
         .store_unaligned(h + x);
     simd::min_u8(bytes::load_unaligned(pl + x), bytes::load_unaligned(pl + x + half))
@@ -233,9 +395,9 @@ inline void extrema_step(const std::uint8_t* ph, const std::uint8_t* pl, std::si
   constexpr std::size_t bw = bytes::size;
   sums acc(std::uint64_t{0});
   std::size_t i = 0;
-  for (; path == simd::path::vector && i + bw <= n; i += bw)
+  for (; path != simd::path::scalar && i + bw <= n; i += bw)
     acc += simd::sum8_u8(bytes::load_unaligned(p + i));
-  std::uint64_t sum = xsimd::hadd(acc);
+  std::uint64_t sum = simd::reduce_sum_u64(acc);
   for (; i < n; ++i) sum += p[i];
   return sum;
 }
@@ -261,7 +423,7 @@ struct byte_moments {
   const bytes cv(c);
   const bytes one(std::uint8_t{1});
   const bytes zero(std::uint8_t{0});
-  while (path == simd::path::vector && i + bw <= n) {
+  while (path != simd::path::scalar && i + bw <= n) {
     sums cnt(std::uint64_t{0});
     sums sum(std::uint64_t{0});
     squares sq(std::uint32_t{0});  // at most 4 * 255^2 per lane and step: flushed every 4096
@@ -277,8 +439,8 @@ struct byte_moments {
       sq += simd::widen_u16<false>(ql) + simd::widen_u16<true>(ql) + simd::widen_u16<false>(qh) +
             simd::widen_u16<true>(qh);
     }
-    m.count += xsimd::hadd(cnt);
-    m.sum += xsimd::hadd(sum);
+    m.count += simd::reduce_sum_u64(cnt);
+    m.sum += simd::reduce_sum_u64(sum);
     alignas(64) std::uint32_t lanes[squares::size];
     sq.store_aligned(lanes);
     for (const std::uint32_t v : lanes) m.sum_sq += v;
@@ -310,7 +472,7 @@ inline void bytes_affine(const std::uint8_t* p, std::size_t n, float scale, floa
     (f * sc + of).store_unaligned(out + at);
   };
   std::size_t i = 0;
-  for (; path == simd::path::vector && i + bw <= n; i += bw) {
+  for (; path != simd::path::scalar && i + bw <= n; i += bw) {
     const bytes b = bytes::load_unaligned(p + i);
     const words lo = simd::widen_u8<false>(b);
     const words hi = simd::widen_u8<true>(b);

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+namespace radar_extract::detail::simd {
+
+/// Whether this CPU runs AVX2 and FMA (checked once).
+[[nodiscard]] inline bool cpu_has_avx2_fma() noexcept {
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return yes;
+#else
+  return false;
+#endif
+}
+
+}  // namespace radar_extract::detail::simd
