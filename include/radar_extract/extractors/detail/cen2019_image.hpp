@@ -6,9 +6,12 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 #include <vector>
+
+#include <xsimd/xsimd.hpp>
 
 #include <radar_extract/extractors/detail/gaussian_kernel.hpp>
 #include <radar_extract/polar_scan.hpp>
@@ -24,6 +27,47 @@ namespace radar_extract::extractors::detail {
   return gx * gx + gy * gy;
 }
 
+/// Prewitt magnitude^2 of the interior columns j in [1, n - 1) of one row into out[j], with
+/// their smallest and largest folded into `lo` and `hi` as `v < lo ? v : lo` (and `v > hi`)
+/// does. xsimd batches of 4 floats: each lane takes the scalar operations in the same order
+/// (exact), and the fold, a per-lane select, gives the scalar fold's result in any order
+/// (a NaN v is skipped, a NaN start is kept, as in the scalar loop).
+inline void prewitt_row(const float* u, const float* m, const float* d, std::size_t n, float* out,
+                        float& lo, float& hi) noexcept {
+  using batch = xsimd::batch<float>;
+  constexpr std::size_t bw = batch::size;
+  std::size_t j = 1;
+  if (n >= bw + 2) {
+    batch vlo(lo);
+    batch vhi(hi);
+    for (; j + bw < n; j += bw) {
+      const auto at = [&](const float* r, std::size_t k) { return batch::load_unaligned(r + k); };
+      const batch gx =
+          ((at(u, j - 1) + at(u, j)) + at(u, j + 1)) - ((at(d, j - 1) + at(d, j)) + at(d, j + 1));
+      const batch gy = ((at(u, j - 1) + at(m, j - 1)) + at(d, j - 1)) -
+                       ((at(u, j + 1) + at(m, j + 1)) + at(d, j + 1));
+      const batch v = gx * gx + gy * gy;
+      v.store_unaligned(out + j);
+      vlo = xsimd::select(v < vlo, v, vlo);
+      vhi = xsimd::select(v > vhi, v, vhi);
+    }
+    alignas(16) float l[bw];
+    alignas(16) float h[bw];
+    vlo.store_aligned(l);
+    vhi.store_aligned(h);
+    for (std::size_t t = 0; t < bw; ++t) {
+      lo = l[t] < lo ? l[t] : lo;
+      hi = h[t] > hi ? h[t] : hi;
+    }
+  }
+  for (; j + 1 < n; ++j) {
+    const float v = prewitt_mag2(u, m, d, j - 1, j, j + 1);
+    out[j] = v;
+    lo = v < lo ? v : lo;
+    hi = v > hi ? v : hi;
+  }
+}
+
 /// Sort key whose unsigned order is the float order (and -0 == +0).
 [[nodiscard]] inline std::uint32_t descending_key(float h) noexcept {
   if (h == 0.0F) h = 0.0F;
@@ -37,6 +81,7 @@ struct cen2019_workspace {
   std::vector<float> sp;              ///< s' over the extended window
   std::vector<float> h;               ///< H over the extended window (|g|^2 first)
   std::vector<float> rows3;           ///< three dB rows for the Prewitt pass
+  std::vector<float> mag_row;         ///< |g|^2 of one whole row
   std::vector<std::uint32_t> keys;    ///< descending keys of the candidates
   std::vector<std::uint32_t> order;   ///< candidates bucketed by key
   std::vector<std::uint32_t> start;   ///< bucket starts
@@ -88,6 +133,7 @@ class cen2019_image {
     // |g|^2 over the extended window goes into h_ first; H overwrites it below.
     h_.resize(rows_ * ew_);
     sp_.resize(rows_ * ew_);
+    w.mag_row.resize(cols_);
     float lo = std::numeric_limits<float>::infinity();
     float hi = -std::numeric_limits<float>::infinity();
     for (std::size_t a = 0; a < rows_; ++a) {
@@ -104,23 +150,18 @@ class cen2019_image {
         mag[0] = v;
         continue;
       }
+      // the whole row's |g|^2 (reflect-101 at both ends), of which the window is kept
       const float e0 = prewitt_mag2(u, m, d, 1, 0, 1);
       const float e1 = prewitt_mag2(u, m, d, cols_ - 2, cols_ - 1, cols_ - 2);
+      float* row = w.mag_row.data();
+      row[0] = e0;
+      row[cols_ - 1] = e1;
       float rlo = std::min(e0, e1);
       float rhi = std::max(e0, e1);
-      for (std::size_t j = 1; j + 1 < cols_; ++j) {
-        const float v = prewitt_mag2(u, m, d, j - 1, j, j + 1);
-        rlo = v < rlo ? v : rlo;
-        rhi = v > rhi ? v : rhi;
-      }
+      prewitt_row(u, m, d, cols_, row, rlo, rhi);
       lo = std::min(lo, rlo);
       hi = std::max(hi, rhi);
-      for (std::size_t c = 0; c < ew_; ++c) {
-        const std::size_t j = e_first_ + c;
-        const std::size_t jm = reflect_101(static_cast<std::ptrdiff_t>(j) - 1, cols_);
-        const std::size_t jp = reflect_101(static_cast<std::ptrdiff_t>(j) + 1, cols_);
-        mag[c] = prewitt_mag2(u, m, d, jm, j, jp);
-      }
+      std::memcpy(mag, row + e_first_, ew_ * sizeof(float));
     }
     const double gmin = static_cast<double>(std::sqrt(lo));
     const double gmax = static_cast<double>(std::sqrt(hi));
