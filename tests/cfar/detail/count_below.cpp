@@ -31,6 +31,8 @@ TEST_CASE("count_below equals its scalar definition for every level, reading onl
               std::count_if(x.begin(), x.end(), [l](std::uint8_t xi) { return xi < l; }));
           INFO("len " << len << " level " << l << " trial " << trial);
           REQUIRE(d::count_below(x.data(), len, l) == expect);
+          REQUIRE(d::count_below(x.data(), len, l, radar_extract::detail::simd::path::scalar) ==
+                  expect);
           ++checked;
         }
       }

@@ -7,12 +7,10 @@
 #include <cstddef>
 #include <cstdint>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include <radar_extract/cfar/cell_state.hpp>
 #include <radar_extract/cfar/detail/count_below.hpp>
+#include <radar_extract/detail/simd/batch.hpp>
+#include <radar_extract/detail/simd/bytes.hpp>
 
 namespace radar_extract::cfar::detail {
 
@@ -42,18 +40,13 @@ inline void set_block_from(order_prescreen& p) noexcept {
 
 /// Largest of the bytes [p, p + 16).
 [[nodiscard]] inline std::uint8_t max_of_16(const std::uint8_t* p) noexcept {
-#if defined(__SSE2__)
-  __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
-  x = _mm_max_epu8(x, _mm_srli_si128(x, 8));
-  x = _mm_max_epu8(x, _mm_srli_si128(x, 4));
-  x = _mm_max_epu8(x, _mm_srli_si128(x, 2));
-  x = _mm_max_epu8(x, _mm_srli_si128(x, 1));
-  return static_cast<std::uint8_t>(_mm_cvtsi128_si32(x) & 0xFF);
-#else
-  std::uint8_t m = 0;
-  for (std::size_t i = 0; i < 16; ++i) m = std::max(m, p[i]);
-  return m;
-#endif
+  namespace simd = radar_extract::detail::simd;
+  using bytes = simd::batch128<std::uint8_t>;
+  if constexpr (bytes::size == 16) {
+    return simd::reduce_max_u8(bytes::load_unaligned(p));
+  } else {
+    return *std::max_element(p, p + 16);
+  }
 }
 
 /// CUTs screened together by block_decided().

@@ -1,21 +1,25 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-// The only place the IS / VI / MSCA fast paths touch xsimd (Debian's 8.1 API). Every kernel
-// has a scalar tail doing the same operations in the same order, so results do not depend
-// on the batch width.
+// The vector kernels of the IS / VI / MSCA fast paths, over the toolkit's batches
+// (detail/simd/). Every kernel has a scalar tail doing the same operations in the same order,
+// so results do not depend on the batch width; the kernels on (value, square) pairs hold one
+// pair per 128-bit register.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 
-#include <xsimd/xsimd.hpp>
+#include <radar_extract/detail/simd/batch.hpp>
+#include <radar_extract/detail/simd/bytes.hpp>
 
 namespace radar_extract::cfar::detail {
 
+namespace simd = radar_extract::detail::simd;
+
 /// out[i] = min(a[i], b[i]) for i in [0, n).
 inline void pairwise_min(const double* a, const double* b, double* out, std::size_t n) noexcept {
-  using batch = xsimd::batch<double>;
+  using batch = simd::batch<double>;
   constexpr std::size_t bw = batch::size;
   std::size_t i = 0;
   for (; i + bw <= n; i += bw)
@@ -29,7 +33,7 @@ template <class Combine>
 inline void combine_two_windows(const double* s1, const double* p1, const double* s2,
                                 const double* p2, double scale, double* out, std::size_t n,
                                 Combine combine) noexcept {
-  using batch = xsimd::batch<double>;
+  using batch = simd::batch<double>;
   constexpr std::size_t bw = batch::size;
   const batch k(scale);
   std::size_t i = 0;
@@ -69,8 +73,9 @@ inline void lag_plus_scaled_lead(const double* s1, const double* p1, const doubl
 /// passes are bound by stores, and separate arrays would take two.
 inline void window_sum_pairs(const double* x, std::size_t lo, std::size_t hi, std::size_t n,
                              double* suf, double* out) noexcept {
-  using batch = xsimd::batch<double>;
-  if constexpr (batch::size == 2) {
+  using batch = simd::batch128<double>;
+  static_assert(batch::size == 2, "window_sum_pairs holds one (x, x^2) pair per register");
+  {
     // (x, x^2) = x * (1, x), built in registers (a two-value constructor goes through
     // memory and stalls on store forwarding)
     const batch c0{0.0, 1.0};
@@ -141,30 +146,6 @@ inline void window_sum_pairs(const double* x, std::size_t lo, std::size_t hi, st
         (batch::load_unaligned(suf + 2 * (b + t)) + run).store_unaligned(out + 2 * (b + t));
       }
     }
-  } else {
-    for (std::size_t b = lo; b < hi; b += n) {
-      const std::size_t e = b + n < hi ? b + n : hi;
-      double s = 0.0;
-      double q = 0.0;
-      for (std::size_t i = e; i-- > b;) {
-        s += x[i];
-        q += x[i] * x[i];
-        suf[2 * i] = s;
-        suf[2 * i + 1] = q;
-      }
-    }
-    for (std::size_t b = lo; b + n <= hi; b += n) {
-      double s = 0.0;
-      double q = 0.0;
-      for (std::size_t t = 0; t < n && b + t + n <= hi; ++t) {
-        out[2 * (b + t)] = suf[2 * (b + t)] + s;
-        out[2 * (b + t) + 1] = suf[2 * (b + t) + 1] + q;
-        if (b + n + t < hi) {
-          s += x[b + n + t];
-          q += x[b + n + t] * x[b + n + t];
-        }
-      }
-    }
   }
 }
 
@@ -187,10 +168,11 @@ struct vi_switch {
   /// `positive` tells whether every window sum is > 0 (the division-free tests assume it).
   bool windows(const double* pairs, std::size_t count, double* sum, double* var, std::uint8_t* tie,
                bool& positive) const noexcept {
-    using batch = xsimd::batch<double>;
+    using batch = simd::batch128<double>;  // (sum, square) pairs: one per register
+    static_assert(batch::size == 2);
     bool any = false;
     std::size_t i = 0;
-    if constexpr (batch::size == 2) {
+    {
       const batch vn(n);
       const batch vk(k_vi);
       const batch vt(tol);
@@ -222,8 +204,6 @@ struct vi_switch {
       alignas(16) double l[2];
       low.store_aligned(l);
       positive = l[0] > 0.0 && l[1] > 0.0;
-    } else {
-      positive = true;
     }
     for (; i < count; ++i) {
       const double s = pairs[2 * i];
@@ -270,17 +250,18 @@ struct vi_switch {
   /// (the two CUTs of a batch together). Returns whether any.
   bool levels(const double* sl, const double* vl, const double* sr, const double* vr,
               std::size_t count, double* z, std::uint8_t* tie) const noexcept {
-    using batch = xsimd::batch<double>;
+    using batch = simd::batch<double>;
+    constexpr std::size_t bw = batch::size;
     bool any = false;
     std::size_t i = 0;
-    if constexpr (batch::size == 2) {
+    {
       const batch vm(k_mr);
       const batch vtk(k_mr >= 1.0 ? tol * k_mr : -1.0);  // no tie possible for k_mr < 1
       const batch floor(k_mr < 1.0 ? -1.0 : 0.0);        // k_mr < 1: always "different"
       const batch iw(inv_w);
       const batch half(0.5);
       const batch zero(0.0);
-      for (; i + 2 <= count; i += 2) {
+      for (; i + bw <= count; i += bw) {
         const batch l = batch::load_unaligned(sl + i);
         const batch r = batch::load_unaligned(sr + i);
         const auto var_lag = batch::load_unaligned(vl + i) != zero;
@@ -296,8 +277,8 @@ struct vi_switch {
         (pick * iw).store_unaligned(z + i);
         if (xsimd::any(!(xsimd::abs(d) > vtk * sum))) {
           any = true;
-          tie[i] = 1;  // both lanes re-decided: rare, and cheaper than finding the lane
-          tie[i + 1] = 1;
+          // every lane re-decided: rare, and cheaper than finding the lane
+          std::fill(tie + i, tie + i + bw, std::uint8_t{1});
         }
       }
     }
@@ -313,22 +294,17 @@ struct vi_switch {
   }
 };
 
-// Unsigned byte max/min/compare in xsimd 8.1 on SSE2 go through emulated signed compares
-// and selects (~7 instructions); the saturating subtraction is native, so the byte kernels
-// use max(a, b) = (a -sat b) + b, min(a, b) = a - (a -sat b) and a >= b <=> (b -sat a) == 0.
-
 /// out[i] = max(a[i], b[i]) (Max) or min(a[i], b[i]) on bytes, i in [0, n).
 template <bool Max>
 inline void pairwise_extreme(const std::uint8_t* a, const std::uint8_t* b, std::uint8_t* out,
                              std::size_t n) noexcept {
-  using batch = xsimd::batch<std::uint8_t>;
+  using batch = simd::batch<std::uint8_t>;
   constexpr std::size_t bw = batch::size;
   std::size_t i = 0;
   for (; i + bw <= n; i += bw) {
     const batch x = batch::load_unaligned(a + i);
     const batch y = batch::load_unaligned(b + i);
-    const batch d = xsimd::ssub(x, y);
-    (Max ? d + y : x - d).store_unaligned(out + i);
+    (Max ? simd::max_u8(x, y) : simd::min_u8(x, y)).store_unaligned(out + i);
   }
   for (; i < n; ++i) out[i] = Max ? std::max(a[i], b[i]) : std::min(a[i], b[i]);
 }
@@ -364,7 +340,7 @@ inline void strided_extreme(const std::uint8_t* in, std::size_t n, std::size_t s
 /// alpha*CUT" level.
 inline bool both_at_least(const std::uint8_t* lb1, const std::uint8_t* lb2, const std::uint8_t* c,
                           std::uint8_t shift, std::uint8_t* flags, std::size_t n) noexcept {
-  using batch = xsimd::batch<std::uint8_t>;
+  using batch = simd::batch<std::uint8_t>;
   constexpr std::size_t bw = batch::size;
   const batch d(shift);
   const batch zero(std::uint8_t{0});
@@ -389,7 +365,7 @@ inline bool both_at_least(const std::uint8_t* lb1, const std::uint8_t* lb2, cons
 
 /// Sum of the x[i] < limit, i in [0, n) (IS's L0 and R0: the cells below alpha*CUT).
 [[nodiscard]] inline double sum_below(const double* x, std::size_t n, double limit) noexcept {
-  using batch = xsimd::batch<double>;
+  using batch = simd::batch<double>;
   constexpr std::size_t bw = batch::size;
   const batch l(limit);
   const batch zero(0.0);

@@ -12,7 +12,8 @@
 #include <limits>
 #include <type_traits>
 
-#include <xsimd/xsimd.hpp>
+#include <radar_extract/detail/simd/batch.hpp>
+#include <radar_extract/detail/simd/bits.hpp>
 
 namespace radar_extract::cfar::detail {
 
@@ -33,22 +34,22 @@ struct value_range {
   bool ok = false;
 };
 [[nodiscard]] inline value_range range_of(const double* x, std::size_t n) noexcept {
-  using batch = xsimd::batch<double>;
+  using batch = radar_extract::detail::simd::batch<double>;
   constexpr std::size_t bw = batch::size;
   value_range r{x[0], x[0], true};
   std::size_t i = 0;
   if (n >= bw) {
     batch lo = batch::load_unaligned(x);
     batch hi = lo;
-    auto nan = lo != lo;
+    auto nan = xsimd::isnan(lo);  // (xsimd 8.1 on AVX: v != v is an ordered test, false for NaN)
     for (; i + bw <= n; i += bw) {
       const batch v = batch::load_unaligned(x + i);
       lo = xsimd::min(lo, v);
       hi = xsimd::max(hi, v);
-      nan = nan || (v != v);
+      nan = nan || xsimd::isnan(v);
     }
-    alignas(16) double l[bw];
-    alignas(16) double h[bw];
+    alignas(64) double l[bw];
+    alignas(64) double h[bw];
     lo.store_aligned(l);
     hi.store_aligned(h);
     for (std::size_t k = 0; k < bw; ++k) {
@@ -99,41 +100,37 @@ inline bool vi_screen(const vi_screen_input& in, double* z, std::uint64_t* need)
   const double bound_scale = in.bound_scale;
   const double scale = in.scale;
   const double offset = in.offset;
-  using batch = xsimd::batch<double>;
+  namespace simd = radar_extract::detail::simd;
+  using batch = simd::batch<double>;
   constexpr std::size_t bw = batch::size;
+  static_assert(64 % bw == 0);
   constexpr double top = std::numeric_limits<double>::max();
   std::uint64_t any = 0;
   std::uint64_t word = 0;
   std::size_t i = 0;
-  if constexpr (bw == 2) {
-    const batch c(bound_scale);
-    const batch k(scale);
-    const batch b(offset);
-    const batch big(top);
-    // two CUTs -> two bits of the word (a set bit: not settled)
-    const auto pair = [&](std::size_t at) {
-      const batch lag = batch::load_unaligned(sl + at) + batch::load_unaligned(pl + at);
-      const batch lead = batch::load_unaligned(sr + at) + batch::load_unaligned(pr + at);
-      const batch zb = xsimd::min(lag, lead) * c;
-      batch s = k * zb;
-      if constexpr (Offset) s = s + b;
-      if constexpr (StoreBound) zb.store_unaligned(z + at);
-      auto fine = batch::load_unaligned(cut + at) <= s;
-      if constexpr (Check) fine = fine && (xsimd::max(lag, lead) <= big);
-#if defined(__SSE2__)
-      return static_cast<std::uint64_t>(_mm_movemask_pd(fine)) ^ 3U;
-#else
-      return std::uint64_t{(fine.get(0) ? 0U : 1U) | (fine.get(1) ? 0U : 2U)};
-#endif
-    };
-    for (; i + 64 <= count; i += 64) {  // one word of flags per 64 CUTs
-      std::uint64_t bits = 0;
-      for (std::size_t t = 0; t < 64; t += 2) bits |= pair(i + t) << t;
-      need[i / 64] = bits;
-      any |= bits;
-    }
-    for (; i + 2 <= count; i += 2) word |= pair(i) << (i % 64);
+  const batch c(bound_scale);
+  const batch k(scale);
+  const batch b(offset);
+  const batch big(top);
+  // bw CUTs -> bw bits of the word (a set bit: not settled)
+  const auto lanes = [&](std::size_t at) {
+    const batch lag = batch::load_unaligned(sl + at) + batch::load_unaligned(pl + at);
+    const batch lead = batch::load_unaligned(sr + at) + batch::load_unaligned(pr + at);
+    const batch zb = xsimd::min(lag, lead) * c;
+    batch s = k * zb;
+    if constexpr (Offset) s = s + b;
+    if constexpr (StoreBound) zb.store_unaligned(z + at);
+    auto fine = batch::load_unaligned(cut + at) <= s;
+    if constexpr (Check) fine = fine && (xsimd::max(lag, lead) <= big);
+    return simd::bits(!fine);
+  };
+  for (; i + 64 <= count; i += 64) {  // one word of flags per 64 CUTs
+    std::uint64_t bits = 0;
+    for (std::size_t t = 0; t < 64; t += bw) bits |= lanes(i + t) << t;
+    need[i / 64] = bits;
+    any |= bits;
   }
+  for (; i + bw <= count; i += bw) word |= lanes(i) << (i % 64);
   for (; i < count; ++i) {
     const double lag = sl[i] + pl[i];
     const double lead = sr[i] + pr[i];
