@@ -215,22 +215,27 @@ namespace detail {
 }  // namespace detail
 
 /// Boreas CIR204 firmware before 2021-09-21 (paper dataset F1): 0.0596 m x 3360 bins,
-/// offset -0.31 m, uneven azimuth spacing, a lower noise floor than F2 (band medians 19-27
+/// offset -0.31 m, uneven azimuth spacing, a lower noise floor than F2 (band medians 15-24
 /// bytes in 2-80 m against F2's 37-56, so that BFAR's static 0.15 = 38 bytes sits above most
-/// of the floor, as the paper's F1 preset implies) and coarser, more diffuse returns (wider
-/// range lobe), with weaker and less spread targets than F2 (reference byte 86, 6 dB). No real
-/// F1 scan is available: levels follow the paper (F1's lower floor, Fig. A) and Table I's point
+/// of the floor, as the paper's F1 preset implies) and coarser, more diffuse returns (range
+/// lobe 0.65 m against 0.3 m), with weaker targets than F2 (reference byte 84). No real F1
+/// scan is available: levels follow the paper (F1's lower floor, Fig. A) and Table I's point
 /// counts (docs/simulator.md says which are met).
 [[nodiscard]] inline sensor_profile profile_f1() {
   sensor_profile p = detail::boreas_profile("F1", 0.0596);
   p.encoder_wobble_counts = 1.5;
-  p.reference_byte = 86.0;
-  p.scatterer_spread_db = 6.0;
-  p.range_lobe_m = 0.4;
-  p.noise_floor = {{0.0, 62.0},  {1.0, 47.0},  {2.0, 20.0},   {6.0, 18.0},
-                   {30.0, 16.0}, {60.0, 14.0}, {120.0, 11.0}, {200.0, 9.0}};
-  p.clutter_floor = {{2.0, 10.0},  {8.0, 14.0},  {11.0, 26.0}, {20.0, 24.0},
-                     {30.0, 18.0}, {60.0, 16.0}, {120.0, 4.0}};
+  // Calibrated to Table I's F1 point counts with `sim_statistics --dataset sim-F1 --points
+  // --profile-json` (docs/simulator.md, "F1 calibration"): diffuse returns (0.65 m range lobe,
+  // 11 bins), a floor 4.5 bytes below the session-6 F1 floor, targets with an 8 dB spread, and a
+  // steeper range law (r^-1.7) than the other profiles.
+  p.reference_byte = 84.0;
+  p.scatterer_spread_db = 8.0;
+  p.range_lobe_m = 0.65;
+  p.range_exponent = 1.7;
+  p.noise_floor = {{0.0, 57.5},  {1.0, 42.5}, {2.0, 15.5},  {6.0, 13.5},
+                   {30.0, 11.5}, {60.0, 9.5}, {120.0, 6.5}, {200.0, 4.5}};
+  p.clutter_floor = {{2.0, 5.5},   {8.0, 9.5},   {11.0, 21.5}, {20.0, 19.5},
+                     {30.0, 13.5}, {60.0, 11.5}, {120.0, -0.5}};
   p.clutter_spread_db = 8.0;
   p.clutter_cell_m = 4.0;
   p.noise_azimuth_spread_db = 1.0;
