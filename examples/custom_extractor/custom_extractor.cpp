@@ -12,6 +12,7 @@
 
 #include <radar_extract/concepts.hpp>
 #include <radar_extract/extractors/registry.hpp>
+#include <radar_extract/parameter.hpp>
 
 namespace rx = radar_extract;
 namespace ex = rx::extractors;
@@ -21,6 +22,14 @@ namespace ex = rx::extractors;
 struct local_maxima {
   double min_contrast_db = 20.0;
   double min_range_m = 2.0;
+
+  /// Its text parameters, declared next to its fields: the registry reads them from here.
+  [[nodiscard]] static rx::parameter_table<local_maxima> parameters() {
+    return {rx::real_parameter<local_maxima>("contrast", "dB above the row mean",
+                                             &local_maxima::min_contrast_db),
+            rx::real_parameter<local_maxima>("min_range", "closest range tested (m)",
+                                             &local_maxima::min_range_m, rx::metres_range)};
+  }
 
   template <rx::ScanSample S>
   void extract(const rx::polar_scan_view<S>& scan, rx::point_cloud& out) const {
@@ -57,9 +66,7 @@ int main() {
     const auto direct = rx::extract(local_maxima{}, scan.view());
     // 2. by name, with a parameter, through a registry that also holds the shipped 13.
     ex::registry reg = ex::registry::builtin();
-    reg.add<local_maxima>("local_max", "local maxima above the row mean", {}, {},
-                          {ex::real_parameter<local_maxima>("contrast", "dB above the row mean",
-                                                            &local_maxima::min_contrast_db)});
+    reg.add<local_maxima>("local_max", "local maxima above the row mean", {}, {});
     const auto by_name = rx::extract(reg.make("local_max", "", {{"contrast", "25"}}), scan.view());
     const auto shipped = rx::extract(reg.make("kstrong", "paper-F2"), scan.view());
 

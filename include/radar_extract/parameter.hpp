@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -174,10 +175,34 @@ template <class X, class I>
     return out;
   }
 
+  /// @brief A type that declares its own text parameters next to its fields, as
+  /// `static parameter_table<X> parameters();` (the CFAR policies, the extractors). The
+  /// registry and the composed detectors read only that declaration.
+  template <class X>
+  concept DeclaresParameters = requires {
+    { X::parameters() } -> std::same_as<parameter_table<X>>;
+  };
+
+  /// @brief A parameter shown and set through accessors, for a value derived from fields (a
+  /// window's width from its half width): `get(x) -> std::string`, `set(x, text, where)`.
+  template <class X, class Get, class Set>
+  [[nodiscard]] parameter<X> accessor_parameter(std::string name, std::string help,
+                                                std::string allowed, Get get, Set set) {
+    return {std::move(name), std::move(help), std::move(allowed),
+            std::move(set),  std::move(get),  {}};
+  }
+
   /// Appends `table` (of the member `group` of Y) to `out`.
   template <class Y, class X>
   void append_parameters(parameter_table<Y>& out, const parameter_table<X>& table, X Y::*group) {
     for (const auto& p : table) out.push_back(nested_parameter(p, group));
+  }
+
+  /// Appends the parameters the type of the member `group` of Y declares (none when it
+  /// declares none).
+  template <class Y, class X>
+  void append_declared_parameters(parameter_table<Y>& out, X Y::*group) {
+    if constexpr (DeclaresParameters<X>) append_parameters(out, X::parameters(), group);
   }
 
   /// The parameter called `name`, or nullptr.

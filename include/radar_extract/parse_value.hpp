@@ -41,6 +41,16 @@ inline constexpr real_range any_finite{};
 inline constexpr real_range positive{.min = 0.0, .min_open = true};
 /// Finite and >= 0.
 inline constexpr real_range non_negative{.min = 0.0};
+/// Metres from 0 up to a sanity bound far beyond any radar's range (what exceeds it is a typo;
+/// messages say the bound is one).
+inline constexpr real_range metres_range{
+    .min = 0.0, .max = 1e5, .max_reason = "a sanity bound, far beyond any radar's range"};
+/// As metres_range, but > 0.
+inline constexpr real_range positive_metres{
+    .min = 0.0,
+    .max = 1e5,
+    .min_open = true,
+    .max_reason = "a sanity bound, far beyond any radar's range"};
 /// Any count that fits in 64 bits.
 inline constexpr count_range any_count{};
 

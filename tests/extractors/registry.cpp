@@ -92,3 +92,47 @@ TEST_CASE("users can register their own extractor type") {
   CHECK(rx::extract(reg.make("tenth", "", {{"step", "20"}}), scan.view()).size() == 2);
   CHECK_THROWS_AS((void)reg.make("tenth", "paper-F1"), rx::input_error);
 }
+
+TEST_CASE("a user's detector registers with the parameters its policies declare") {
+  // OS's estimator with BFAR's affine rule: no table written for it anywhere.
+  using os_affine = rx::cfar::detector<rx::cfar::order_statistic, rx::cfar::affine_threshold>;
+  ex::registry r;
+  r.add<os_affine>("os_affine", "OS with an affine threshold", {}, {});
+  std::vector<std::string> names;
+  for (const auto& p : r.entry("os_affine").parameters) names.push_back(p.first);
+  CHECK(names == std::vector<std::string>{"threshold", "offset_db", "static_threshold", "guard",
+                                          "cells", "width", "min_range", "max_range", "fidelity",
+                                          "k"});
+  const auto x =
+      r.make("os_affine", "", {{"k", "7"}, {"static_threshold", "0.2"}, {"width", "41"}});
+  REQUIRE(x.target<os_affine>() != nullptr);
+  CHECK(x.target<os_affine>()->estimator.k == 7);
+  CHECK(x.target<os_affine>()->threshold.offset_db == doctest::Approx(25.5));
+  CHECK(x.target<os_affine>()->window.cells == 20);
+  CHECK_THROWS_WITH_AS((void)r.make("os_affine", "paper-F1"), doctest::Contains("no such preset"),
+                       rx::input_error);
+  CHECK_THROWS_WITH_AS((void)r.make("os_affine", "", {{"k", "-1"}}),
+                       doctest::Contains("os_affine.k"), rx::input_error);
+}
+
+TEST_CASE("every built-in CFAR lists the shared parameters, then its estimator's") {
+  const std::vector<std::string> shared{"threshold", "guard",     "cells",   "width",
+                                        "min_range", "max_range", "fidelity"};
+  const std::vector<std::pair<std::string, std::vector<std::string>>> own{
+      {"ca", {}},
+      {"cago", {}},
+      {"caso", {}},
+      {"is", {"alpha", "n_ti", "interferers", "literal"}},
+      {"vi", {"k_vi", "k_mr"}},
+      {"os", {"k"}},
+      {"tm", {"n1", "n2"}},
+      {"msca", {"m"}}};
+  for (const auto& [name, extra] : own) {
+    CAPTURE(name);
+    std::vector<std::string> expected = shared;
+    expected.insert(expected.end(), extra.begin(), extra.end());
+    std::vector<std::string> names;
+    for (const auto& p : ex::registry::builtin().entry(name).parameters) names.push_back(p.first);
+    CHECK(names == expected);
+  }
+}

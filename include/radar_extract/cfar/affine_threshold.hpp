@@ -4,6 +4,7 @@
 #include <radar_extract/cfar/cell_state.hpp>
 #include <radar_extract/cfar/fidelity.hpp>
 #include <radar_extract/cfar/linear_form.hpp>
+#include <radar_extract/parameter.hpp>
 
 namespace radar_extract::cfar {
 
@@ -16,6 +17,21 @@ namespace radar_extract::cfar {
 struct affine_threshold {
   double scale = 1.0;      ///< T
   double offset_db = 0.0;  ///< b in dB
+
+  /// Text parameters: `threshold` (T), `offset_db` (b) and `static_threshold` (b as z_s).
+  [[nodiscard]] static parameter_table<affine_threshold> parameters() {
+    using A = affine_threshold;
+    return {
+        real_parameter<A>("threshold", "scale factor T", &A::scale, positive),
+        real_parameter<A>("offset_db", "static offset b in dB (S = T*Z + b)", &A::offset_db),
+        accessor_parameter<A>(
+            "static_threshold", "b as the authors' normalised z_s (b = 255 z_s / 2 dB)",
+            describe(any_finite),
+            [](const A& a) { return radar_extract::detail::value_text(a.offset_db * 2.0 / 255.0); },
+            [](A& a, std::string_view text, const std::string& where) {
+              a.offset_db = 255.0 * parse_real(text, where) / 2.0;
+            })};
+  }
 
   /// b from the authors' normalised static threshold z_s (b = 255*z_s/2 dB).
   [[nodiscard]] static constexpr affine_threshold from_normalised(double t, double z_s) noexcept {

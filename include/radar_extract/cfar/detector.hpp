@@ -11,6 +11,7 @@
 #include <radar_extract/cfar/concepts.hpp>
 #include <radar_extract/cfar/detail/workspace.hpp>
 #include <radar_extract/cfar/detector_law.hpp>
+#include <radar_extract/cfar/fidelity_parameter.hpp>
 #include <radar_extract/cfar/mean_bin_grouping.hpp>
 #include <radar_extract/cfar/range_gate.hpp>
 #include <radar_extract/cfar/reference_window.hpp>
@@ -18,6 +19,7 @@
 #include <radar_extract/cfar/strategy/choose.hpp>
 #include <radar_extract/cfar/strategy/scan_job.hpp>
 #include <radar_extract/error.hpp>
+#include <radar_extract/parameter.hpp>
 #include <radar_extract/point_cloud.hpp>
 #include <radar_extract/polar_scan.hpp>
 
@@ -52,6 +54,18 @@ struct detector {
   Law law{};                           ///< detector law (power domain)
   Grouping grouping{};                 ///< detections -> points
   fidelity mode = fidelity::as_coded;  ///< paper or as-coded definitions
+
+  /// Text parameters, each declared next to its policy's fields (DeclaresParameters): the
+  /// threshold rule's, the window's, the gate's, `fidelity`, then the estimator's.
+  [[nodiscard]] static parameter_table<detector> parameters() {
+    parameter_table<detector> table;
+    append_declared_parameters(table, &detector::threshold);
+    append_declared_parameters(table, &detector::window);
+    append_declared_parameters(table, &detector::gate);
+    table.push_back(fidelity_parameter(&detector::mode));
+    append_declared_parameters(table, &detector::estimator);
+    return table;
+  }
 
   /// As coded, OS (AuthorsFloatTies) with the authors' rule and law decides the cells near
   /// the threshold with the authors' float numerics (strategy/scan_job.hpp).

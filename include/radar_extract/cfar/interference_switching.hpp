@@ -33,6 +33,19 @@ struct interference_switching {
   std::size_t interferers = 6;  ///< paper: I, bound on the count of interferers per half
   bool literal = true;          ///< paper: the text's means (true) or the code's sums (false)
 
+  /// Text parameters: `alpha`, `n_ti`, `interferers`, `literal`.
+  [[nodiscard]] static parameter_table<interference_switching> parameters() {
+    using E = interference_switching;
+    return {real_parameter<E>("alpha", "alpha_I: cells below alpha*CUT are clutter", &E::alpha),
+            count_parameter<E>("n_ti", "as coded: bound on clutter cells (N_TI)", &E::n_ti),
+            count_parameter<E>("interferers", "paper: bound I on interferers per half",
+                               &E::interferers),
+            flag_parameter<E>("literal",
+                              "paper: true = the text's means word for word, false = the "
+                              "code's half-window sums (Table I's scale)",
+                              &E::literal)};
+  }
+
   void validate(const reference_window& w, fidelity /*mode*/) const {
     if (!(alpha > 0.0))
       throw input_error("cfar::interference_switching::alpha", "must be positive");
@@ -108,3 +121,4 @@ struct interference_switching {
 }  // namespace radar_extract::cfar
 
 #include <radar_extract/cfar/detail/interference_switching_row.hpp>
+#include <radar_extract/parameter.hpp>

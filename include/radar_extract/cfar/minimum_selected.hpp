@@ -20,6 +20,12 @@ namespace radar_extract::cfar {
 struct minimum_selected {
   std::size_t m = 8;  ///< sub-reference window size M
 
+  /// Text parameter: `m`.
+  [[nodiscard]] static parameter_table<minimum_selected> parameters() {
+    return {count_parameter<minimum_selected>("m", "sub-reference window size M",
+                                              &minimum_selected::m)};
+  }
+
   void validate(const reference_window& w, fidelity /*mode*/) const {
     if (m == 0 || m >= w.cells)
       throw input_error(
@@ -42,3 +48,4 @@ struct minimum_selected {
 }  // namespace radar_extract::cfar
 
 #include <radar_extract/cfar/detail/minimum_selected_row.hpp>
+#include <radar_extract/parameter.hpp>

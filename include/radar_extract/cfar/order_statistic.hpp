@@ -10,6 +10,7 @@
 #include <radar_extract/cfar/reference_cells.hpp>
 #include <radar_extract/cfar/reference_window.hpp>
 #include <radar_extract/error.hpp>
+#include <radar_extract/parameter.hpp>
 
 namespace radar_extract::cfar {
 
@@ -19,6 +20,12 @@ namespace radar_extract::cfar {
 /// the guard cells are used.
 struct order_statistic {
   std::size_t k = 50;  ///< the order statistic
+
+  /// Text parameter: `k`.
+  [[nodiscard]] static parameter_table<order_statistic> parameters() {
+    return {count_parameter<order_statistic>("k", "order statistic (0-based as coded)",
+                                             &order_statistic::k)};
+  }
 
   /// As coded, the authors compute OS powers in float through cv::exp and round T*Z to
   /// float: with a scaled threshold on square-law power the detector settles the cells

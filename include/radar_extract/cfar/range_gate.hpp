@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include <radar_extract/cfar/fidelity.hpp>
+#include <radar_extract/parameter.hpp>
 
 namespace radar_extract::cfar {
 
@@ -57,6 +58,14 @@ struct bin_span {
 struct range_gate {
   double min_range_m = 2.0;   ///< closest range tested
   double max_range_m = 80.0;  ///< farthest range tested
+
+  /// Text parameters: `min_range`, `max_range` (m).
+  [[nodiscard]] static parameter_table<range_gate> parameters() {
+    return {real_parameter<range_gate>("min_range", "closest range tested (m)",
+                                       &range_gate::min_range_m, metres_range),
+            real_parameter<range_gate>("max_range", "farthest range tested (m)",
+                                       &range_gate::max_range_m, metres_range)};
+  }
 
   /// CUT bins for a row of `bin_count` bins whose windows reach `reach` bins either side.
   [[nodiscard]] bin_span columns(fidelity mode, double resolution, double range_offset,

@@ -4,6 +4,7 @@
 #include <radar_extract/cfar/cell_state.hpp>
 #include <radar_extract/cfar/fidelity.hpp>
 #include <radar_extract/cfar/linear_form.hpp>
+#include <radar_extract/parameter.hpp>
 
 namespace radar_extract::cfar {
 
@@ -11,6 +12,12 @@ namespace radar_extract::cfar {
 /// For T from a target Pfa see cfar/analysis.hpp (e.g. `analysis::ca_scale(pfa, n)`).
 struct scaled_threshold {
   double scale = 1.0;  ///< T
+
+  /// Text parameter: `threshold` (T).
+  [[nodiscard]] static parameter_table<scaled_threshold> parameters() {
+    return {real_parameter<scaled_threshold>("threshold", "scale factor T (IS: beta_I, VI: C_N)",
+                                             &scaled_threshold::scale, positive)};
+  }
 
   /// The rule bound to a detector law and fidelity (nothing to precompute here).
   struct bound {

@@ -9,6 +9,7 @@
 #include <radar_extract/cfar/reference_cells.hpp>
 #include <radar_extract/cfar/reference_window.hpp>
 #include <radar_extract/error.hpp>
+#include <radar_extract/parameter.hpp>
 
 namespace radar_extract::cfar {
 
@@ -18,6 +19,14 @@ namespace radar_extract::cfar {
 struct trimmed_mean {
   std::size_t n1 = 30;  ///< cells trimmed from the bottom (and, as coded, from the top)
   std::size_t n2 = 30;  ///< cells trimmed from the top (paper fidelity only)
+
+  /// Text parameters: `n1`, `n2`.
+  [[nodiscard]] static parameter_table<trimmed_mean> parameters() {
+    return {count_parameter<trimmed_mean>(
+                "n1", "cells trimmed from the bottom (as coded also the top)", &trimmed_mean::n1),
+            count_parameter<trimmed_mean>("n2", "cells trimmed from the top (paper only)",
+                                          &trimmed_mean::n2)};
+  }
 
   [[nodiscard]] rank_range ranks(std::size_t n, fidelity mode) const noexcept {
     const std::size_t top = mode == fidelity::as_coded ? n1 : n2;

@@ -25,6 +25,13 @@ struct variability_index {
   double k_vi = 5.0;                           ///< variability threshold V
   double k_mr = 1.5;                           ///< mean-ratio threshold R
 
+  /// Text parameters: `k_vi`, `k_mr`.
+  [[nodiscard]] static parameter_table<variability_index> parameters() {
+    using E = variability_index;
+    return {real_parameter<E>("k_vi", "variability threshold V (K_VI)", &E::k_vi),
+            real_parameter<E>("k_mr", "mean-ratio threshold R (K_MR)", &E::k_mr)};
+  }
+
   void validate(const reference_window& /*w*/, fidelity /*mode*/) const {
     if (!(k_mr > 0.0)) throw input_error("cfar::variability_index::k_mr", "must be positive");
   }
@@ -91,3 +98,4 @@ struct variability_index {
 }  // namespace radar_extract::cfar
 
 #include <radar_extract/cfar/detail/vi_row.hpp>
+#include <radar_extract/parameter.hpp>

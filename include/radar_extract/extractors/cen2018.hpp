@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <radar_extract/concepts.hpp>
@@ -14,8 +15,10 @@
 #include <radar_extract/extractors/detail/cen2018_screen.hpp>
 #include <radar_extract/extractors/detail/columns.hpp>
 #include <radar_extract/extractors/detail/gaussian_kernel.hpp>
+#include <radar_extract/extractors/detail/range_parameters.hpp>
 #include <radar_extract/extractors/detail/simd.hpp>
 #include <radar_extract/extractors/fidelity.hpp>
+#include <radar_extract/parameter.hpp>
 #include <radar_extract/point_cloud.hpp>
 #include <radar_extract/polar_scan.hpp>
 
@@ -44,6 +47,25 @@ struct cen2018 {
   fidelity mode = fidelity::as_coded;
   bool remove_multipath = false;    ///< drop weaker, farther peaks that look like a stronger one
   double multipath_distance = 0.2;  ///< d_thresh: descriptor distance below which a peak is a copy
+
+  /// Text parameters: `sigma`, `zq`, `multipath`, `multipath_distance`, then the range gate
+  /// and `fidelity`.
+  [[nodiscard]] static parameter_table<cen2018> parameters() {
+    using X = cen2018;
+    parameter_table<X> t{
+        real_parameter<X>("sigma", "w_binom: Gaussian sigma in bins", &X::sigma_bins,
+                          {.min = 0.0,
+                           .max = 1000.0,
+                           .min_open = true,
+                           .max_reason = "a sanity bound: the kernel spans 6 sigma bins"}),
+        real_parameter<X>("zq", "threshold factor z_q", &X::zq, positive_metres),
+        flag_parameter<X>("multipath", "remove multipath copies (paper option)",
+                          &X::remove_multipath),
+        real_parameter<X>("multipath_distance", "d_thresh for multipath removal",
+                          &X::multipath_distance, metres_range)};
+    for (auto& p : detail::range_parameters<X>()) t.push_back(std::move(p));
+    return t;
+  }
 
   /// Throws input_error naming the first bad parameter.
   void validate() const {

@@ -7,13 +7,16 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <radar_extract/cfar/range_gate.hpp>
 #include <radar_extract/concepts.hpp>
 #include <radar_extract/error.hpp>
 #include <radar_extract/extractors/detail/cen2019_image.hpp>
+#include <radar_extract/extractors/detail/range_parameters.hpp>
 #include <radar_extract/extractors/fidelity.hpp>
+#include <radar_extract/parameter.hpp>
 #include <radar_extract/point_cloud.hpp>
 #include <radar_extract/polar_scan.hpp>
 
@@ -42,6 +45,18 @@ struct cen2019 {
   double min_range_m = 2.0;
   double max_range_m = 80.0;
   fidelity mode = fidelity::as_coded;
+
+  /// Text parameters: `l_max`, `width`, `guard`, then the range gate and `fidelity`.
+  [[nodiscard]] static parameter_table<cen2019> parameters() {
+    using X = cen2019;
+    parameter_table<X> t{
+        count_parameter<X>("l_max", "regions to grow", &X::l_max,
+                           {.min = 1, .max = 100000000, .max_reason = "regions grown per scan"}),
+        count_parameter<X>("width", "as coded: window width of the column shift", &X::width),
+        count_parameter<X>("guard", "as coded: guard cells of the column shift", &X::guard)};
+    for (auto& p : detail::range_parameters<X>()) t.push_back(std::move(p));
+    return t;
+  }
 
   /// Throws input_error naming the first bad parameter.
   void validate() const {

@@ -16,8 +16,10 @@
 #include <radar_extract/concepts.hpp>
 #include <radar_extract/error.hpp>
 #include <radar_extract/extractors/detail/columns.hpp>
+#include <radar_extract/extractors/detail/range_parameters.hpp>
 #include <radar_extract/extractors/detail/top_k.hpp>
 #include <radar_extract/extractors/fidelity.hpp>
+#include <radar_extract/parameter.hpp>
 #include <radar_extract/point_cloud.hpp>
 #include <radar_extract/polar_scan.hpp>
 
@@ -48,6 +50,19 @@ struct cfear {
   double min_range_m = 2.0;
   double max_range_m = 80.0;
   fidelity mode = fidelity::as_coded;
+
+  /// Text parameters: `k`, `z_min`, `r`, `f`, then the range gate and `fidelity`.
+  [[nodiscard]] static parameter_table<cfear> parameters() {
+    using X = cfear;
+    parameter_table<X> t{
+        count_parameter<X>("k", "K-strongest points per azimuth", &X::k),
+        real_parameter<X>("z_min", "static floor on z = b/255", &X::z_min),
+        real_parameter<X>("r", "neighbourhood radius (m)", &X::r, positive_metres),
+        real_parameter<X>("f", "paper: resampling factor, grid r/f (unused as coded)", &X::f,
+                          positive_metres)};
+    for (auto& p : detail::range_parameters<X>()) t.push_back(std::move(p));
+    return t;
+  }
 
   static constexpr std::size_t min_points = 6;    ///< fewer points: rejected
   static constexpr double max_condition = 10e5;   ///< lambda_max/lambda_min above: rejected

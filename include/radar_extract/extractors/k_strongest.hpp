@@ -7,13 +7,16 @@
 #include <cstdint>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <radar_extract/concepts.hpp>
 #include <radar_extract/error.hpp>
 #include <radar_extract/extractors/detail/columns.hpp>
+#include <radar_extract/extractors/detail/range_parameters.hpp>
 #include <radar_extract/extractors/detail/top_k.hpp>
 #include <radar_extract/extractors/fidelity.hpp>
+#include <radar_extract/parameter.hpp>
 #include <radar_extract/point_cloud.hpp>
 #include <radar_extract/polar_scan.hpp>
 
@@ -39,6 +42,15 @@ struct k_strongest {
   double min_range_m = 2.0;   ///< closest range tested
   double max_range_m = 80.0;  ///< farthest range tested
   fidelity mode = fidelity::as_coded;  ///< paper or as-coded range gate
+
+  /// Text parameters: `k`, `z_min`, then the range gate and `fidelity`.
+  [[nodiscard]] static parameter_table<k_strongest> parameters() {
+    using X = k_strongest;
+    parameter_table<X> t{count_parameter<X>("k", "points per azimuth", &X::k),
+                         real_parameter<X>("z_min", "static floor on z = b/255", &X::z_min)};
+    for (auto& p : detail::range_parameters<X>()) t.push_back(std::move(p));
+    return t;
+  }
 
   /// Throws input_error naming the first bad parameter.
   void validate() const {
