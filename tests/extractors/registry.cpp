@@ -127,7 +127,9 @@ TEST_CASE("every built-in CFAR lists the shared parameters, then its estimator's
       {"os", {"k"}},
       {"tm", {"n1", "n2"}},
       {"msca", {"m"}}};
-  for (const auto& [name, extra] : own) {
+  for (const auto& entry : own) {
+    const std::string& name = entry.first;  // not a structured binding: CAPTURE is a lambda
+    const std::vector<std::string>& extra = entry.second;
     CAPTURE(name);
     std::vector<std::string> expected = shared;
     expected.insert(expected.end(), extra.begin(), extra.end());
