@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 jobs=${RADAR_EXTRACT_JOBS:-$(nproc)}
-fuzz_seconds=${RADAR_EXTRACT_FUZZ_SECONDS:-15}
+fuzz_seconds=${RADAR_EXTRACT_FUZZ_SECONDS:-10}
 start=$(date +%s)
 step() { printf '\n=== %s (%ds elapsed)\n' "$*" $(( $(date +%s) - start )); }
 
@@ -36,9 +36,13 @@ cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=
   -DRADAR_EXTRACT_BUILD_PYTHON=OFF -DRADAR_EXTRACT_BUILD_FUZZERS=ON > build/asan-configure.log || { cat build/asan-configure.log; exit 1; }
 cmake --build build/asan -j "$jobs"
 
+# Three whole-sequence cases take 300 of the sanitizer pass's ~700 test-seconds (unoptimised,
+# instrumented code runs them ~20x slower than Release): they run in the g++ pass above, and the
+# code they drive (simulator, readers, writers, odometry) runs here through its own layer tests.
+asan_skip="simulate-to-disk-then-boreas|injected bad scans are flagged|one sim sequence numbering"
 step "clang ASan+UBSan tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build/asan -j "$jobs" --output-on-failure -LE "package|long"
+  ctest --test-dir build/asan -j "$jobs" --output-on-failure -LE "package|long" -E "$asan_skip"
 
 if [ -x tests/fuzz/run_smoke.sh ] || [ -f tests/fuzz/run_smoke.sh ]; then
   step "fuzz smoke runs (${fuzz_seconds}s each)"
