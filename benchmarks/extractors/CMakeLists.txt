@@ -9,7 +9,8 @@ function(radar_extract_extractor_benchmark name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     RADAR_EXTRACT_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
-  target_link_libraries(${name} PRIVATE radar_extract::io fmt::fmt radar_extract_warnings ${ARGN})
+  target_link_libraries(${name} PRIVATE radar_extract::io fmt::fmt radar_extract_builtin_registry
+                                        radar_extract_warnings ${ARGN})
 endfunction()
 
 # K-strongest, Cen 2018/2019 and CFEAR beside their plain ports.

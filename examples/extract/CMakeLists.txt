@@ -3,7 +3,8 @@ if(NOT TARGET radar_extract::io)
   return()
 endif()
 add_executable(extract extract.cpp)
-target_link_libraries(extract PRIVATE radar_extract::io CLI11::CLI11 fmt::fmt radar_extract_warnings)
+target_link_libraries(extract PRIVATE radar_extract::io CLI11::CLI11 fmt::fmt
+                                      radar_extract_builtin_registry radar_extract_warnings)
 add_executable(extract_test_tool extract_test_tool.cpp)
 target_link_libraries(extract_test_tool PRIVATE radar_extract::io fmt::fmt radar_extract_warnings)
 

@@ -42,20 +42,6 @@
 namespace re = radar_extract;
 namespace odo = radar_extract::odometry;
 
-namespace {
-
-/// sim.speed_mps: a road vehicle's speed; sim.length_m: the drive is generated in full.
-constexpr re::real_range sim_speed{
-    .min = 0.0, .max = 60.0, .min_open = true, .max_reason = "the drive model's road speeds"};
-constexpr re::real_range sim_length{.min = 0.0,
-                                    .max = 100000.0,
-                                    .min_open = true,
-                                    .max_reason =
-                                        "the whole drive is generated up front (100 km "
-                                        "of path and scene)"};
-
-}  // namespace
-
 int main(int argc, char** argv) {
   CLI::App app{"Radar odometry: an extractor + continuous-time ICP over a sequence"};
   std::string dataset, extractor, preset, out, format = "tum", plot;
@@ -67,7 +53,10 @@ int main(int argc, char** argv) {
   app.add_option("--preset", preset,
                  "auto (from the sequence's layout) | paper-F1 | paper-F2 | defaults (default)");
   app.add_option("--param", params, "KEY=VALUE (extractor), icp.KEY=VALUE, sim.KEY=VALUE");
-  app.footer("Odometry settings (--param icp.KEY=VALUE):\n" + odo::settings_help("icp."));
+  app.footer("Odometry settings (--param icp.KEY=VALUE):\n" + odo::settings_help("icp.") +
+             "\nDataset settings (--param sim.KEY=VALUE):\n" +
+             re::parameter_help(re::eval::dataset_options::parameters(),
+                                re::eval::dataset_options{}, "sim."));
   app.add_option("--out", out, "trajectory file to write")->required();
   app.add_option("--format", format, "tum | kitti | boreas")
       ->check(CLI::IsMember({"tum", "kitti", "boreas"}));
@@ -87,6 +76,7 @@ int main(int argc, char** argv) {
     re::extractors::parameter_map extractor_params;
     odo::ct_icp::settings icp;
     re::eval::dataset_options so;
+    const auto sim_parameters = re::eval::dataset_options::parameters();
     bool sim_only = false;  // a sim.* setting that only a simulated dataset has
     for (const auto& kv : re::extractors::parse_key_values(params)) {
       const auto& [key, value] = kv;
@@ -94,18 +84,8 @@ int main(int argc, char** argv) {
         odo::apply_parameter(icp, key.substr(4), value);
       } else if (key.rfind("sim.", 0) == 0) {
         const std::string k = key.substr(4);
-        sim_only = sim_only || k != "max_frames";
-        if (k == "speed_mps")
-          so.speed_mps = re::parse_real(value, "--param " + key, sim_speed);
-        else if (k == "length_m")
-          so.length_m = re::parse_real(value, "--param " + key, sim_length);
-        else if (k == "max_frames")
-          so.io.max_frames = re::parse_count(value, "--param " + key, {.min = 1});
-        else if (k == "sequence")
-          so.sequence = value;  // a name or an index, checked against the dataset's list
-        else
-          throw re::input_error("--param " + key,
-                                "valid sim keys: speed_mps, length_m, max_frames, sequence");
+        re::set_parameter(sim_parameters, so, k, value, "--param " + key);
+        sim_only = sim_only || re::eval::dataset_options::simulated_only(k);
       } else if (key.rfind("io.", 0) == 0) {
         program::apply_io_parameter(so.io, key.substr(3), value);
       } else {

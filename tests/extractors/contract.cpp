@@ -7,6 +7,7 @@
 
 #include <doctest/doctest.h>
 
+#include <radar_extract/extractors/presets.hpp>
 #include <radar_extract/extractors/registry.hpp>
 
 #include "extractors/reference/scans.hpp"

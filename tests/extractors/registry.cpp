@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <doctest/doctest.h>
 
+#include <radar_extract/extractors/presets.hpp>
 #include <radar_extract/extractors/registry.hpp>
 
 #include "extractors/reference/scans.hpp"

@@ -272,7 +272,7 @@ for i, (param, pattern, before) in enumerate([
         ("sim.sequence=-1", r"sequence '-1': not in sim-F2-short", ""),
         ("sim.sequence=sim-F2-test-0", r"sequence 'sim-F2-test-0': not in sim-F2-short", ""),
         ("io.range_resolution=0.0596", r"apply to recorded scans only", ""),
-        ("sim.bogus=1", r"valid sim keys", ""),
+        ("sim.bogus=1", r"unknown; valid: speed_mps, length_m", ""),
         ("k=-1", r"kstrong\.k: '-1' " + NEG, ""),
         ("noequals", r"noequals", ""),
 ]):

@@ -1,13 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <radar_extract/cfar/dataset.hpp>
 #include <radar_extract/cfar/variants.hpp>
 
 namespace radar_extract::cfar {
-
-/// The two Boreas datasets of the paper: F1 = old firmware (0.0596 m/bin), F2 = new
-/// firmware (0.04381 m/bin).
-enum class dataset { f1, f2 };
 
 /// @brief The paper's Table I tuned parameters, in as-coded fidelity, with the fixed ones of
 /// Section IV-B and the released vtr_testing_radar config: window width 101 (50 cells per

@@ -14,6 +14,7 @@
 #include <radar_extract/error.hpp>
 #include <radar_extract/io/dataset_spec.hpp>
 #include <radar_extract/io/sensor_plane_pose.hpp>
+#include <radar_extract/parameter.hpp>
 #include <radar_extract/polar_scan.hpp>
 #include <radar_extract/se2.hpp>
 #include <radar_extract/sim/dataset.hpp>
@@ -33,7 +34,69 @@ struct dataset_options {
   std::optional<sim::split> split = sim::split::testing;
   double speed_mps = 0.0;  ///< simulated: constant cruise speed instead of the drive's (0 = keep)
   double length_m = 0.0;   ///< simulated: drive length (0 = keep)
+
+  /// The `sim.KEY` text parameters (programs' `--param sim.KEY=VALUE`): speed_mps, length_m,
+  /// sequence (simulated datasets only) and max_frames (every dataset).
+  [[nodiscard]] static parameter_table<dataset_options> parameters();
+  /// Whether a parameter applies to simulated datasets only.
+  [[nodiscard]] static bool simulated_only(std::string_view key) { return key != "max_frames"; }
 };
+
+namespace detail {
+
+/// A simulated drive's override: a value within `range`, or 0 for "keep the drive's own".
+[[nodiscard]] inline parameter<dataset_options> drive_override(std::string name, std::string help,
+                                                               double dataset_options::*member,
+                                                               real_range range) {
+  return {std::move(name),
+          std::move(help),
+          describe(range),
+          [member, range](dataset_options& o, std::string_view v, const std::string& at) {
+            o.*member = parse_real(v, at, range);
+          },
+          [member](const dataset_options& o) {
+            return o.*member == 0.0 ? std::string("the drive's")
+                                    : radar_extract::detail::value_text(o.*member);
+          },
+          [member, range](const dataset_options& o, const std::string& at) {
+            if (o.*member != 0.0) (void)check_real(o.*member, at, range);
+          }};
+}
+
+}  // namespace detail
+
+inline parameter_table<dataset_options> dataset_options::parameters() {
+  // A road vehicle's speeds; the whole drive (path and scene) is generated up front.
+  constexpr real_range speed{
+      .min = 0.0, .max = 60.0, .min_open = true, .max_reason = "the drive model's road speeds"};
+  constexpr real_range length{
+      .min = 0.0,
+      .max = 100000.0,
+      .min_open = true,
+      .max_reason = "the whole drive is generated up front (100 km of path and scene)"};
+  parameter_table<dataset_options> table{
+      detail::drive_override("speed_mps", "constant cruise speed (m/s)",
+                             &dataset_options::speed_mps, speed),
+      detail::drive_override("length_m", "drive length (m)", &dataset_options::length_m, length),
+      accessor_parameter<dataset_options>(
+          "sequence", "one sequence: a name or an index into the dataset's list",
+          "a sequence name or index (checked against the dataset)",
+          [](const dataset_options& o) { return o.sequence.empty() ? "all" : o.sequence; },
+          [](dataset_options& o, std::string_view v, const std::string&) {
+            o.sequence = std::string(v);
+          })};
+  auto max_frames = nested_parameter(
+      count_parameter<io::recorded_options>("max_frames", "read at most this many frames",
+                                            &io::recorded_options::max_frames, {.min = 1}),
+      &dataset_options::io);
+  // 0, the default, reads every frame.
+  max_frames.get = [](const dataset_options& o) {
+    return o.io.max_frames == 0 ? std::string("all") : std::to_string(o.io.max_frames);
+  };
+  max_frames.check = {};
+  table.push_back(std::move(max_frames));
+  return table;
+}
 
 /// One frame of any source: the scan and, when known, its ground truth.
 struct source_frame {
