@@ -51,7 +51,7 @@ radar_extract_add_test_layer(vocabulary ${_common_libs})
 radar_extract_add_test_layer(io ${_common_libs})
 radar_extract_add_test_layer(cfar ${_common_libs})
 radar_extract_add_test_layer(extractors ${_common_libs} radar_extract_builtin_registry)
-radar_extract_add_test_layer(sim ${_common_libs})
+radar_extract_add_test_layer(sim ${_common_libs} radar_extract_builtin_registry)
 radar_extract_add_test_layer(eval ${_common_libs})
 if(TARGET radar_extract::odometry)
   radar_extract_add_test_layer(odometry ${_common_libs} radar_extract::odometry

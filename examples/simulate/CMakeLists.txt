@@ -9,7 +9,8 @@ add_test(NAME example_simulate
 # The calibration measurements of docs/simulator.md (band statistics, paper-preset point counts).
 add_executable(sim_statistics sim_statistics.cpp)
 target_link_libraries(sim_statistics PRIVATE radar_extract::io fmt::fmt CLI11::CLI11
-                                             nlohmann_json::nlohmann_json radar_extract_warnings)
+                                             nlohmann_json::nlohmann_json
+                                             radar_extract_builtin_registry radar_extract_warnings)
 add_test(NAME example_sim_statistics
          COMMAND sim_statistics --dataset sim-F2-short --scans 1 --points)
 set_tests_properties(example_sim_statistics PROPERTIES LABELS "sim"
