@@ -24,6 +24,7 @@ namespace {
 /// The estimator hooks of E (bound rule B for the hooks that take the detector's rule).
 struct estimator_hooks {
   bool running_sums = false;  ///< RunningSumEstimator
+  bool divided_sums = false;  ///< DividedSumEstimator
   bool square_sums = false;   ///< SquareSumEstimator
   bool ranked = false;        ///< RankedEstimator
   bool row = false;           ///< RowEstimator
@@ -37,16 +38,24 @@ struct estimator_hooks {
 template <class E, class B = cfar::scaled_threshold::bound>
 constexpr estimator_hooks hooks_of() {
   static_assert(cfar::ClutterEstimator<E>);
-  return {cfar::RunningSumEstimator<E>,      cfar::SquareSumEstimator<E>,
-          cfar::RankedEstimator<E>,          cfar::RowEstimator<E>,
-          cfar::RuleAwareRowEstimator<E, B>, cfar::RowDecidingEstimator<E, B>,
-          cfar::AuthorsFloatTies<E>,         cfar::ChoosesGuard<E>,
+  return {cfar::RunningSumEstimator<E>,
+          cfar::DividedSumEstimator<E>,
+          cfar::SquareSumEstimator<E>,
+          cfar::RankedEstimator<E>,
+          cfar::RowEstimator<E>,
+          cfar::RuleAwareRowEstimator<E, B>,
+          cfar::RowDecidingEstimator<E, B>,
+          cfar::AuthorsFloatTies<E>,
+          cfar::ChoosesGuard<E>,
           cfar::ValidatesWindow<E>};
 }
 
-static_assert(hooks_of<cfar::cell_average>() == estimator_hooks{.running_sums = true});
-static_assert(hooks_of<cfar::greatest_of>() == estimator_hooks{.running_sums = true});
-static_assert(hooks_of<cfar::smallest_of>() == estimator_hooks{.running_sums = true});
+static_assert(hooks_of<cfar::cell_average>() ==
+              estimator_hooks{.running_sums = true, .divided_sums = true});
+static_assert(hooks_of<cfar::greatest_of>() ==
+              estimator_hooks{.running_sums = true, .divided_sums = true});
+static_assert(hooks_of<cfar::smallest_of>() ==
+              estimator_hooks{.running_sums = true, .divided_sums = true});
 static_assert(hooks_of<cfar::order_statistic>() ==
               estimator_hooks{
                   .ranked = true, .authors_ties = true, .guard = true, .validates = true});
@@ -78,6 +87,14 @@ struct undeclared_squares {
   [[nodiscard]] double from_sums(const cfar::window_sums& s) const { return s.lag_sq; }
 };
 static_assert(hooks_of<undeclared_squares>() == estimator_hooks{.running_sums = true});
+
+/// A divisor without naming the combination: from_sums stays a black box.
+struct undeclared_combination {
+  [[nodiscard]] double estimate(const cfar::reference_cells& c) const { return c.cut; }
+  [[nodiscard]] double divisor(std::size_t n) const { return static_cast<double>(n); }
+  [[nodiscard]] double from_sums(const cfar::window_sums& s) const { return s.lag / 2.0; }
+};
+static_assert(hooks_of<undeclared_combination>() == estimator_hooks{.running_sums = true});
 
 /// A decide_row without `decides_rows = true` is not called.
 struct undeclared_row_decider {

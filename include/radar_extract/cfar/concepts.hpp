@@ -56,6 +56,17 @@ concept RunningSumEstimator = ClutterEstimator<E> && requires(const E& e, const 
   { e.from_sums(s) } -> std::convertible_to<double>;
 };
 
+/// Refinement: `from_sums(s)` is exactly `combine(s.lag, s.lead) / divisor(s.cells)` in
+/// double arithmetic, with `static constexpr half_sums combined` naming the combination
+/// (std::max / std::min for greater / smaller) and `divisor(std::size_t) -> double`. Lets the
+/// running sums multiply by T / divisor under a LinearRule and decide the cells near the
+/// threshold with `from_sums` itself (detail/running_sum_rows.hpp).
+template <class E>
+concept DividedSumEstimator = RunningSumEstimator<E> && requires(const E& e, std::size_t n) {
+  { E::combined } -> std::convertible_to<half_sums>;
+  { e.divisor(n) } -> std::same_as<double>;
+};
+
 /// Refinement: `from_sums` also reads the sums of squares; the declaration
 /// `static constexpr bool needs_squares = true` opts in. Squares span 50 decades, so the
 /// detector gives them from cancellation-free block sums instead of running sums (VI).

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
 
 #include <radar_extract/cfar/detail/sum.hpp>
 #include <radar_extract/cfar/reference_cells.hpp>
@@ -13,8 +14,13 @@ struct greatest_of {
   [[nodiscard]] double estimate(const reference_cells& c) const noexcept {
     return std::max(detail::sum(c.lag), detail::sum(c.lead)) / static_cast<double>(c.lag.size());
   }
+  /// Z from the half sums: max(ΣL, ΣR) / divisor (a DividedSumEstimator).
+  static constexpr half_sums combined = half_sums::greater;
+  [[nodiscard]] double divisor(std::size_t cells) const noexcept {
+    return static_cast<double>(cells);
+  }
   [[nodiscard]] double from_sums(const window_sums& s) const noexcept {
-    return std::max(s.lag, s.lead) / static_cast<double>(s.cells);
+    return std::max(s.lag, s.lead) / divisor(s.cells);
   }
 };
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 
 #include <radar_extract/cfar/fidelity.hpp>
@@ -27,6 +28,10 @@ struct window_sums {
   double cut = 0.0;       ///< the CUT's power
   fidelity mode = fidelity::as_coded;
 };
+
+/// @brief How a DividedSumEstimator combines the two half sums before its division
+/// (cfar/concepts.hpp): ΣL + ΣR (CA), max(ΣL, ΣR) (GO), min(ΣL, ΣR) (SO).
+enum class half_sums : std::uint8_t { added, greater, smaller };
 
 /// @brief Half-open rank range [first, last) of the ascending-sorted reference cells whose
 /// mean is the clutter estimate (an order statistic is a range of one).

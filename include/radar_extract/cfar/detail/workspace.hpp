@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <radar_extract/cfar/cell_state.hpp>
@@ -18,6 +19,7 @@ struct workspace {
   std::vector<double> z;
   std::vector<cell_state> state;
   std::vector<cell_state> states;           ///< per row of a block
+  std::vector<std::uint8_t> masks;          ///< per CUT, the block's states as bits (CA family)
   std::vector<double> sorted;               ///< sorted window (float OS/TM)
   std::vector<double> pre, suf;             ///< block sums of power
   std::vector<double> pre2, suf2;           ///< block sums of squares
@@ -29,6 +31,7 @@ struct workspace {
       z.resize(rows * bins);
       state.resize(bins);
       states.resize(rows * bins);
+      masks.resize(bins);
       pre.resize(bins);
       suf.resize(bins);
       pre2.resize(bins);

@@ -1,10 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <span>
+#include <type_traits>
 
+#include <radar_extract/cfar/concepts.hpp>
+#include <radar_extract/cfar/detail/running_sum_rows.hpp>
 #include <radar_extract/cfar/detail/workspace.hpp>
+#include <radar_extract/cfar/linear_form.hpp>
 #include <radar_extract/cfar/reference_cells.hpp>
 
 namespace radar_extract::cfar::strategy {
@@ -15,15 +21,38 @@ namespace radar_extract::cfar::strategy {
 /// no near-tie check is needed). The rows of a block advance together: each row's sum is a
 /// serial chain of adds, and interleaving independent rows hides its latency while keeping
 /// every row's operations (and result) unchanged.
+///
+/// A DividedSumEstimator under a LinearRule takes detail/running_sum_rows.hpp instead: the
+/// same sums, one row per SIMD lane over an interleaved copy of the block's power, and no
+/// division but for the cells near the threshold (decided by `from_sums`). On 8-bit scans it
+/// converts the block's power itself, writing the rows and the interleaved copy in one pass.
 template <class Job>
 struct running_sums {
   Job job;
 
-  [[nodiscard]] static constexpr bool reads_power() noexcept { return true; }
+  using estimator_type = typename Job::estimator_type;
+  using rule_type = typename Job::rule_type;
+  static constexpr std::size_t block = detail::workspace::rows;
+  /// The reciprocal kernel applies (four rows per block).
+  static constexpr bool interleaved =
+      DividedSumEstimator<estimator_type> && LinearRule<rule_type> && block == detail::sum_rows;
+  /// 8-bit samples: the strategy converts the power (rows and interleaved copy at once).
+  static constexpr bool converts_power =
+      interleaved && std::is_same_v<typename Job::sample_type, std::uint8_t>;
+
+  [[nodiscard]] static constexpr bool reads_power() noexcept { return !converts_power; }
 
   template <class Group>
   void decide(std::size_t a0, std::size_t nb, Group&& group) const {
-    constexpr std::size_t block = detail::workspace::rows;
+    if constexpr (interleaved) {
+      if (nb == block) {
+        interleaved_rows(a0);
+        for (std::size_t r = 0; r < nb; ++r) group(a0 + r, r, job.block_states(r));
+        return;
+      }
+      if constexpr (converts_power)
+        for (std::size_t r = 0; r < nb; ++r) convert_row(a0 + r, job.power(r));
+    }
     if (nb == block) {
       rows<block>(0);
     } else {
@@ -33,6 +62,74 @@ struct running_sums {
   }
 
  private:
+  /// Bins whose power the block reads: [cuts.first-1-reach, cuts.last+reach).
+  [[nodiscard]] std::size_t lo() const noexcept { return job.cuts.first - 1 - job.window.reach(); }
+  [[nodiscard]] std::size_t hi() const noexcept { return job.cuts.last + job.window.reach(); }
+
+  /// Power of scan row a (8-bit samples) into `p` (absolute bins), four independent loads
+  /// per step as the detector's conversion.
+  void convert_row(std::size_t a, double* p) const {
+    const double* table = Job::law_type::table().data();
+    const std::uint8_t* in = job.scan.row(a).data();
+    std::size_t j = lo();
+    const std::size_t end = hi();
+    for (; j + 4 <= end; j += 4) {
+      const double p0 = table[in[j]];
+      const double p1 = table[in[j + 1]];
+      const double p2 = table[in[j + 2]];
+      const double p3 = table[in[j + 3]];
+      p[j] = p0;
+      p[j + 1] = p1;
+      p[j + 2] = p2;
+      p[j + 3] = p3;
+    }
+    for (; j < end; ++j) p[j] = table[in[j]];
+  }
+
+  /// The four rows of block a0 through the reciprocal kernel; states into block_states.
+  void interleaved_rows(std::size_t a0) const {
+    constexpr std::size_t rows = detail::sum_rows;
+    const std::size_t g = job.window.guard;
+    const std::size_t n = job.window.cells;
+    const bin_span cuts = job.cuts;
+    const std::size_t b0 = lo();
+    const std::size_t b1 = hi();
+    double* q = job.ws.z.data();  // interleaved power of bins b0 .., q[rows * (j - b0) + r]
+    std::array<double*, rows> p{};
+    for (std::size_t r = 0; r < rows; ++r) p[r] = job.power(r);
+    if constexpr (converts_power)
+      for (std::size_t r = 0; r < rows; ++r) convert_row(a0 + r, p[r]);
+    detail::interleave_rows({p[0], p[1], p[2], p[3]}, b0, b1, q);
+    // the half sums of CUT first-1, in the definition's order
+    const std::size_t j0 = cuts.first - 1;
+    std::array<double, rows> lag{};
+    std::array<double, rows> lead{};
+    for (std::size_t r = 0; r < rows; ++r) {
+      for (std::size_t i = j0 - g - n; i < j0 - g; ++i) lag[r] += p[r][i];
+      for (std::size_t i = j0 + g + 1; i <= j0 + g + n; ++i) lead[r] += p[r][i];
+    }
+    const auto& estimator = job.estimator;
+    const auto& rule = job.rule;
+    const linear_form f = rule.linear();
+    const detail::sum_rows_form form{g, n, f.scale / estimator.divisor(n), f.offset};
+    std::uint8_t* masks = job.ws.masks.data();
+    const double* q0 = q + rows * (cuts.first - b0);
+    const auto exact = [&](std::size_t i, std::size_t r, double lag_sum, double lead_sum) {
+      const double cut = p[r][cuts.first + i];
+      const window_sums s{lag_sum, lead_sum, 0.0, 0.0, n, cut, job.mode};
+      return rule.decide(cut, estimator.from_sums(s));
+    };
+    if (f.skip_below_offset) {
+      detail::running_sum_rows<estimator_type::combined, true>(q0, cuts.size(), form, lag, lead,
+                                                               masks, exact);
+    } else {
+      detail::running_sum_rows<estimator_type::combined, false>(q0, cuts.size(), form, lag, lead,
+                                                                masks, exact);
+    }
+    for (std::size_t r = 0; r < rows; ++r)
+      detail::states_of_row(masks, cuts.size(), r, job.block_states(r).data());
+  }
+
   /// The running sums of NB rows at once (block rows first_row ..).
   template <std::size_t NB>
   void rows(std::size_t first_row) const {

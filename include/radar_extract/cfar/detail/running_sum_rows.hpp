@@ -1,0 +1,287 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+// The authors' running sums of four rows at once, one row per lane, for a DividedSumEstimator
+// under a LinearRule (strategy/running_sums.hpp). Each lane does the per-cell definition's
+// additions in its order (`s = s + in - out` per half), so the sums are the definition's own;
+// only the division is replaced: S ~ (combined sums) * (T / divisor) + b decides every cell
+// farther than reciprocal_band from its CUT, and the cells within it are handed to `exact`,
+// which decides them with the estimator's `from_sums` on the same sums (the definition).
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+
+#include <radar_extract/cfar/cell_state.hpp>
+#include <radar_extract/cfar/reference_cells.hpp>
+#include <radar_extract/detail/simd/batch.hpp>
+#include <radar_extract/detail/simd/bits.hpp>
+#include <radar_extract/detail/simd/cpu.hpp>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+namespace radar_extract::cfar::detail {
+
+/// Rows whose sums advance together; their power is interleaved, `q[sum_rows * j + r]`.
+inline constexpr std::size_t sum_rows = 4;
+
+/// Relative band around the approximate threshold within which a cell is decided exactly.
+/// The approximation differs from the exact S by at most ~7 ulp of |T*Z| + |b| (one rounding
+/// each for T/divisor, the product, and the offset's addition, against three in the exact
+/// S), i.e. below 1e-15; the band is 1000 times wider.
+inline constexpr double reciprocal_band = 1e-12;
+
+/// What the kernel needs of the detector: the window, `T / divisor`, and the rule's offset.
+struct sum_rows_form {
+  std::size_t guard = 0;
+  std::size_t cells = 0;
+  double factor = 1.0;  ///< T / divisor (rounded once)
+  double offset = 0.0;  ///< b
+};
+
+/// The combination of the half sums, as the estimators' `from_sums` writes it. On x86
+/// (SSE2/AVX max/min: `a > b ? a : b`, `a < b ? a : b`) xsimd::max(lead, lag) is exactly
+/// std::max(lag, lead), NaN and signed zeros included; likewise for min.
+template <half_sums Combine, class V>
+[[nodiscard]] inline V combine_half_sums(const V& lag, const V& lead) noexcept {
+  if constexpr (Combine == half_sums::added) {
+    return lag + lead;
+  } else if constexpr (Combine == half_sums::greater) {
+    if constexpr (std::is_same_v<V, double>) {
+      return std::max(lag, lead);
+    } else {
+      return xsimd::max(lead, lag);
+    }
+  } else {
+    if constexpr (std::is_same_v<V, double>) {
+      return std::min(lag, lead);
+    } else {
+      return xsimd::min(lead, lag);
+    }
+  }
+}
+
+#if defined(__x86_64__) || defined(__i386__)
+/// AVX2 body of running_sum_rows' batch loop: the four rows in one register, the same
+/// operations per lane (no FMA: the products and sums round as the batch loop's). Runs from
+/// step i and returns after the first step with a lane outside the sure decisions (its bits
+/// in `unsure`, the sums stored after it) or at m.
+template <half_sums Combine, bool Skip>
+__attribute__((target("avx2"))) inline std::size_t running_sum_rows_avx2(
+    const double* q, std::size_t i, std::size_t m, const std::ptrdiff_t* offsets,
+    const double* constants, double* lag_sums, double* lead_sums, std::uint8_t* masks,
+    std::uint64_t& unsure) noexcept {
+  // No lambdas here: they would not inherit the target attribute.
+  const __m256d factor = _mm256_set1_pd(constants[0]);
+  const __m256d offset = _mm256_set1_pd(constants[1]);
+  const __m256d band = _mm256_set1_pd(constants[2]);
+  const __m256d floor = _mm256_set1_pd(constants[3]);
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  __m256d lag = _mm256_loadu_pd(lag_sums);
+  __m256d lead = _mm256_loadu_pd(lead_sums);
+  unsure = 0;
+  for (; i < m; ++i) {
+    const double* c = q + sum_rows * i;
+    lag = _mm256_sub_pd(_mm256_add_pd(lag, _mm256_loadu_pd(c + offsets[0])),
+                        _mm256_loadu_pd(c + offsets[1]));
+    lead = _mm256_sub_pd(_mm256_add_pd(lead, _mm256_loadu_pd(c + offsets[2])),
+                         _mm256_loadu_pd(c + offsets[3]));
+    __m256d num;
+    if constexpr (Combine == half_sums::added) {
+      num = _mm256_add_pd(lag, lead);
+    } else if constexpr (Combine == half_sums::greater) {
+      num = _mm256_max_pd(lead, lag);
+    } else {
+      num = _mm256_min_pd(lead, lag);
+    }
+    const __m256d t = _mm256_mul_pd(num, factor);
+    const __m256d s = _mm256_add_pd(t, offset);
+    const __m256d cut = _mm256_loadu_pd(c);
+    const auto det = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(cut, s, _CMP_GT_OQ)));
+    const __m256d w = _mm256_add_pd(_mm256_mul_pd(_mm256_andnot_pd(sign, t), band), floor);
+    const auto sure = static_cast<unsigned>(_mm256_movemask_pd(
+        _mm256_cmp_pd(_mm256_andnot_pd(sign, _mm256_sub_pd(cut, s)), w, _CMP_GT_OQ)));
+    unsigned mask = det;
+    if constexpr (Skip) {
+      const auto below =
+          static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(cut, offset, _CMP_LT_OQ)));
+      mask = (det & ~below) | (below << 4);
+    }
+    masks[i] = static_cast<std::uint8_t>(mask);
+    if (sure != 0xFU) {
+      unsure = ~sure & 0xFU;
+      ++i;
+      break;
+    }
+  }
+  _mm256_storeu_pd(lag_sums, lag);
+  _mm256_storeu_pd(lead_sums, lead);
+  return i;
+}
+#endif
+
+/// Decides CUTs i in [0, m) of four interleaved rows. `q` points at the CUT bin 0 of the
+/// interleaved power (bins i - guard - cells - 1 .. i + guard + cells are read); `lag` and
+/// `lead` hold each row's half sums for CUT -1 and are advanced. Writes masks[i]: bit r is
+/// row r detected, bit 4 + r row r skipped (`Skip`: the rule's skip_below_offset).
+/// `exact(i, r, lag, lead)` decides a cell within the band (its sums are passed).
+/// `path::best` runs the AVX2 variant where the CPU has it (docs/performance.md, "SIMD").
+template <half_sums Combine, bool Skip, class Exact>
+inline void running_sum_rows(
+    const double* q, std::size_t m, const sum_rows_form& f, std::array<double, sum_rows>& lag,
+    std::array<double, sum_rows>& lead, std::uint8_t* masks, Exact&& exact,
+    radar_extract::detail::simd::path path = radar_extract::detail::simd::path::best) {
+  namespace simd = radar_extract::detail::simd;
+  constexpr auto r4 = static_cast<std::ptrdiff_t>(sum_rows);
+  const auto g = static_cast<std::ptrdiff_t>(f.guard);
+  const auto n = static_cast<std::ptrdiff_t>(f.cells);
+  // offsets (in doubles) of the bins entering and leaving each half, from the CUT's
+  const std::ptrdiff_t lag_in = -r4 * (g + 1);
+  const std::ptrdiff_t lag_out = -r4 * (g + n + 1);
+  const std::ptrdiff_t lead_in = r4 * (g + n);
+  const std::ptrdiff_t lead_out = r4 * g;
+  const double floor =
+      reciprocal_band * std::abs(f.offset) + std::numeric_limits<double>::min();  // (subnormals)
+  const auto record = [&](std::size_t i, std::size_t r, std::uint8_t& mask) {
+    mask = static_cast<std::uint8_t>(mask & ~((1U << r) | (1U << (4 + r))));
+    const cell_state s = exact(i, r, lag[r], lead[r]);
+    if (s == cell_state::detected) mask = static_cast<std::uint8_t>(mask | (1U << r));
+    if (s == cell_state::skipped) mask = static_cast<std::uint8_t>(mask | (1U << (4 + r)));
+  };
+
+  if (path == simd::path::scalar) {
+    for (std::size_t i = 0; i < m; ++i) masks[i] = 0;
+    for (std::size_t r = 0; r < sum_rows; ++r) {
+      const double* c = q + r;
+      for (std::size_t i = 0; i < m; ++i, c += r4) {
+        lag[r] = lag[r] + c[lag_in] - c[lag_out];
+        lead[r] = lead[r] + c[lead_in] - c[lead_out];
+        const double t = combine_half_sums<Combine>(lag[r], lead[r]) * f.factor;
+        const double s = t + f.offset;
+        const bool sure = std::abs(*c - s) > std::abs(t) * reciprocal_band + floor;
+        auto mask = static_cast<std::uint8_t>(masks[i] | ((*c > s ? 1U : 0U) << r));
+        if constexpr (Skip) {
+          if (*c < f.offset)
+            mask = static_cast<std::uint8_t>((mask & ~(1U << r)) | (1U << (4 + r)));
+        }
+        if (!sure) record(i, r, mask);
+        masks[i] = mask;
+      }
+    }
+    return;
+  }
+
+#if defined(__x86_64__) || defined(__i386__)
+  if (path == simd::path::best && simd::cpu_has_avx2_fma()) {
+    const std::array<std::ptrdiff_t, 4> offsets{lag_in, lag_out, lead_in, lead_out};
+    const std::array<double, 4> constants{f.factor, f.offset, reciprocal_band, floor};
+    for (std::size_t i = 0; i < m;) {
+      std::uint64_t unsure = 0;
+      i = running_sum_rows_avx2<Combine, Skip>(q, i, m, offsets.data(), constants.data(),
+                                               lag.data(), lead.data(), masks, unsure);
+      for (; unsure != 0; unsure &= unsure - 1)
+        record(i - 1, static_cast<std::size_t>(std::countr_zero(unsure)), masks[i - 1]);
+    }
+    return;
+  }
+#endif
+  // One row per lane: 2 batches of 2 doubles on SSE2, one of 4 on AVX.
+  using batch = std::conditional_t<(simd::lanes<double> <= sum_rows), simd::batch<double>,
+                                   simd::batch128<double>>;
+  constexpr std::size_t bw = batch::size;
+  constexpr std::size_t nv = sum_rows / bw;
+  static_assert(sum_rows % bw == 0);
+  std::array<batch, nv> vlag;
+  std::array<batch, nv> vlead;
+  for (std::size_t v = 0; v < nv; ++v) {
+    vlag[v] = batch::load_unaligned(lag.data() + v * bw);
+    vlead[v] = batch::load_unaligned(lead.data() + v * bw);
+  }
+  const batch factor(f.factor);
+  const batch offset(f.offset);
+  const batch band(reciprocal_band);
+  const batch vfloor(floor);
+  const double* c = q;
+  for (std::size_t i = 0; i < m; ++i, c += r4) {
+    std::uint64_t det = 0;
+    std::uint64_t sure = 0;
+    std::uint64_t below = 0;
+    for (std::size_t v = 0; v < nv; ++v) {
+      const double* cv = c + v * bw;
+      vlag[v] = vlag[v] + batch::load_unaligned(cv + lag_in) - batch::load_unaligned(cv + lag_out);
+      vlead[v] =
+          vlead[v] + batch::load_unaligned(cv + lead_in) - batch::load_unaligned(cv + lead_out);
+      const batch t = combine_half_sums<Combine>(vlag[v], vlead[v]) * factor;
+      const batch s = t + offset;
+      const batch cut = batch::load_unaligned(cv);
+      det |= simd::bits(cut > s) << (v * bw);
+      sure |= simd::bits(xsimd::abs(cut - s) > xsimd::abs(t) * band + vfloor) << (v * bw);
+      if constexpr (Skip) below |= simd::bits(cut < offset) << (v * bw);
+    }
+    // not sure: NaN lanes too, as in the scalar test
+    std::uint64_t unsure = ~sure & ((std::uint64_t{1} << sum_rows) - 1);
+    auto mask = static_cast<std::uint8_t>(Skip ? (det & ~below) | (below << 4) : det);
+    if (unsure != 0) [[unlikely]] {
+      for (std::size_t v = 0; v < nv; ++v) {
+        vlag[v].store_unaligned(lag.data() + v * bw);
+        vlead[v].store_unaligned(lead.data() + v * bw);
+      }
+      for (; unsure != 0; unsure &= unsure - 1)
+        record(i, static_cast<std::size_t>(std::countr_zero(unsure)), mask);
+    }
+    masks[i] = mask;
+  }
+  for (std::size_t v = 0; v < nv; ++v) {
+    vlag[v].store_unaligned(lag.data() + v * bw);
+    vlead[v].store_unaligned(lead.data() + v * bw);
+  }
+}
+
+/// The interleaved copy q[sum_rows * (j - b0) + r] = p[r][j] of bins [b0, b1).
+inline void interleave_rows(const std::array<const double*, sum_rows>& p, std::size_t b0,
+                            std::size_t b1, double* q) noexcept {
+  namespace simd = radar_extract::detail::simd;
+  using pair = simd::batch128<double>;
+  std::size_t j = b0;
+  if constexpr (pair::size == 2 && sum_rows == 4) {
+    // two bins of two rows per zip: (p0[j], p1[j]), (p0[j+1], p1[j+1])
+    for (; j + 2 <= b1; j += 2) {
+      double* qj = q + sum_rows * (j - b0);
+      for (std::size_t r = 0; r < sum_rows; r += 2) {
+        const pair a = pair::load_unaligned(p[r] + j);
+        const pair b = pair::load_unaligned(p[r + 1] + j);
+        xsimd::zip_lo(a, b).store_unaligned(qj + r);
+        xsimd::zip_hi(a, b).store_unaligned(qj + sum_rows + r);
+      }
+    }
+  }
+  for (; j < b1; ++j)
+    for (std::size_t r = 0; r < sum_rows; ++r) q[sum_rows * (j - b0) + r] = p[r][j];
+}
+
+/// Row r's states from the masks of running_sum_rows: detected (1) from bit r, skipped (2)
+/// from bit 4 + r; eight cells per step.
+inline void states_of_row(const std::uint8_t* masks, std::size_t m, std::size_t r,
+                          cell_state* st) noexcept {
+  static_assert(sizeof(cell_state) == 1 && static_cast<int>(cell_state::detected) == 1 &&
+                static_cast<int>(cell_state::skipped) == 2);
+  constexpr std::uint64_t ones = 0x0101010101010101ULL;
+  std::size_t i = 0;
+  for (; i + 8 <= m; i += 8) {
+    std::uint64_t w = 0;
+    std::memcpy(&w, masks + i, 8);
+    const std::uint64_t out = ((w >> r) & ones) | (((w >> (4 + r)) & ones) << 1);
+    std::memcpy(st + i, &out, 8);
+  }
+  for (; i < m; ++i)
+    st[i] = static_cast<cell_state>(((masks[i] >> r) & 1U) | (((masks[i] >> (4 + r)) & 1U) << 1));
+}
+
+}  // namespace radar_extract::cfar::detail

@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include <radar_extract/cfar/detail/running_sum_rows.hpp>
+#include <radar_extract/cfar/linear_form.hpp>
+
+namespace cfar = radar_extract::cfar;
+namespace detail = radar_extract::cfar::detail;
+namespace simd = radar_extract::detail::simd;
+
+namespace {
+
+constexpr std::size_t rows = detail::sum_rows;
+
+// Four rows of byte-law power with long flat stretches (exact ties with integer T), steps and
+// isolated peaks.
+std::array<std::vector<double>, rows> make_rows(std::size_t bins, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::uniform_int_distribution<int> kind(0, 9);
+  std::array<std::vector<double>, rows> p;
+  for (auto& row : p) {
+    row.resize(bins);
+    int level = byte(rng);
+    for (std::size_t j = 0; j < bins; ++j) {
+      const int k = kind(rng);
+      if (k == 0) level = byte(rng);                                        // a step
+      const int b = k == 1 ? std::min(255, level + byte(rng) / 4) : level;  // a peak
+      row[j] = std::pow(10.0, b / 20.0);
+    }
+  }
+  return p;
+}
+
+struct setup {
+  std::size_t guard;
+  std::size_t cells;
+  cfar::linear_form rule;
+};
+
+// The definition per row: the authors' running sums, Z = combine / divisor, rule.decide.
+template <cfar::half_sums Combine>
+std::vector<std::uint8_t> plain_masks(const std::array<std::vector<double>, rows>& p,
+                                      std::size_t first, std::size_t last, const setup& s,
+                                      double divisor) {
+  const std::size_t g = s.guard;
+  const std::size_t n = s.cells;
+  std::vector<std::uint8_t> masks(last - first, 0);
+  for (std::size_t r = 0; r < rows; ++r) {
+    double lag = 0.0;
+    double lead = 0.0;
+    const std::size_t j0 = first - 1;
+    for (std::size_t i = j0 - g - n; i < j0 - g; ++i) lag += p[r][i];
+    for (std::size_t i = j0 + g + 1; i <= j0 + g + n; ++i) lead += p[r][i];
+    for (std::size_t j = first; j < last; ++j) {
+      lag = lag + p[r][j - g - 1] - p[r][j - g - n - 1];
+      lead = lead + p[r][j + g + n] - p[r][j + g];
+      const double c = Combine == cfar::half_sums::added     ? lag + lead
+                       : Combine == cfar::half_sums::greater ? std::max(lag, lead)
+                                                             : std::min(lag, lead);
+      const double z = c / divisor;
+      const double cut = p[r][j];
+      std::uint8_t bit = 0;
+      if (s.rule.skip_below_offset && cut < s.rule.offset) {
+        bit = static_cast<std::uint8_t>(1U << (4 + r));
+      } else if (cut > s.rule.scale * z + s.rule.offset) {
+        bit = static_cast<std::uint8_t>(1U << r);
+      }
+      masks[j - first] = static_cast<std::uint8_t>(masks[j - first] | bit);
+    }
+  }
+  return masks;
+}
+
+template <cfar::half_sums Combine>
+void check(const setup& s, std::size_t halves, std::uint32_t seed) {
+  const auto divisor = static_cast<double>(halves * s.cells);  // 2N (CA) or N (GO, SO)
+  const std::size_t bins = 700;
+  const auto p = make_rows(bins, seed);
+  const std::size_t reach = s.guard + s.cells;
+  const std::size_t first = reach + 1 + 3;
+  const std::size_t last = bins - reach - 5;
+  const std::size_t lo = first - 1 - reach;
+  std::vector<double> q(rows * bins);
+  for (std::size_t j = 0; j < bins; ++j)
+    for (std::size_t r = 0; r < rows; ++r) q[rows * j + r] = p[r][j];
+  const auto expected = plain_masks<Combine>(p, first, last, s, divisor);
+  for (const simd::path path : {simd::path::scalar, simd::path::vector, simd::path::best}) {
+    CAPTURE(static_cast<int>(path));
+    std::array<double, rows> lag{};
+    std::array<double, rows> lead{};
+    for (std::size_t r = 0; r < rows; ++r) {
+      for (std::size_t i = lo; i < lo + s.cells; ++i) lag[r] += p[r][i];
+      for (std::size_t i = first + s.guard; i < first + s.guard + s.cells; ++i) lead[r] += p[r][i];
+    }
+    const detail::sum_rows_form form{s.guard, s.cells, s.rule.scale / divisor, s.rule.offset};
+    std::vector<std::uint8_t> masks(last - first, 0xFF);
+    std::size_t exact_calls = 0;
+    const auto exact = [&](std::size_t i, std::size_t r, double lag_sum, double lead_sum) {
+      ++exact_calls;
+      const double c = Combine == cfar::half_sums::added     ? lag_sum + lead_sum
+                       : Combine == cfar::half_sums::greater ? std::max(lag_sum, lead_sum)
+                                                             : std::min(lag_sum, lead_sum);
+      const double cut = p[r][first + i];
+      if (s.rule.skip_below_offset && cut < s.rule.offset) return cfar::cell_state::skipped;
+      return cut > s.rule.scale * (c / divisor) + s.rule.offset ? cfar::cell_state::detected
+                                                                : cfar::cell_state::clear;
+    };
+    constexpr bool skip = true;
+    if (s.rule.skip_below_offset) {
+      detail::running_sum_rows<Combine, skip>(q.data() + rows * first, last - first, form, lag,
+                                              lead, masks.data(), exact, path);
+    } else {
+      detail::running_sum_rows<Combine, !skip>(q.data() + rows * first, last - first, form, lag,
+                                               lead, masks.data(), exact, path);
+    }
+    std::size_t detected = 0;
+    for (std::size_t i = 0; i < masks.size(); ++i) {
+      CAPTURE(i);
+      REQUIRE(masks[i] == expected[i]);
+      detected += static_cast<std::size_t>(std::popcount(static_cast<unsigned>(masks[i] & 0xFU)));
+    }
+    CHECK(detected > 0);
+    if (s.rule.scale == 1.0) CHECK(exact_calls > 0);  // flat stretches: CUT ~ Z
+    std::vector<cfar::cell_state> st(masks.size());
+    for (std::size_t r = 0; r < rows; ++r) {
+      detail::states_of_row(masks.data(), masks.size(), r, st.data());
+      for (std::size_t i = 0; i < masks.size(); ++i) {
+        const unsigned m = masks[i];
+        const auto want = (m >> (4 + r)) & 1U ? cfar::cell_state::skipped
+                          : (m >> r) & 1U     ? cfar::cell_state::detected
+                                              : cfar::cell_state::clear;
+        REQUIRE(st[i] == want);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("running_sum_rows decides as the per-row running sums with the exact division") {
+  // T = 1: on flat stretches S is within rounding of the CUT (near ties)
+  const setup ca{2, 4, {1.0, 0.0, false}};
+  const setup wide{3, 20, {3.0, 0.0, false}};
+  const setup bfar{1, 8, {2.0, 300.0, true}};
+  const setup bfar_paper{1, 8, {2.0, 300.0, false}};
+  for (std::uint32_t seed : {1U, 2U, 3U}) {
+    CAPTURE(seed);
+    check<cfar::half_sums::added>(ca, 2, seed);
+    check<cfar::half_sums::added>(wide, 2, seed);
+    check<cfar::half_sums::smaller>(ca, 1, seed);
+    check<cfar::half_sums::greater>(ca, 1, seed);
+    check<cfar::half_sums::smaller>(wide, 1, seed);
+    check<cfar::half_sums::added>(bfar, 2, seed);
+    check<cfar::half_sums::added>(bfar_paper, 2, seed);
+  }
+}
