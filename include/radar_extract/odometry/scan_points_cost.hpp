@@ -91,7 +91,10 @@ class scan_points_cost final : public ceres::CostFunction {
       hp(2, 1) = hp(1, 2);
       Eigen::Matrix<double, 3, 12> jp;
       for (int k = 0; k < 3; ++k) jp.row(k) = pose[k].v.transpose();
-      h.noalias() += jp.transpose() * hp * jp;
+      // Coefficient-based products: for these fixed sizes Eigen would otherwise take its
+      // blocked GEMM path (12x12 with depth 3), which cost ~30 % of this function.
+      const Eigen::Matrix<double, 12, 3> jt_hp = jp.transpose().lazyProduct(hp);
+      h.noalias() += jt_hp.lazyProduct(jp);
       g.noalias() += jp.transpose() * gp;
     }
   }
