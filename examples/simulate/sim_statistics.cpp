@@ -87,6 +87,7 @@ void apply_profile_json(const std::string& file, sim::sensor_profile& p) {
       {"clutter_spread_db", &p.clutter_spread_db},
       {"clutter_cell_m", &p.clutter_cell_m},
       {"noise_azimuth_spread_db", &p.noise_azimuth_spread_db},
+      {"noise_correlation_m", &p.noise_correlation_m},
       {"saturation_byte", &p.saturation_byte}};
   for (const auto& [key, value] : j.items()) {
     const std::string where = file + ": " + key;

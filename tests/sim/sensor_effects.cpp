@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The sensor effects calibrated against real scans: world-fixed clutter field, per-azimuth
-// receiver gain, sensor-fixed vehicle returns and receiver compression.
+// receiver gain, sensor-fixed vehicle returns, receiver compression and the range correlation
+// of the noise speckle.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -8,6 +9,7 @@
 
 #include <doctest/doctest.h>
 
+#include <radar_extract/sim/detail/correlated_speckle.hpp>
 #include <radar_extract/sim/radar_simulator.hpp>
 
 using namespace radar_extract;
@@ -51,7 +53,86 @@ double mean_byte_in_disc(const polar_scan<std::uint8_t>& s, const sim::trajector
   return sum / static_cast<double>(n);
 }
 
+// Sample autocorrelation at `lag` of the bytes of bins [from, to) of every row, rows pooled.
+double byte_autocorrelation(const polar_scan<std::uint8_t>& s, std::size_t from, std::size_t to,
+                            std::size_t lag) {
+  double sum = 0.0, sq = 0.0, cross = 0.0;
+  std::size_t n = 0, pairs = 0;
+  for (std::size_t a = 0; a < s.azimuth_count(); ++a)
+    for (std::size_t j = from; j < to; ++j) {
+      sum += s.at(a, j);
+      sq += s.at(a, j) * s.at(a, j);
+      ++n;
+    }
+  const double mean = sum / static_cast<double>(n);
+  const double var = sq / static_cast<double>(n) - mean * mean;
+  for (std::size_t a = 0; a < s.azimuth_count(); ++a)
+    for (std::size_t j = from; j + lag < to; ++j) {
+      cross += (s.at(a, j) - mean) * (s.at(a, j + lag) - mean);
+      ++pairs;
+    }
+  return cross / static_cast<double>(pairs) / var;
+}
+
 }  // namespace
+
+TEST_CASE("sim sensor effects: correlated speckle is unit exponential, correlated as its window") {
+  // Complex Gaussian noise through a Gaussian amplitude window exp(-i^2 / (2 s^2)): the power
+  // is exponential (P(e > x) = exp(-x)) and its autocorrelation at lag l is the squared
+  // window autocorrelation, exp(-l^2 / (2 s^2)) (continuous closed form; s = 4.2 bins here).
+  const double width = 7.0;
+  const double s = width / (2.0 * std::sqrt(std::log(2.0)));
+  const std::size_t n = std::size_t{1} << 16;
+  const sim::detail::correlated_speckle speckle(width, 100, 11, 16);
+  const float* row = speckle.row(0);
+  std::vector<double> e(row, row + n);
+  double mean = 0.0, above1 = 0.0, above3 = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    mean += e[j] / static_cast<double>(n);
+    above1 += e[j] > 1.0 ? 1.0 / static_cast<double>(n) : 0.0;
+    above3 += e[j] > 3.0 ? 1.0 / static_cast<double>(n) : 0.0;
+  }
+  CHECK(mean == doctest::Approx(1.0).epsilon(1e-4));
+  CHECK(above1 == doctest::Approx(std::exp(-1.0)).epsilon(0.04));
+  CHECK(above3 == doctest::Approx(std::exp(-3.0)).epsilon(0.15));
+  for (const std::size_t lag : {1U, 4U, 8U, 16U}) {
+    double c = 0.0, v = 0.0;
+    for (std::size_t j = 0; j + lag < n; ++j) {
+      c += (e[j] - 1.0) * (e[j + lag] - 1.0);
+      v += (e[j] - 1.0) * (e[j] - 1.0);
+    }
+    const auto l = static_cast<double>(lag);
+    INFO("lag " << lag);
+    CHECK(c / v == doctest::Approx(std::exp(-l * l / (2.0 * s * s))).epsilon(0.03).scale(1.0));
+  }
+  // A row starting near the end reads on into the repeated start (no wrap inside a row).
+  CHECK(speckle.row(n - 1)[1] == row[0]);
+  CHECK_THROWS_AS(sim::detail::correlated_speckle(0.0, 10, 1), input_error);
+}
+
+TEST_CASE("sim sensor effects: noise_correlation_m correlates the noise floor along range") {
+  auto p = quiet_profile();
+  p.noise_floor = {{0.0, 40.0}};  // 100 counts: quantisation keeps the speckle's shape
+  const sim::scene empty;
+  const auto path = straight(0.0);
+  polar_scan<std::uint8_t> white, correlated;
+  p.noise_correlation_m = 0.0;
+  sim::radar_simulator(empty, p, 5).simulate(path, 0, 0, white);
+  p.noise_correlation_m = 0.35;  // 7 bins of 0.05 m
+  sim::radar_simulator(empty, p, 5).simulate(path, 0, 0, correlated);
+  // Independent speckle: neighbours uncorrelated (the per-azimuth gain adds nothing here);
+  // correlated: close to the window's lag-1 value (the byte scale lowers it a little).
+  CHECK(std::abs(byte_autocorrelation(white, 100, 1100, 1)) < 0.05);
+  CHECK(byte_autocorrelation(correlated, 100, 1100, 1) > 0.9);
+  CHECK(byte_autocorrelation(correlated, 100, 1100, 20) < 0.1);
+  // The level is the same: the speckle's marginal is unchanged.
+  double mw = 0.0, mc = 0.0;
+  for (std::size_t k = 0; k < white.samples().size(); ++k) {
+    mw += white.samples()[k];
+    mc += correlated.samples()[k];
+  }
+  CHECK(mc / mw == doctest::Approx(1.0).epsilon(0.02));
+}
 
 TEST_CASE("sim sensor effects: the clutter field is fixed in the world, not to the sensor") {
   auto p = quiet_profile();

@@ -15,6 +15,7 @@
 #include <radar_extract/error.hpp>
 #include <radar_extract/polar_scan.hpp>
 #include <radar_extract/se2.hpp>
+#include <radar_extract/sim/detail/correlated_speckle.hpp>
 #include <radar_extract/sim/detail/occluder_grid.hpp>
 #include <radar_extract/sim/detail/tables.hpp>
 #include <radar_extract/sim/random.hpp>
@@ -329,6 +330,9 @@ class radar_simulator {
                                     (1.0 - static_cast<double>(tail_decay_)));
     ghost_threshold_ = std::pow(10.0, p.ghost_threshold_byte / 20.0);
     ghost_factor_ = std::pow(10.0, -p.ghost_attenuation_db / 10.0);
+    if (p.noise_correlation_m > 0.0)
+      speckle_ = detail::correlated_speckle(p.noise_correlation_m / p.range_resolution_m, n,
+                                            hash_counters(seed_, 0xC0BE1A7EULL));
   }
 
   void cast_occlusion() {
@@ -698,6 +702,16 @@ class radar_simulator {
     const float* sm = smeared_ ? smear_.data() + a * n_bins : zeros_.data();
     const float sat = saturation_power_;
     const float compress_above = sat > 0.0F ? 0.01F * sat : std::numeric_limits<float>::max();
+    if (!speckle_.empty()) {
+      // Speckle correlated along range: one table segment per row.
+      const float* e = speckle_.row(rng.next_u64() >> 11U);
+      for (std::size_t j = 0; j < n_bins; ++j) {
+        float power = mean[j] * e[j] + sig[j] + sm[j];
+        if (power > compress_above) power = power * sat / (power + sat);
+        row[j] = q.byte_of(power);
+      }
+      return;
+    }
     std::size_t j = 0;
     while (j < n_bins) {
       std::uint64_t bits = rng.next_u64();
@@ -729,6 +743,7 @@ class radar_simulator {
   double cell_ = 16.0;
   int gnx_ = 0, gny_ = 0;
   detail::range_kernel kernel_;
+  detail::correlated_speckle speckle_;  ///< empty: independent speckle per bin
   std::vector<double> beam_;
   std::vector<double> loss_;
   std::vector<float> noise_;

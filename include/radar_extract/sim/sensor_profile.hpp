@@ -101,6 +101,9 @@ struct sensor_profile {
   double clutter_spread_db = 0.0;  ///< amplitude of the field at its lattice nodes (dB)
   double clutter_cell_m = 4.0;
   double noise_azimuth_spread_db = 0.0;  ///< per-azimuth receiver gain jitter (std, dB)
+  /// -3 dB width of the range response that the noise and clutter speckle passes through, so
+  /// that neighbouring bins share it as on real scans (0 = independent speckle per bin).
+  double noise_correlation_m = 0.0;
   std::vector<vehicle_return> vehicle_returns;
   double saturation_byte = 0.0;  ///< receiver compression: bytes approach this (0 = none)
   double max_range_m = 0.0;      ///< ignore the scene beyond this (0 = the last bin)
@@ -175,6 +178,8 @@ inline void validate(const sensor_profile& p) {
     bad("clutter_cell_m", "must be >= 0.1");
   if (!(p.noise_azimuth_spread_db >= 0.0 && p.noise_azimuth_spread_db <= 20.0))
     bad("noise_azimuth_spread_db", "must be in [0, 20]");
+  if (!(p.noise_correlation_m >= 0.0) || !(p.noise_correlation_m / p.range_resolution_m < 64.0))
+    bad("noise_correlation_m", "must be >= 0 and below 64 bins");
   if (!(p.saturation_byte == 0.0 || (p.saturation_byte >= 20.0 && p.saturation_byte <= 255.0)))
     bad("saturation_byte", "must be 0 (none) or in [20, 255]");
   for (std::size_t k = 0; k < p.vehicle_returns.size(); ++k) {
@@ -198,6 +203,10 @@ inline void validate(const sensor_profile& p) {
   // a quieter 2-15 m floor. No vehicle return: Oxford's 2-5 m band is quiet (p99 44 bytes).
   p.noise_floor = {{0.0, 44.0}, {1.5, 30.0}, {2.5, 6.0},   {8.0, 6.0},  {15.0, 7.5},
                    {30.0, 9.0}, {60.0, 9.5}, {120.0, 7.2}, {200.0, 7.2}};
+  // The 11 scans' noise is correlated along range (byte autocorrelation at lags 1 / 6 / 12 bins,
+  // 80-140 m: 0.96 / 0.56 / 0.29; independent speckle gave far less): a 0.25 m window fits
+  // lags 1-6 in 20-140 m best (docs/simulator.md, "Range correlation").
+  p.noise_correlation_m = 0.25;
   return p;
 }
 
@@ -241,6 +250,10 @@ namespace detail {
   p.noise_azimuth_spread_db = 1.0;
   p.vehicle_returns = {{160.0, 200.0, 1.4, 95.0}};
   p.saturation_byte = 160.0;
+  // Both real sensors measured here (Oxford's older CTS350-X at 0.0432 m/bin, the newer Boreas
+  // firmware at 0.04381) correlate their noise over the same 0.25 m window, ~5.75 bins (the
+  // range FFT's oversampling); F1's 0.0596 m bins take the same 5.75 bins.
+  p.noise_correlation_m = 5.75 * 0.0596;
   return p;
 }
 
@@ -268,6 +281,10 @@ namespace detail {
                        {95.0, 135.0, 1.4, 125.0},
                        {225.0, 265.0, 1.4, 125.0}};
   p.saturation_byte = 160.0;
+  // The real scan's noise is correlated along range (byte autocorrelation at lags 1 / 6 / 12
+  // bins, 80-140 m: 0.97 / 0.58 / 0.32; independent speckle gave 0.56 / 0.51 / 0.44, a white
+  // part plus the clutter field): a 0.25 m window fits lags 1-6 in 20-140 m best.
+  p.noise_correlation_m = 0.25;
   return p;
 }
 
