@@ -216,9 +216,13 @@ using job_of = typename D::template job_for<Sample>;
 template <template <class> class S, class D, class Sample = std::uint8_t>
 constexpr bool runs = std::is_same_v<strategy_of<D, Sample>, S<job_of<D, Sample>>>;
 
-static_assert(runs<st::running_sums, cfar::ca_cfar> && runs<st::running_sums, cfar::cago_cfar> &&
-              runs<st::running_sums, cfar::caso_cfar> && runs<st::running_sums, cfar::bfar> &&
-              runs<st::running_sums, cfar::ca_cfar, float>);
+template <class D, class Sample = std::uint8_t>
+constexpr bool runs_sums =
+    std::is_same_v<strategy_of<D, Sample>,
+                   st::running_sums<job_of<D, Sample>, cfar::mean_bin_grouping>>;
+static_assert(runs_sums<cfar::ca_cfar> && runs_sums<cfar::cago_cfar> &&
+              runs_sums<cfar::caso_cfar> && runs_sums<cfar::bfar> &&
+              runs_sums<cfar::ca_cfar, float>);
 static_assert(runs<st::row_estimator, cfar::vi_cfar> && runs<st::row_estimator, cfar::is_cfar> &&
               runs<st::row_estimator, cfar::msca_cfar, float>);
 static_assert(std::is_same_v<strategy_of<cfar::os_cfar>,

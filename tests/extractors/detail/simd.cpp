@@ -7,6 +7,7 @@
 
 #include <doctest/doctest.h>
 
+#include <radar_extract/extractors/detail/cen2019_image.hpp>
 #include <radar_extract/extractors/detail/simd.hpp>
 
 namespace ex = radar_extract::extractors;
@@ -245,6 +246,41 @@ TEST_CASE("bound_mask16 flags the cells whose attenuation bound exceeds the limi
       CHECK(wrong == 0);
       CHECK(mask != 0);
       CHECK(mask != 0xFFFFU);
+    }
+  }
+}
+
+TEST_CASE("prewitt_row gives the scalar loop's magnitudes and extremes on every path") {
+  std::mt19937 rng(41);
+  std::uniform_int_distribution<int> byte(0, 255);
+  for (const std::size_t n : {std::size_t{3}, std::size_t{5}, std::size_t{6}, std::size_t{11},
+                              std::size_t{64}, std::size_t{1001}}) {
+    std::vector<float> rows(3 * n);
+    for (auto& v : rows) v = static_cast<float>(byte(rng)) * 0.5F;  // dB of 8-bit samples
+    for (std::size_t j = 0; j + 4 < n; j += 9)
+      std::fill_n(rows.begin() + static_cast<long>(j), 4, 7.5F);
+    const float* u = rows.data();
+    const float* m = u + n;
+    const float* d = m + n;
+    std::vector<float> want(n, -1.0F);
+    float want_lo = 1e30F;
+    float want_hi = -1e30F;
+    for (std::size_t j = 1; j + 1 < n; ++j) {  // the plain definition, column by column
+      const float v = ex::detail::prewitt_mag2(u, m, d, j - 1, j, j + 1);
+      want[j] = v;
+      want_lo = v < want_lo ? v : want_lo;
+      want_hi = v > want_hi ? v : want_hi;
+    }
+    for (const simd::path path : all_levels) {
+      CAPTURE(n);
+      CAPTURE(static_cast<int>(path));
+      std::vector<float> out(n, -1.0F);
+      float lo = 1e30F;
+      float hi = -1e30F;
+      ex::detail::prewitt_row(u, m, d, n, out.data(), lo, hi, path);
+      CHECK(out == want);
+      CHECK(lo == want_lo);
+      CHECK(hi == want_hi);
     }
   }
 }

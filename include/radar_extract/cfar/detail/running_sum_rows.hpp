@@ -266,6 +266,28 @@ inline void interleave_rows(const std::array<const double*, sum_rows>& p, std::s
     for (std::size_t r = 0; r < sum_rows; ++r) q[sum_rows * (j - b0) + r] = p[r][j];
 }
 
+/// The interleaved power q[sum_rows * (j - b0) + r] = table[in[r][j]] of bins [b0, b1),
+/// straight from the 8-bit samples.
+inline void interleave_levels(const double* table,
+                              const std::array<const std::uint8_t*, sum_rows>& in, std::size_t b0,
+                              std::size_t b1, double* q) noexcept {
+  static_assert(sum_rows == 4);
+  const std::uint8_t* a = in[0];
+  const std::uint8_t* b = in[1];
+  const std::uint8_t* c = in[2];
+  const std::uint8_t* d = in[3];
+  for (std::size_t j = b0; j < b1; ++j, q += sum_rows) {
+    const double v0 = table[a[j]];
+    const double v1 = table[b[j]];
+    const double v2 = table[c[j]];
+    const double v3 = table[d[j]];
+    q[0] = v0;
+    q[1] = v1;
+    q[2] = v2;
+    q[3] = v3;
+  }
+}
+
 /// Row r's states from the masks of running_sum_rows: detected (1) from bit r, skipped (2)
 /// from bit 4 + r; eight cells per step.
 inline void states_of_row(const std::uint8_t* masks, std::size_t m, std::size_t r,

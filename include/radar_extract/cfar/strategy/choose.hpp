@@ -45,7 +45,7 @@ template <class Grouping, class Job>
 
 /// 3. The authors' running sums (CA, GO, SO, BFAR).
 template <class Grouping, class Job>
-  requires RunningSumEstimator<typename Job::estimator_type> running_sums<Job> choose(
+  requires RunningSumEstimator<typename Job::estimator_type> running_sums<Job, Grouping> choose(
       const Job& job, priority<3> /*tag*/) {
     return {job};
   }

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include <radar_extract/cfar/concepts.hpp>
+#include <radar_extract/cfar/detail/next_marked.hpp>
 #include <radar_extract/cfar/detail/running_sum_rows.hpp>
 #include <radar_extract/cfar/detail/workspace.hpp>
 #include <radar_extract/cfar/linear_form.hpp>
@@ -25,8 +26,10 @@ namespace radar_extract::cfar::strategy {
 /// A DividedSumEstimator under a LinearRule takes detail/running_sum_rows.hpp instead: the
 /// same sums, one row per SIMD lane over an interleaved copy of the block's power, and no
 /// division but for the cells near the threshold (decided by `from_sums`). On 8-bit scans it
-/// converts the block's power itself, writing the rows and the interleaved copy in one pass.
-template <class Job>
+/// converts the block's power itself: into the interleaved copy only, when the Grouping
+/// reads the power of detected bins only (those are then copied to the rows), else into the
+/// rows first.
+template <class Job, class Grouping>
 struct running_sums {
   Job job;
 
@@ -39,6 +42,9 @@ struct running_sums {
   /// 8-bit samples: the strategy converts the power (rows and interleaved copy at once).
   static constexpr bool converts_power =
       interleaved && std::is_same_v<typename Job::sample_type, std::uint8_t>;
+
+  /// ... and the rows get the power of their detected bins only (DetectedPowerGrouping).
+  static constexpr bool detected_power_only = converts_power && DetectedPowerGrouping<Grouping>;
 
   [[nodiscard]] static constexpr bool reads_power() noexcept { return !converts_power; }
 
@@ -97,16 +103,23 @@ struct running_sums {
     double* q = job.ws.z.data();  // interleaved power of bins b0 .., q[rows * (j - b0) + r]
     std::array<double*, rows> p{};
     for (std::size_t r = 0; r < rows; ++r) p[r] = job.power(r);
-    if constexpr (converts_power)
-      for (std::size_t r = 0; r < rows; ++r) convert_row(a0 + r, p[r]);
-    detail::interleave_rows({p[0], p[1], p[2], p[3]}, b0, b1, q);
+    if constexpr (detected_power_only) {
+      std::array<const std::uint8_t*, rows> in{};
+      for (std::size_t r = 0; r < rows; ++r) in[r] = job.scan.row(a0 + r).data();
+      detail::interleave_levels(Job::law_type::table().data(), in, b0, b1, q);
+    } else {
+      if constexpr (converts_power)
+        for (std::size_t r = 0; r < rows; ++r) convert_row(a0 + r, p[r]);
+      detail::interleave_rows({p[0], p[1], p[2], p[3]}, b0, b1, q);
+    }
+    const auto power = [&](std::size_t r, std::size_t j) { return q[rows * (j - b0) + r]; };
     // the half sums of CUT first-1, in the definition's order
     const std::size_t j0 = cuts.first - 1;
     std::array<double, rows> lag{};
     std::array<double, rows> lead{};
     for (std::size_t r = 0; r < rows; ++r) {
-      for (std::size_t i = j0 - g - n; i < j0 - g; ++i) lag[r] += p[r][i];
-      for (std::size_t i = j0 + g + 1; i <= j0 + g + n; ++i) lead[r] += p[r][i];
+      for (std::size_t i = j0 - g - n; i < j0 - g; ++i) lag[r] += power(r, i);
+      for (std::size_t i = j0 + g + 1; i <= j0 + g + n; ++i) lead[r] += power(r, i);
     }
     const auto& estimator = job.estimator;
     const auto& rule = job.rule;
@@ -115,7 +128,7 @@ struct running_sums {
     std::uint8_t* masks = job.ws.masks.data();
     const double* q0 = q + rows * (cuts.first - b0);
     const auto exact = [&](std::size_t i, std::size_t r, double lag_sum, double lead_sum) {
-      const double cut = p[r][cuts.first + i];
+      const double cut = power(r, cuts.first + i);
       const window_sums s{lag_sum, lead_sum, 0.0, 0.0, n, cut, job.mode};
       return rule.decide(cut, estimator.from_sums(s));
     };
@@ -126,8 +139,14 @@ struct running_sums {
       detail::running_sum_rows<estimator_type::combined, false>(q0, cuts.size(), form, lag, lead,
                                                                 masks, exact);
     }
-    for (std::size_t r = 0; r < rows; ++r)
-      detail::states_of_row(masks, cuts.size(), r, job.block_states(r).data());
+    for (std::size_t r = 0; r < rows; ++r) {
+      const std::span<cell_state> st = job.block_states(r);
+      detail::states_of_row(masks, cuts.size(), r, st.data());
+      if constexpr (detected_power_only)
+        for (std::size_t i = detail::next_marked(st, 0); i < st.size();
+             i = detail::next_marked(st, i + 1))
+          p[r][cuts.first + i] = power(r, cuts.first + i);
+    }
   }
 
   /// The running sums of NB rows at once (block rows first_row ..).

@@ -50,53 +50,56 @@ template <class A>
   return min_u8(a, b) == b;
 }
 
-/// The bytes of the low (High = false) or high half of `v` as 16-bit lanes, in element
-/// order (xsimd 8.1's AVX2 zip works within 128-bit lanes).
-template <bool High, class A>
-[[nodiscard]] inline xsimd::batch<std::uint16_t, A> widen_u8(
-    const xsimd::batch<std::uint8_t, A>& v) noexcept {
-  using reg = typename xsimd::batch<std::uint8_t, A>::register_type;
-#if XSIMD_WITH_AVX2
-  if constexpr (sizeof(reg) == 32)
-    return _mm256_cvtepu8_epi16(High ? _mm256_extracti128_si256(v, 1) : _mm256_castsi256_si128(v));
-#endif
-#if XSIMD_WITH_SSE2
-  if constexpr (sizeof(reg) == 16)
-    return High ? _mm_unpackhi_epi8(v, _mm_setzero_si128())
-                : _mm_unpacklo_epi8(v, _mm_setzero_si128());
-#endif
-  constexpr std::size_t n = xsimd::batch<std::uint16_t, A>::size;
-  alignas(64) std::uint8_t b[2 * n];
-  alignas(64) std::uint16_t w[n];
-  v.store_aligned(b);
-  for (std::size_t k = 0; k < n; ++k) w[k] = b[(High ? n : 0) + k];
-  return xsimd::batch<std::uint16_t, A>::load_aligned(w);
-}
+/// Unsigned lanes twice as wide as T (the lanes `widen` makes).
+template <class T>
+struct wider;
+template <>
+struct wider<std::uint8_t> {
+  using type = std::uint16_t;
+};
+template <>
+struct wider<std::uint16_t> {
+  using type = std::uint32_t;
+};
 
-/// The 16-bit lanes of the low or high half of `v` as 32-bit lanes, in element order.
-template <bool High, class A>
-[[nodiscard]] inline xsimd::batch<std::uint32_t, A> widen_u16(
-    const xsimd::batch<std::uint16_t, A>& v) noexcept {
-  using reg = typename xsimd::batch<std::uint16_t, A>::register_type;
+/// The low (High = false) or high half of the unsigned 8- or 16-bit lanes of `v`,
+/// zero-extended to twice their width, in element order (xsimd 8.1's AVX2 zip works within
+/// 128-bit lanes).
+template <bool High, class T, class A>
+[[nodiscard]] inline xsimd::batch<typename wider<T>::type, A> widen(
+    const xsimd::batch<T, A>& v) noexcept {
+  using W = typename wider<T>::type;
+  using reg = typename xsimd::batch<T, A>::register_type;
 #if XSIMD_WITH_AVX2
-  if constexpr (sizeof(reg) == 32)
-    return _mm256_cvtepu16_epi32(High ? _mm256_extracti128_si256(v, 1) : _mm256_castsi256_si128(v));
+  if constexpr (sizeof(reg) == 32) {
+    const __m128i half = High ? _mm256_extracti128_si256(v, 1) : _mm256_castsi256_si128(v);
+    if constexpr (sizeof(T) == 1) {
+      return _mm256_cvtepu8_epi16(half);
+    } else {
+      return _mm256_cvtepu16_epi32(half);
+    }
+  }
 #endif
 #if XSIMD_WITH_SSE2
-  if constexpr (sizeof(reg) == 16)
-    return High ? _mm_unpackhi_epi16(v, _mm_setzero_si128())
-                : _mm_unpacklo_epi16(v, _mm_setzero_si128());
+  if constexpr (sizeof(reg) == 16) {
+    const __m128i zero = _mm_setzero_si128();
+    if constexpr (sizeof(T) == 1) {
+      return High ? _mm_unpackhi_epi8(v, zero) : _mm_unpacklo_epi8(v, zero);
+    } else {
+      return High ? _mm_unpackhi_epi16(v, zero) : _mm_unpacklo_epi16(v, zero);
+    }
+  }
 #endif
-  constexpr std::size_t n = xsimd::batch<std::uint32_t, A>::size;
-  alignas(64) std::uint16_t b[2 * n];
-  alignas(64) std::uint32_t w[n];
+  constexpr std::size_t n = xsimd::batch<W, A>::size;
+  alignas(64) T b[2 * n];
+  alignas(64) W w[n];
   v.store_aligned(b);
   for (std::size_t k = 0; k < n; ++k) w[k] = b[(High ? n : 0) + k];
-  return xsimd::batch<std::uint32_t, A>::load_aligned(w);
+  return xsimd::batch<W, A>::load_aligned(w);
 }
 
 /// Bits of two 16-bit lane masks, `lo` for the first half of the elements and `hi` for the
-/// second (the halves widen_u8 made): bit k for element k.
+/// second (the halves `widen` made of bytes): bit k for element k.
 template <class A>
 [[nodiscard]] inline std::uint64_t bits_of_halves(
     const xsimd::batch_bool<std::uint16_t, A>& lo,

@@ -11,8 +11,7 @@
 #include <type_traits>
 #include <vector>
 
-#include <xsimd/xsimd.hpp>
-
+#include <radar_extract/detail/simd/batch.hpp>
 #include <radar_extract/extractors/detail/gaussian_kernel.hpp>
 #include <radar_extract/polar_scan.hpp>
 
@@ -29,15 +28,18 @@ namespace radar_extract::extractors::detail {
 
 /// Prewitt magnitude^2 of the interior columns j in [1, n - 1) of one row into out[j], with
 /// their smallest and largest folded into `lo` and `hi` as `v < lo ? v : lo` (and `v > hi`)
-/// does. xsimd batches of 4 floats: each lane takes the scalar operations in the same order
-/// (exact), and the fold, a per-lane select, gives the scalar fold's result in any order
-/// (a NaN v is skipped, a NaN start is kept, as in the scalar loop).
-inline void prewitt_row(const float* u, const float* m, const float* d, std::size_t n, float* out,
-                        float& lo, float& hi) noexcept {
-  using batch = xsimd::batch<float>;
+/// does. Over the toolkit's float batches (detail/simd/): each lane takes the scalar
+/// operations in the same order (exact), and the fold, a per-lane select, gives the scalar
+/// fold's result in any order (a NaN v is skipped, a NaN start is kept, as in the scalar
+/// loop). `path::scalar` runs the scalar loop alone (the tests compare the two).
+inline void prewitt_row(
+    const float* u, const float* m, const float* d, std::size_t n, float* out, float& lo, float& hi,
+    radar_extract::detail::simd::path path = radar_extract::detail::simd::path::best) noexcept {
+  namespace simd = radar_extract::detail::simd;
+  using batch = simd::batch<float>;
   constexpr std::size_t bw = batch::size;
   std::size_t j = 1;
-  if (n >= bw + 2) {
+  if (path != simd::path::scalar && n >= bw + 2) {
     batch vlo(lo);
     batch vhi(hi);
     for (; j + bw < n; j += bw) {
@@ -51,8 +53,8 @@ inline void prewitt_row(const float* u, const float* m, const float* d, std::siz
       vlo = xsimd::select(v < vlo, v, vlo);
       vhi = xsimd::select(v > vhi, v, vhi);
     }
-    alignas(16) float l[bw];
-    alignas(16) float h[bw];
+    alignas(64) float l[bw];  // (64: an AVX build's batch is 32 bytes)
+    alignas(64) float h[bw];
     vlo.store_aligned(l);
     vhi.store_aligned(h);
     for (std::size_t t = 0; t < bw; ++t) {

@@ -309,8 +309,8 @@ inline void fixed_band_screen(const std::uint8_t* v, std::size_t first, std::siz
     const auto term = [](const words& x, const words& w) { return simd::mulhi_u16(x << 8, w); };
     for (; i + bw <= last; i += bw) {
       const bytes vi = bytes::load_unaligned(v + i);
-      words a0 = term(simd::widen_u8<false>(vi), w0);
-      words a1 = term(simd::widen_u8<true>(vi), w0);
+      words a0 = term(simd::widen<false>(vi), w0);
+      words a1 = term(simd::widen<true>(vi), w0);
       words s0 = zero;
       words s1 = zero;
       for (std::size_t k = 1; k < bands.size(); ++k) {
@@ -322,10 +322,10 @@ inline void fixed_band_screen(const std::uint8_t* v, std::size_t first, std::siz
                                       bytes::load_unaligned(b.lo + x + b.shift));
         const bytes d = xsimd::ssub(vi, mn);
         const words wk(b.weight);
-        a0 += term(simd::widen_u8<false>(mx), wk);
-        a1 += term(simd::widen_u8<true>(mx), wk);
-        s0 += term(simd::widen_u8<false>(d), wk);
-        s1 += term(simd::widen_u8<true>(d), wk);
+        a0 += term(simd::widen<false>(mx), wk);
+        a1 += term(simd::widen<true>(mx), wk);
+        s0 += term(simd::widen<false>(d), wk);
+        s1 += term(simd::widen<true>(d), wk);
       }
       // Excluded lanes: both sums at or below their limits (saturating differences 0).
       const auto ok0 = (xsimd::ssub(a0, lu) | xsimd::ssub(s0, ls)) == zero;
@@ -432,12 +432,12 @@ struct byte_moments {
       const bytes d = xsimd::ssub(cv, b);  // 0 above c
       cnt += simd::sum8_u8(xsimd::select(simd::at_least_u8(cv, b), one, zero));
       sum += simd::sum8_u8(d);
-      const words dl = simd::widen_u8<false>(d);
-      const words dh = simd::widen_u8<true>(d);
+      const words dl = simd::widen<false>(d);
+      const words dh = simd::widen<true>(d);
       const words ql = dl * dl;  // d^2 <= 65025 fits 16 bits
       const words qh = dh * dh;
-      sq += simd::widen_u16<false>(ql) + simd::widen_u16<true>(ql) + simd::widen_u16<false>(qh) +
-            simd::widen_u16<true>(qh);
+      sq += simd::widen<false>(ql) + simd::widen<true>(ql) + simd::widen<false>(qh) +
+            simd::widen<true>(qh);
     }
     m.count += simd::reduce_sum_u64(cnt);
     m.sum += simd::reduce_sum_u64(sum);
@@ -474,12 +474,12 @@ inline void bytes_affine(const std::uint8_t* p, std::size_t n, float scale, floa
   std::size_t i = 0;
   for (; path != simd::path::scalar && i + bw <= n; i += bw) {
     const bytes b = bytes::load_unaligned(p + i);
-    const words lo = simd::widen_u8<false>(b);
-    const words hi = simd::widen_u8<true>(b);
-    put(simd::widen_u16<false>(lo), i);
-    put(simd::widen_u16<true>(lo), i + fw);
-    put(simd::widen_u16<false>(hi), i + 2 * fw);
-    put(simd::widen_u16<true>(hi), i + 3 * fw);
+    const words lo = simd::widen<false>(b);
+    const words hi = simd::widen<true>(b);
+    put(simd::widen<false>(lo), i);
+    put(simd::widen<true>(lo), i + fw);
+    put(simd::widen<false>(hi), i + 2 * fw);
+    put(simd::widen<true>(hi), i + 3 * fw);
   }
   for (; i < n; ++i) out[i] = static_cast<float>(p[i]) * scale + offset;
 }
