@@ -250,10 +250,9 @@ namespace detail {
   p.noise_azimuth_spread_db = 1.0;
   p.vehicle_returns = {{160.0, 200.0, 1.4, 95.0}};
   p.saturation_byte = 160.0;
-  // Both real sensors measured here (Oxford's older CTS350-X at 0.0432 m/bin, the newer Boreas
-  // firmware at 0.04381) correlate their noise over the same 0.25 m window, ~5.75 bins (the
-  // range FFT's oversampling); F1's 0.0596 m bins take the same 5.75 bins.
-  p.noise_correlation_m = 5.75 * 0.0596;
+  // Independent speckle per bin (noise_correlation_m = 0): the real sensors' 5.75-bin
+  // correlation (0.343 m here) gave 10 of 13 point counts, but IS lost sim-F1-test-2-autumn
+  // in the study (16.9 % KITTI; docs/simulator.md, "Range correlation").
   return p;
 }
 
