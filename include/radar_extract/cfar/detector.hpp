@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include <radar_extract/cfar/concepts.hpp>
+#include <radar_extract/cfar/detail/byte_power.hpp>
 #include <radar_extract/cfar/detail/workspace.hpp>
 #include <radar_extract/cfar/detector_law.hpp>
 #include <radar_extract/cfar/fidelity_parameter.hpp>
@@ -139,20 +140,7 @@ struct detector {
     const std::size_t lo = cuts.first - 1 - w.reach();
     const std::size_t hi = cuts.last + w.reach();
     if constexpr (std::is_same_v<Sample, std::uint8_t>) {
-      const double* table = Law::table().data();
-      const std::uint8_t* in = row.data();
-      std::size_t j = lo;
-      for (; j + 4 <= hi; j += 4) {  // four independent loads per step
-        const double p0 = table[in[j]];
-        const double p1 = table[in[j + 1]];
-        const double p2 = table[in[j + 2]];
-        const double p3 = table[in[j + 3]];
-        power[j] = p0;
-        power[j + 1] = p1;
-        power[j + 2] = p2;
-        power[j + 3] = p3;
-      }
-      for (; j < hi; ++j) power[j] = table[in[j]];
+      detail::byte_power(Law::table().data(), row.data(), lo, hi, power);
     } else {
       for (std::size_t j = lo; j < hi; ++j) power[j] = law.power(static_cast<double>(row[j]));
     }

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include <radar_extract/cfar/concepts.hpp>
+#include <radar_extract/cfar/detail/byte_power.hpp>
 #include <radar_extract/cfar/detail/next_marked.hpp>
 #include <radar_extract/cfar/detail/running_sum_rows.hpp>
 #include <radar_extract/cfar/detail/workspace.hpp>
@@ -72,24 +73,9 @@ struct running_sums {
   [[nodiscard]] std::size_t lo() const noexcept { return job.cuts.first - 1 - job.window.reach(); }
   [[nodiscard]] std::size_t hi() const noexcept { return job.cuts.last + job.window.reach(); }
 
-  /// Power of scan row a (8-bit samples) into `p` (absolute bins), four independent loads
-  /// per step as the detector's conversion.
+  /// Power of scan row a (8-bit samples) into `p` (absolute bins).
   void convert_row(std::size_t a, double* p) const {
-    const double* table = Job::law_type::table().data();
-    const std::uint8_t* in = job.scan.row(a).data();
-    std::size_t j = lo();
-    const std::size_t end = hi();
-    for (; j + 4 <= end; j += 4) {
-      const double p0 = table[in[j]];
-      const double p1 = table[in[j + 1]];
-      const double p2 = table[in[j + 2]];
-      const double p3 = table[in[j + 3]];
-      p[j] = p0;
-      p[j + 1] = p1;
-      p[j + 2] = p2;
-      p[j + 3] = p3;
-    }
-    for (; j < end; ++j) p[j] = table[in[j]];
+    detail::byte_power(Job::law_type::table().data(), job.scan.row(a).data(), lo(), hi(), p);
   }
 
   /// The four rows of block a0 through the reciprocal kernel; states into block_states.
