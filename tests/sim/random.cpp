@@ -23,6 +23,16 @@ TEST_CASE("sim random: streams are pure functions of the seed") {
   CHECK(z.next_u64() == 0xE220A8397B1DCDAFULL);
 }
 
+TEST_CASE("sim random: skip(n) is n draws") {
+  for (const std::uint64_t n : {0ULL, 1ULL, 7ULL, 1000ULL}) {
+    random_stream drawn(99), skipped(99);
+    for (std::uint64_t i = 0; i < n; ++i) static_cast<void>(drawn.next_u64());
+    skipped.skip(n);
+    CHECK(skipped.next_u64() == drawn.next_u64());
+    CHECK(skipped.normal() == drawn.normal());
+  }
+}
+
 TEST_CASE("sim random: counter hash separates its counters") {
   std::set<std::uint64_t> seen;
   for (std::uint64_t a = 0; a < 20; ++a)

@@ -17,6 +17,7 @@
 #include <radar_extract/se2.hpp>
 #include <radar_extract/sim/detail/correlated_speckle.hpp>
 #include <radar_extract/sim/detail/occluder_grid.hpp>
+#include <radar_extract/sim/detail/receiver_compression.hpp>
 #include <radar_extract/sim/detail/tables.hpp>
 #include <radar_extract/sim/random.hpp>
 #include <radar_extract/sim/scene.hpp>
@@ -124,6 +125,16 @@ class radar_simulator {
     std::int32_t mover;  ///< index of its moving box in this scan, -1 = static
   };
 
+  /// Draws of `next_u64` per wall scatterer: a uniform and three Box-Muller normals.
+  static constexpr std::uint64_t draws_per_wall_scatterer = 7;
+
+  /// How many scatterers `add_wall_scatterers` makes of `w`.
+  [[nodiscard]] std::size_t wall_scatterer_count(const wall& w) const noexcept {
+    const double len = (w.b - w.a).norm();
+    if (len <= 0.0) return 0;
+    return static_cast<std::size_t>(std::ceil(len / profile_.wall_scatterer_spacing_m));
+  }
+
   void add_wall_scatterers(const wall& w, std::vector<scatterer>& dst, random_stream& rng,
                            std::uint32_t& next_id, std::int32_t mover = -1) const {
     const Eigen::Vector2d e = w.b - w.a;
@@ -131,8 +142,7 @@ class radar_simulator {
     if (len <= 0.0) return;
     const Eigen::Vector2d u = e / len;
     const Eigen::Vector2d n(-u.y(), u.x());
-    const double sp = profile_.wall_scatterer_spacing_m;
-    const auto count = static_cast<std::size_t>(std::ceil(len / sp));
+    const auto count = wall_scatterer_count(w);
     const double base = std::pow(10.0, w.reflectivity_db / 10.0);
     for (std::size_t k = 0; k < count; ++k) {
       const double s = (static_cast<double>(k) + rng.uniform()) * len / static_cast<double>(count);
@@ -254,6 +264,15 @@ class radar_simulator {
     random_stream rng(
         hash_counters(seed_, 0xD7A, static_cast<std::uint64_t>(std::llround(t_s * 1e3))));
     std::uint32_t id = dynamic_id_base_;
+    // A box out of reach for the whole sweep is not built: none of its scatterers can be
+    // within range, and its edges could only block rays beyond it. Its draws and ids are
+    // skipped, so the boxes that are built get the same scatterers as before.
+    const Eigen::Vector2d sensor_mid(poses_[mid].x, poses_[mid].y);
+    double sensor_motion = 0.0;
+    for (const auto& pose : poses_)
+      sensor_motion =
+          std::max(sensor_motion, (Eigen::Vector2d(pose.x, pose.y) - sensor_mid).norm());
+    const double reach = profile_.effective_max_range_m() + sensor_motion + 2.0;
     for (const auto& b : boxes_) {
       if (!b.moving()) continue;
       const Eigen::Vector2d c = b.centre_at(t_s);
@@ -262,6 +281,17 @@ class radar_simulator {
         hits_ego = hits_ego || overlaps_ego(b, b.centre_at(times_s_[a]),
                                             Eigen::Vector2d(poses_[a].x, poses_[a].y));
       if (hits_ego) continue;
+      // The centre stays on the segment [centre, centre + travel]; scatterers lie within the
+      // half diagonal (plus a few roughness deviations) of it.
+      const double half_diagonal = 0.5 * std::hypot(b.length_m, b.width_m) + 1.0;
+      if (segment_distance(sensor_mid, b.centre, b.centre + b.travel) - half_diagonal > reach) {
+        for (const auto& w : box_walls(b, c)) {
+          const auto count = wall_scatterer_count(w);
+          rng.skip(count * draws_per_wall_scatterer);
+          id += static_cast<std::uint32_t>(count);
+        }
+        continue;
+      }
       const auto mover = static_cast<std::int32_t>(mover_extent_.size());
       double extent = 0.0;
       for (std::size_t a = 0; a < n_az; ++a) {
@@ -276,6 +306,15 @@ class radar_simulator {
         dynamic_occ_mover_.push_back(static_cast<std::size_t>(mover));
       }
     }
+  }
+
+  /// Distance from `p` to the segment [a, b].
+  [[nodiscard]] static double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                               const Eigen::Vector2d& b) noexcept {
+    const Eigen::Vector2d e = b - a;
+    const double ee = e.squaredNorm();
+    const double u = ee > 0.0 ? std::clamp((p - a).dot(e) / ee, 0.0, 1.0) : 0.0;
+    return (a + u * e - p).norm();
   }
 
   void build_tables() {
@@ -315,6 +354,10 @@ class radar_simulator {
     clutter_knot_bins_ = std::max<std::size_t>(
         4, static_cast<std::size_t>(p.clutter_cell_m / 4.0 / p.range_resolution_m));
     row_mean_.resize(row_block * n);
+    knot_fraction_.resize(clutter_knot_bins_);
+    const float inv_knot = 1.0F / static_cast<float>(clutter_knot_bins_);
+    for (std::size_t i = 0; i < clutter_knot_bins_; ++i)
+      knot_fraction_[i] = static_cast<float>(i) * inv_knot;
     // The field's mean linear factor, so that clutter_floor is the mean clutter level.
     double sum = 0.0;
     const std::size_t samples = 20000;
@@ -361,12 +404,14 @@ class radar_simulator {
     const auto w =
         static_cast<long>(std::ceil((window_ + 3.0 * step) / (step / occlusion_subrays)));
     occ_window_max_.assign(nk, 0.0);
+    const long nkl = static_cast<long>(nk);
     for (std::size_t k = 0; k < nk; ++k) {
       double m = 0.0;
       for (long d = -w; d <= w; ++d) {
-        const long kk =
-            ((static_cast<long>(k) + d) % static_cast<long>(nk) + static_cast<long>(nk)) %
-            static_cast<long>(nk);
+        long kk = static_cast<long>(k) + d;
+        // Wrapped by one turn without a division (w < nk on any real sensor).
+        kk = kk < 0 ? kk + nkl : (kk >= nkl ? kk - nkl : kk);
+        if (kk < 0 || kk >= nkl) kk = ((kk % nkl) + nkl) % nkl;
         m = std::max(m, occ_[static_cast<std::size_t>(kk)]);
       }
       occ_window_max_[k] = m;
@@ -374,6 +419,10 @@ class radar_simulator {
   }
 
   /// Far azimuth sidelobes: exponential spread of every row into its neighbours (both ways).
+  /// The forward pass (rows in increasing azimuth, after a warm-up over the last rows) writes
+  /// `smear_`; the backward pass is added row by row as `render_rows` renders the rows in
+  /// decreasing azimuth (`smear_backward_row`), while the row is in cache. Here only the
+  /// backward accumulator is warmed up over the first rows.
   void smear_azimuth() {
     const auto& p = profile_;
     const std::size_t n_az = p.azimuth_count, n_bins = p.bin_count;
@@ -382,25 +431,46 @@ class radar_simulator {
     const auto gain = static_cast<float>(std::pow(10.0, p.azimuth_smear_db / 10.0));
     const std::size_t warm = std::min<std::size_t>(
         n_az, static_cast<std::size_t>(std::ceil(8.0 * p.azimuth_smear_deg / step_deg)));
+    smear_decay_ = decay;
+    smear_gain_ = gain;
     smear_.resize(n_az * n_bins);
     acc_.assign(n_bins, 0.0F);
-    for (int dir = 0; dir < 2; ++dir) {
-      std::fill(acc_.begin(), acc_.end(), 0.0F);
-      for (std::size_t k = 0; k < n_az + warm; ++k) {
-        // Forward: rows n-warm..n-1, then 0..n-1; backward mirrored.
-        const std::size_t idx = (k + n_az - warm) % n_az;
-        const std::size_t a = dir == 0 ? idx : n_az - 1 - idx;
-        const float* sig = signal_.data() + a * n_bins;
-        float* sm = smear_.data() + a * n_bins;
-        float* acc = acc_.data();
-        // Branch-free inner loops (they vectorise): write, add, or only warm the accumulator.
-        if (k >= warm && dir == 0) {
-          for (std::size_t j = 0; j < n_bins; ++j) sm[j] = gain * acc[j];
-        } else if (k >= warm) {
-          for (std::size_t j = 0; j < n_bins; ++j) sm[j] += gain * acc[j];
+    float* acc = acc_.data();
+    for (std::size_t k = 0; k < n_az + warm; ++k) {
+      // Rows n-warm..n-1 (warm-up), then 0..n-1.
+      const std::size_t a = (k + n_az - warm) % n_az;
+      const float* sig = signal_.data() + a * n_bins;
+      float* sm = smear_.data() + a * n_bins;
+      // Branch-free inner loops (they vectorise): write and update, or only warm up.
+      if (k >= warm) {
+        for (std::size_t j = 0; j < n_bins; ++j) {
+          sm[j] = gain * acc[j];
+          acc[j] = acc[j] * decay + sig[j] * (1.0F - decay);
         }
+      } else {
         for (std::size_t j = 0; j < n_bins; ++j) acc[j] = acc[j] * decay + sig[j] * (1.0F - decay);
       }
+    }
+    // Backward warm-up: rows warm-1 down to 0; rows n-1 down to 0 follow in render_rows.
+    back_acc_.assign(n_bins, 0.0F);
+    float* back = back_acc_.data();
+    for (std::size_t k = 0; k < warm; ++k) {
+      const float* sig = signal_.data() + (warm - 1 - k) * n_bins;
+      for (std::size_t j = 0; j < n_bins; ++j) back[j] = back[j] * decay + sig[j] * (1.0F - decay);
+    }
+  }
+
+  /// The backward pass of the smear for row `a` (rows must come in decreasing order, each
+  /// once, starting at n-1).
+  void smear_backward_row(std::size_t a) {
+    const std::size_t n_bins = profile_.bin_count;
+    const float gain = smear_gain_, decay = smear_decay_;
+    const float* sig = signal_.data() + a * n_bins;
+    float* sm = smear_.data() + a * n_bins;
+    float* back = back_acc_.data();
+    for (std::size_t j = 0; j < n_bins; ++j) {
+      sm[j] += gain * back[j];
+      back[j] = back[j] * decay + sig[j] * (1.0F - decay);
     }
   }
 
@@ -585,14 +655,51 @@ class radar_simulator {
     const double cx = x / profile_.clutter_cell_m, cy = y / profile_.clutter_cell_m;
     const double fx = std::floor(cx), fy = std::floor(cy);
     const double u = cx - fx, w = cy - fy;
-    const auto ix = static_cast<std::uint64_t>(static_cast<std::int64_t>(fx));
-    const auto iy = static_cast<std::uint64_t>(static_cast<std::int64_t>(fy));
-    const auto node = [&](std::uint64_t i, std::uint64_t j) {
-      return static_cast<double>(hash_counters(seed_, 0xC1077E4ULL, i, j) >> 11U) * 0x1.0p-52 - 1.0;
-    };
-    const double a = node(ix, iy) * (1.0 - u) + node(ix + 1, iy) * u;
-    const double b = node(ix, iy + 1) * (1.0 - u) + node(ix + 1, iy + 1) * u;
+    const auto ix = static_cast<std::int64_t>(fx);
+    const auto iy = static_cast<std::int64_t>(fy);
+    const std::int64_t i = ix - node_x0_, j = iy - node_y0_;
+    if (i >= 0 && j >= 0 && i + 1 < node_nx_ && j + 1 < node_ny_) {
+      // The lattice values of this scan's neighbourhood (`cache_clutter_nodes`).
+      const double* n0 = clutter_nodes_.data() + j * node_nx_ + i;
+      const double* n1 = n0 + node_nx_;
+      const double a = n0[0] * (1.0 - u) + n0[1] * u;
+      const double b = n1[0] * (1.0 - u) + n1[1] * u;
+      return a * (1.0 - w) + b * w;
+    }
+    const double a = clutter_node(ix, iy) * (1.0 - u) + clutter_node(ix + 1, iy) * u;
+    const double b = clutter_node(ix, iy + 1) * (1.0 - u) + clutter_node(ix + 1, iy + 1) * u;
     return a * (1.0 - w) + b * w;
+  }
+
+  /// The value noise at lattice node (i, j), in [-1, 1).
+  [[nodiscard]] double clutter_node(std::int64_t i, std::int64_t j) const noexcept {
+    return static_cast<double>(hash_counters(seed_, 0xC1077E4ULL, static_cast<std::uint64_t>(i),
+                                             static_cast<std::uint64_t>(j)) >>
+                               11U) *
+               0x1.0p-52 -
+           1.0;
+  }
+
+  /// Hashes once per scan the lattice nodes within `reach` of the scan's poses, which is
+  /// every node the clutter field reads (a node is read many times per scan).
+  void cache_clutter_nodes(double reach) {
+    double x_lo = poses_.front().x, x_hi = x_lo, y_lo = poses_.front().y, y_hi = y_lo;
+    for (const auto& pose : poses_) {
+      x_lo = std::min(x_lo, pose.x);
+      x_hi = std::max(x_hi, pose.x);
+      y_lo = std::min(y_lo, pose.y);
+      y_hi = std::max(y_hi, pose.y);
+    }
+    const double cell = profile_.clutter_cell_m;
+    node_x0_ = static_cast<std::int64_t>(std::floor((x_lo - reach) / cell)) - 1;
+    node_y0_ = static_cast<std::int64_t>(std::floor((y_lo - reach) / cell)) - 1;
+    node_nx_ = static_cast<std::int64_t>(std::floor((x_hi + reach) / cell)) - node_x0_ + 3;
+    node_ny_ = static_cast<std::int64_t>(std::floor((y_hi + reach) / cell)) - node_y0_ + 3;
+    clutter_nodes_.resize(static_cast<std::size_t>(node_nx_ * node_ny_));
+    for (std::int64_t j = 0; j < node_ny_; ++j)
+      for (std::int64_t i = 0; i < node_nx_; ++i)
+        clutter_nodes_[static_cast<std::size_t>(j * node_nx_ + i)] =
+            clutter_node(node_x0_ + i, node_y0_ + j);
   }
 
   /// Per azimuth and knot (every `clutter_knot_bins_` bins): the clutter field's linear
@@ -612,6 +719,9 @@ class radar_simulator {
       }
     }
     if (knots_per_row_ == 0) return;
+    cache_clutter_nodes(static_cast<double>((knots_per_row_ - 1) * clutter_knot_bins_) *
+                            p.range_resolution_m +
+                        std::abs(p.range_offset_m));
     // Mean of 10^(s v / 10) for v the interpolated value noise: normalise empirically once.
     const double s_ln10 = p.clutter_spread_db / 10.0 * std::numbers::ln10;  // 10^(s v) = e^(..)
     for (std::size_t a = 0; a < n_az; ++a) {
@@ -636,9 +746,15 @@ class radar_simulator {
     const std::size_t n_bins = p.bin_count;
     row_mean_.resize(row_block * n_bins);
     // n_az >= 8 (validated): the last block overlaps the one before; rows rendered twice come
-    // out the same (every row depends only on its own inputs).
-    for (std::size_t b = 0; b < n_az; b += row_block) {
-      const std::size_t a0 = std::min(b, n_az - row_block);
+    // out the same (every row depends only on its own inputs). Blocks go in decreasing
+    // azimuth, the order of the smear's backward pass.
+    std::size_t smeared_down_to = n_az;
+    const std::size_t blocks = (n_az + row_block - 1) / row_block;
+    for (std::size_t bi = blocks; bi-- > 0;) {
+      const std::size_t a0 = std::min(bi * row_block, n_az - row_block);
+      if (smeared_) {
+        while (smeared_down_to > a0) smear_backward_row(--smeared_down_to);
+      }
       row_rng_.clear();
       for (std::size_t r = 0; r < row_block; ++r) {
         row_rng_.emplace_back(hash_counters(seed_, scan_index, a0 + r, 0x0015E));
@@ -661,18 +777,24 @@ class radar_simulator {
       extra = static_cast<float>(std::pow(10.0, level / 20.0));
     }
     const float gain = gain_[a];
-    for (std::size_t j = 0; j < n_bins; ++j) mean[j] = noise_[j] * gain + extra;
-    if (knots_per_row_ == 0) return;
-    // Linear interpolation between the field's knots, one knot interval at a time.
+    const float* noise = noise_.data();
+    if (knots_per_row_ == 0) {
+      for (std::size_t j = 0; j < n_bins; ++j) mean[j] = noise[j] * gain + extra;
+      return;
+    }
+    // Linear interpolation between the field's knots, one knot interval at a time, with the
+    // knot fractions from a table (the loop vectorises).
     const float* f = field_.data() + a * knots_per_row_;
-    const float inv = 1.0F / static_cast<float>(clutter_knot_bins_);
+    const float* clutter = clutter_.data();
+    const float* frac = knot_fraction_.data();
     for (std::size_t k = 0, j0 = 0; j0 < n_bins; ++k, j0 += clutter_knot_bins_) {
       const float f0 = f[k], df = f[k + 1] - f[k];
-      const std::size_t j1 = std::min(n_bins, j0 + clutter_knot_bins_);
-      for (std::size_t j = j0; j < j1; ++j) {
-        const float u = static_cast<float>(j - j0) * inv;
-        mean[j] += clutter_[j] * (f0 + u * df);
-      }
+      const std::size_t len = std::min(n_bins - j0, clutter_knot_bins_);
+      const float* nz = noise + j0;
+      const float* cl = clutter + j0;
+      float* m = mean + j0;
+      for (std::size_t i = 0; i < len; ++i)
+        m[i] = (nz[i] * gain + extra) + cl[i] * (f0 + frac[i] * df);
     }
   }
 
@@ -693,37 +815,34 @@ class radar_simulator {
   }
 
   /// Row `a`'s bytes: speckled noise mean plus the signal and its far sidelobes, receiver
-  /// compression, quantisation.
-  void quantise_row(std::size_t a, random_stream& rng, const float* mean, std::uint8_t* row) const {
+  /// compression, quantisation. The powers are formed in a buffer first (that loop
+  /// vectorises), then quantised.
+  void quantise_row(std::size_t a, random_stream& rng, const float* mean, std::uint8_t* row) {
     const std::size_t n_bins = profile_.bin_count;
-    const auto& expo = detail::exponential_table();
     const auto& q = detail::quantiser::instance();
     const float* sig = signal_.data() + a * n_bins;
     const float* sm = smeared_ ? smear_.data() + a * n_bins : zeros_.data();
-    const float sat = saturation_power_;
-    const float compress_above = sat > 0.0F ? 0.01F * sat : std::numeric_limits<float>::max();
+    power_row_.resize(n_bins);
+    float* power = power_row_.data();
     if (!speckle_.empty()) {
       // Speckle correlated along range: one table segment per row.
       const float* e = speckle_.row(rng.next_u64() >> 11U);
-      for (std::size_t j = 0; j < n_bins; ++j) {
-        float power = mean[j] * e[j] + sig[j] + sm[j];
-        if (power > compress_above) power = power * sat / (power + sat);
-        row[j] = q.byte_of(power);
-      }
-      return;
-    }
-    std::size_t j = 0;
-    while (j < n_bins) {
-      std::uint64_t bits = rng.next_u64();
-      for (int k = 0; k < 5 && j < n_bins; ++k, ++j) {
-        const float e = expo[static_cast<std::size_t>(bits & 0xFFFU)];
-        bits >>= 12U;
-        float power = mean[j] * e + sig[j] + sm[j];
-        // Receiver compression near full scale.
-        if (power > compress_above) power = power * sat / (power + sat);
-        row[j] = q.byte_of(power);
+      for (std::size_t j = 0; j < n_bins; ++j) power[j] = mean[j] * e[j] + sig[j] + sm[j];
+    } else {
+      const auto& expo = detail::exponential_table();
+      std::size_t j = 0;
+      while (j < n_bins) {
+        std::uint64_t bits = rng.next_u64();
+        for (int k = 0; k < 5 && j < n_bins; ++k, ++j) {
+          const float e = expo[static_cast<std::size_t>(bits & 0xFFFU)];
+          bits >>= 12U;
+          power[j] = mean[j] * e + sig[j] + sm[j];
+        }
       }
     }
+    if (saturation_power_ > 0.0F) detail::compress_powers(power, n_bins, saturation_power_);
+    power_index_.resize(n_bins);
+    q.bytes_of(power, row, n_bins, power_index_.data());
   }
 
   sensor_profile profile_;
@@ -753,8 +872,11 @@ class radar_simulator {
   std::vector<float> row_mean_;         ///< noise mean of one block of rows
   std::vector<random_stream> row_rng_;  ///< noise streams of one block of rows
   std::size_t clutter_knot_bins_ = 8;
+  std::vector<float> knot_fraction_;  ///< i / clutter_knot_bins_, i < clutter_knot_bins_
   std::size_t knots_per_row_ = 0;
   double field_norm_ = 1.0;
+  std::vector<double> clutter_nodes_;  ///< per scan: lattice values near the scan's poses
+  std::int64_t node_x0_ = 0, node_y0_ = 0, node_nx_ = 0, node_ny_ = 0;
   float saturation_power_ = 0.0F;
   std::uint64_t scan_id_ = 0;
   double min_power_ = 0.05;  ///< contributions below this many counts are dropped
@@ -778,6 +900,11 @@ class radar_simulator {
   std::vector<float> zeros_;
   bool smeared_ = false;
   std::vector<float> acc_;
+  std::vector<float> back_acc_;            ///< the smear's backward accumulator
+  std::vector<float> power_row_;           ///< one row's powers before quantisation
+  std::vector<std::int32_t> power_index_;  ///< their quantiser indices
+  float smear_gain_ = 0.0F;
+  float smear_decay_ = 0.0F;
 };
 
 }  // namespace radar_extract::sim

@@ -42,6 +42,9 @@ class random_stream {
     z = (z ^ (z >> 27U)) * 0x94D049BB133111EBULL;
     return z ^ (z >> 31U);
   }
+  /// Advances the stream by `n` draws of `next_u64`, exactly as `n` calls would (SplitMix64's
+  /// state is a counter).
+  constexpr void skip(std::uint64_t n) noexcept { state_ += n * 0x9E3779B97F4A7C15ULL; }
   /// Uniform in [0, 1) with 53 random bits.
   double uniform() noexcept { return static_cast<double>(next_u64() >> 11U) * 0x1.0p-53; }
   /// Uniform in [lo, hi).

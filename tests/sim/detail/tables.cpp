@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <doctest/doctest.h>
 
+#include <radar_extract/sim/detail/receiver_compression.hpp>
 #include <radar_extract/sim/detail/tables.hpp>
 #include <radar_extract/sim/random.hpp>
 
@@ -30,6 +33,36 @@ TEST_CASE("sim tables: the quantiser table equals the exact rule") {
   CHECK(detail::quantiser::exact(0.4) == 0);
   CHECK(detail::quantiser::exact(2.0) == 6);
   CHECK(detail::quantiser::exact(1e20) == 255);
+}
+
+TEST_CASE("sim tables: the row quantiser and receiver compression equal the scalar rules") {
+  const auto& q = detail::quantiser::instance();
+  radar_extract::sim::random_stream r(11);
+  // Powers from 0 to far above full scale, with the table switch and integer counts exact.
+  std::vector<float> power;
+  for (int i = 0; i < 3001; ++i)
+    power.push_back(static_cast<float>(std::pow(10.0, r.uniform(-2.0, 280.0) / 20.0)));
+  for (const float p : {0.0F, 0.49F, 0.5F, 1023.0F, 1023.49F, 1023.5F, 1024.0F, 1.0e20F})
+    power.push_back(p);
+  std::vector<std::uint8_t> bytes(power.size());
+  std::vector<std::int32_t> index(power.size());
+  q.bytes_of(power.data(), bytes.data(), power.size(), index.data());
+  for (std::size_t j = 0; j < power.size(); ++j) CHECK(bytes[j] == q.byte_of(power[j]));
+  for (int n = 0; n < 1024; ++n)
+    CHECK(q.byte_of(static_cast<float>(n)) == detail::quantiser::exact(n));
+
+  const float sat = 1.0e8F;
+  std::vector<float> compressed = power;
+  detail::compress_powers(compressed.data(), compressed.size(), sat);
+  std::size_t changed = 0;
+  for (std::size_t j = 0; j < power.size(); ++j) {
+    const float p = power[j];
+    const float want = p > 0.01F * sat ? p * sat / (p + sat) : p;
+    CHECK(compressed[j] == want);
+    CHECK(compressed[j] <= p);
+    changed += compressed[j] != p ? 1U : 0U;
+  }
+  CHECK(changed > 100);  // the curve was applied (not a no-op)
 }
 
 TEST_CASE("sim tables: exponential inverse CDF and range kernel") {

@@ -10,6 +10,8 @@
 #include <numbers>
 #include <vector>
 
+#include <radar_extract/detail/simd/batch.hpp>
+
 /// Lookup tables that keep transcendental functions out of the per-cell loops.
 namespace radar_extract::sim::detail {
 
@@ -42,18 +44,24 @@ inline const std::array<float, 4096>& exponential_table() {
 
 /// @brief Maps linear power in counts to the output byte: counts are rounded to integers
 /// (the sensor's integer FFT power), then byte = round(20*log10(counts)), clamped to 255.
-/// Small powers use a direct table; larger ones a table indexed by the float's exponent and
-/// top 8 mantissa bits (relative step 0.4 %, i.e. 0.03 byte).
+/// Small powers index a table by their rounded count; larger ones by the float's exponent and
+/// top 8 mantissa bits (relative step 0.4 %, i.e. 0.03 byte). Both share one table: the
+/// large powers' indices start far above the 1024 small counts.
 class quantiser {
  public:
+  /// Powers below this are rounded to a count.
+  static constexpr float small_limit = 1023.5F;
+  static_assert((std::bit_cast<std::uint32_t>(small_limit) >> 15U) >= 1024U,
+                "the large powers' indices must not overlap the small counts");
+
   quantiser() {
-    for (std::size_t n = 0; n < small_.size(); ++n) small_[n] = exact(static_cast<double>(n));
-    for (std::size_t k = 0; k < large_.size(); ++k) {
+    for (std::size_t k = 0; k < table_.size(); ++k) {
       // The middle of the float interval with these top bits.
       const auto bits = static_cast<std::uint32_t>((k << 15U) | 0x4000U);
       const float v = std::bit_cast<float>(bits);
-      large_[k] = std::isfinite(v) ? exact(static_cast<double>(v)) : std::uint8_t{255};
+      table_[k] = std::isfinite(v) ? exact(static_cast<double>(v)) : std::uint8_t{255};
     }
+    for (std::size_t n = 0; n < 1024; ++n) table_[n] = exact(static_cast<double>(n));
   }
   /// The exact rule (the reference the tables reproduce).
   [[nodiscard]] static std::uint8_t exact(double power) noexcept {
@@ -62,10 +70,34 @@ class quantiser {
     const double b = std::round(20.0 * std::log10(n));
     return static_cast<std::uint8_t>(std::clamp(b, 0.0, 255.0));
   }
+  /// Table index of a non-negative finite power.
+  [[nodiscard]] static std::uint32_t index_of(float power) noexcept {
+    return power < small_limit ? static_cast<std::uint32_t>(power + 0.5F)
+                               : std::bit_cast<std::uint32_t>(power) >> 15U;
+  }
   /// Byte of a non-negative finite power.
-  [[nodiscard]] std::uint8_t byte_of(float power) const noexcept {
-    if (power < 1023.5F) return small_[static_cast<std::size_t>(power + 0.5F)];
-    return large_[std::bit_cast<std::uint32_t>(power) >> 15U];
+  [[nodiscard]] std::uint8_t byte_of(float power) const noexcept { return table_[index_of(power)]; }
+  /// `out[j] = byte_of(power[j])` for j < n; `index` is scratch of n values. The indices are
+  /// formed in batches (for non-negative floats the order of the bits is the order of the
+  /// values, so the small/large choice is an integer compare), then looked up.
+  void bytes_of(const float* power, std::uint8_t* out, std::size_t n,
+                std::int32_t* index) const noexcept {
+    namespace simd = ::radar_extract::detail::simd;
+    using floats = simd::batch<float>;
+    using ints = simd::batch<std::int32_t>;
+    constexpr auto limit_bits =
+        static_cast<std::int32_t>(std::bit_cast<std::uint32_t>(small_limit));
+    const ints limit(limit_bits);
+    const floats half(0.5F);
+    std::size_t j = 0;
+    for (; j + floats::size <= n; j += floats::size) {
+      const floats p = floats::load_unaligned(power + j);
+      const ints bits = xsimd::bitwise_cast<ints>(p);
+      const ints small = xsimd::batch_cast<std::int32_t>(p + half);
+      xsimd::select(bits < limit, small, bits >> 15).store_unaligned(index + j);
+    }
+    for (; j < n; ++j) index[j] = static_cast<std::int32_t>(index_of(power[j]));
+    for (std::size_t i = 0; i < n; ++i) out[i] = table_[static_cast<std::uint32_t>(index[i])];
   }
   static const quantiser& instance() {
     static const quantiser q;
@@ -73,8 +105,7 @@ class quantiser {
   }
 
  private:
-  std::array<std::uint8_t, 1024> small_{};
-  std::array<std::uint8_t, 65536> large_{};
+  std::array<std::uint8_t, 65536> table_{};
 };
 
 /// @brief The range response sampled at `phases` sub-bin offsets: a Gaussian main lobe of
