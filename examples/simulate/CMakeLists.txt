@@ -15,6 +15,10 @@ add_test(NAME example_sim_statistics
          COMMAND sim_statistics --dataset sim-F2-short --scans 1 --points)
 set_tests_properties(example_sim_statistics PROPERTIES LABELS "sim"
                      PASS_REGULAR_EXPRESSION "within 15 %: [0-9]+ of 13")
+add_test(NAME example_sim_statistics_strongest
+         COMMAND sim_statistics --dataset sim-F2-short --scans 1 --strongest)
+set_tests_properties(example_sim_statistics_strongest PROPERTIES LABELS "sim"
+                     PASS_REGULAR_EXPRESSION "k 20, byte >=  90: azimuths with k bins +[0-9.]+ %")
 
 # Issue #12 item 3: a user scene reads back at its profile's resolution.
 if(TARGET extract)

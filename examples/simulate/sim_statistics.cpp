@@ -3,7 +3,7 @@
 // (docs/simulator.md). For real scans (--real FILE_OR_DIR) and for N simulated scans spread
 // over a built-in dataset's sequences it prints the per-range-band byte median / p90 / p99,
 // and with --points the mean points per scan of the 13 extractors with their paper presets
-// against Table I's "Avg # Points".
+// against Table I's "Avg # Points"; with --strongest, where each azimuth's strongest bins lie.
 //   sim_statistics --dataset sim-F2 --scans 12 --points --real ../shared/data/boreas_rt_frame
 #include <algorithm>
 #include <array>
@@ -23,6 +23,7 @@
 #include <radar_extract/sim/dataset.hpp>
 #include <radar_extract/sim/point_count_survey.hpp>
 #include <radar_extract/sim/scan_statistics.hpp>
+#include <radar_extract/sim/strongest_bins.hpp>
 
 namespace re = radar_extract;
 namespace sim = radar_extract::sim;
@@ -132,6 +133,27 @@ void print_bands(const std::string& label, const sim::band_summary& m,
   if (real != nullptr) fmt::print("  within 15 %: {} of 12\n", m.within(*real, 0.15));
 }
 
+/// The lowest byte a z = b/255 floor passes (the K-strongest and CFEAR float rule).
+template <class Extractor>
+int floor_byte_of(const Extractor& x) {
+  for (int b = 0; b < 256; ++b)
+    if (x.passes(static_cast<double>(b))) return b;
+  return 256;
+}
+
+void print_strongest(const std::string& label, const std::vector<sim::strongest_bin_summary>& s) {
+  fmt::print("{}\n", label);
+  for (const auto& x : s) {
+    fmt::print(
+        "  k {:>2}, byte >= {:>3}: azimuths with k bins {:5.1f} %, bins per azimuth {:5.2f}, "
+        "share per band 2-10 / 10-20 / 20-40 / 40-80 m:",
+        x.k(), x.floor_byte(), 100.0 * x.saturated_share(), x.per_azimuth());
+    for (std::size_t b = 0; b < sim::calibration_bands().size(); ++b)
+      fmt::print(" {:4.1f}", 100.0 * x.band_share(b));
+    fmt::print(" %\n");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -148,6 +170,9 @@ int main(int argc, char** argv) {
   app.add_option("--scans", scans, "simulated scans per sequence (evenly spread)");
   app.add_option("--real", real, "real scan PNG or folder of them (repeatable)");
   app.add_flag("--points", points, "also count the 13 extractors' points (paper presets)");
+  bool strongest = false;
+  app.add_flag("--strongest", strongest,
+               "also show where each azimuth's K-strongest and CFEAR bins lie (paper presets)");
   app.add_option("--profile-json", profile_json, "override sensor profile fields (JSON object)");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -164,16 +189,24 @@ int main(int argc, char** argv) {
     if (specs.empty()) throw re::input_error("--split", "no " + split + " sequence in " + d.name);
     const auto firmware = specs.front().sensor.range_resolution_m > 0.05 ? re::cfar::dataset::f1
                                                                          : re::cfar::dataset::f2;
+    const auto kstrong = re::extractors::presets::kstrong(firmware);
+    const auto cfear = re::extractors::presets::cfear_filter(firmware);
+    const std::vector<sim::strongest_bin_summary> strongest_kinds = {
+        {kstrong.k, floor_byte_of(kstrong)}, {cfear.k, floor_byte_of(cfear)}};
     sim::band_summary real_bands;
     sim::point_count_survey real_points(firmware);
+    auto real_strongest = strongest_kinds;
     for (const auto& arg : real)
       for (const auto& f : real_files(arg)) {
         const auto scan = re::io::read_navtech_png(f);
         real_bands.add(scan.view());
         if (points) real_points.add(scan.view());
+        if (strongest)
+          for (auto& x : real_strongest) x.add(scan.view());
       }
     sim::band_summary sim_bands;
     sim::point_count_survey sim_points(firmware);
+    auto sim_strongest = strongest_kinds;
     sim::simulated_scan s;
     for (const auto& spec : specs) {
       sim::sequence seq(spec);
@@ -182,6 +215,8 @@ int main(int argc, char** argv) {
         seq.render(k * seq.size() / n + seq.size() / (2 * n), s);
         sim_bands.add(s.scan.view());
         if (points) sim_points.add(s.scan.view());
+        if (strongest)
+          for (auto& x : sim_strongest) x.add(s.scan.view());
         std::fprintf(stderr, "\r%s: scan %zu/%zu", spec.name.c_str(), k + 1, n);
       }
       std::fprintf(stderr, "\n");
@@ -202,6 +237,12 @@ int main(int argc, char** argv) {
         fmt::print("\n");
       }
       fmt::print("  within 15 %: {} of 13\n", sim_points.within(0.15));
+    }
+    if (strongest) {
+      fmt::print(
+          "\nthe k strongest bins per azimuth in 2-80 m (K-strongest, then CFEAR presets)\n");
+      if (real_bands.scans() > 0) print_strongest("real", real_strongest);
+      print_strongest(d.name + " " + split, sim_strongest);
     }
     return 0;
   } catch (const std::exception& e) {

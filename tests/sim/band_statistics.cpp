@@ -13,6 +13,7 @@
 #include <radar_extract/io/navtech_png.hpp>
 #include <radar_extract/sim/band_summary.hpp>
 #include <radar_extract/sim/dataset.hpp>
+#include <radar_extract/sim/strongest_bins.hpp>
 
 #include "support/data.hpp"
 
@@ -109,3 +110,39 @@ TEST_CASE("sim band statistics: sim-oxford against the 11 Oxford scans") {
   check_bands(s, real, 0.15, {{0, 1}}, 0.35);
 }
 #endif
+
+TEST_CASE("sim strongest bins: the k strongest per azimuth by band, on a hand-built scan") {
+  // 0.05 m bins from 0 m: 5 m = bin 100, 15 m = 300, 21 m = 420, 30 m = 600, 50 m = 1000.
+  polar_scan<std::uint8_t> scan(4, 2000, 0.05, 0.0, 5600);
+  for (std::size_t j = 100; j < 105; ++j) scan.at(0, j) = 200;  // five at 5 m
+  for (std::size_t j = 600; j < 605; ++j) scan.at(0, j) = 150;  // five at 30 m
+  scan.at(1, 20) = 250;                                         // 1 m: outside the gate
+  scan.at(1, 1000) = 100;                                       // one at 50 m
+  scan.at(1, 1001) = 89;                                        // below the floor
+  for (const std::size_t j : {std::size_t{300}, std::size_t{420}, std::size_t{1200}})
+    scan.at(2, j) = 120;  // a three-way tie
+  const auto view = scan.view();
+
+  sim::strongest_bin_summary k2(2, 90), k3(3, 90), k20(20, 90);
+  k2.add(view);
+  k3.add(view);
+  k20.add(view);
+  // k = 2: row 0 two at 5 m; row 1 one at 50 m; row 2 the nearer two of the tie (15, 21 m).
+  CHECK(k2.per_azimuth() == doctest::Approx(5.0 / 4.0));
+  CHECK(k2.band_share(0) == doctest::Approx(2.0 / 5.0));
+  CHECK(k2.band_share(1) == doctest::Approx(1.0 / 5.0));
+  CHECK(k2.band_share(2) == doctest::Approx(1.0 / 5.0));
+  CHECK(k2.band_share(3) == doctest::Approx(1.0 / 5.0));
+  CHECK(k2.saturated_share() == doctest::Approx(2.0 / 4.0));
+  // k = 3: 3 + 1 + 3 bins; rows 0 and 2 have at least 3.
+  CHECK(k3.per_azimuth() == doctest::Approx(7.0 / 4.0));
+  CHECK(k3.band_share(0) == doctest::Approx(3.0 / 7.0));
+  CHECK(k3.band_share(3) == doctest::Approx(2.0 / 7.0));
+  CHECK(k3.saturated_share() == doctest::Approx(2.0 / 4.0));
+  // k = 20: every bin above the floor in the gate (10 + 1 + 3), no row saturated.
+  CHECK(k20.per_azimuth() == doctest::Approx(14.0 / 4.0));
+  CHECK(k20.band_share(0) == doctest::Approx(5.0 / 14.0));
+  CHECK(k20.band_share(2) == doctest::Approx(6.0 / 14.0));
+  CHECK(k20.saturated_share() == doctest::Approx(0.0));
+  CHECK_THROWS_AS(sim::strongest_bin_summary(0, 90), input_error);
+}

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include <radar_extract/error.hpp>
+#include <radar_extract/polar_scan.hpp>
+#include <radar_extract/sim/band_summary.hpp>
+
+namespace radar_extract::sim {
+
+/// @brief Where each azimuth's strongest bins lie: per azimuth, the `k` strongest bins at or
+/// above `floor_byte` whose range is in [2, 80] m (the paper's gate; ties: the nearer bin),
+/// counted per calibration band, and how many azimuths have at least `k` such bins. This is
+/// the per-azimuth structure that sets K-strongest's count (k points on every saturated
+/// azimuth) and CFEAR's (its neighbourhoods are built from these bins), compared between real
+/// and simulated scans in docs/simulator.md.
+class strongest_bin_summary {
+ public:
+  strongest_bin_summary(std::size_t k, int floor_byte) : k_(k), floor_(floor_byte) {
+    if (k == 0) throw input_error("strongest_bin_summary.k", "must be at least 1");
+  }
+
+  void add(const polar_scan_view<std::uint8_t>& scan) {
+    const auto bands = calibration_bands();
+    std::vector<std::pair<int, std::size_t>> row;  // (-byte, bin): ascending = strongest first
+    for (std::size_t a = 0; a < scan.azimuth_count; ++a) {
+      row.clear();
+      const std::uint8_t* b = scan.row(a).data();
+      for (std::size_t j = 0; j < scan.bin_count; ++j) {
+        const double r = scan.range_of_bin(static_cast<double>(j));
+        if (r >= 2.0 && r <= 80.0 && static_cast<int>(b[j]) >= floor_)
+          row.emplace_back(-static_cast<int>(b[j]), j);
+      }
+      const std::size_t n = std::min(k_, row.size());
+      std::partial_sort(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(n), row.end());
+      for (std::size_t t = 0; t < n; ++t) {
+        const double r = scan.range_of_bin(static_cast<double>(row[t].second));
+        for (std::size_t band = 0; band < bands.size(); ++band)
+          if (r >= bands[band][0] && (r < bands[band][1] || band + 1 == bands.size())) {
+            ++in_band_.at(band);
+            break;
+          }
+      }
+      selected_ += n;
+      saturated_ += row.size() >= k_ ? 1U : 0U;
+      ++azimuths_;
+    }
+  }
+
+  /// Share of all selected bins that lie in calibration band `band` (2-10, 10-20, 20-40,
+  /// 40-80 m).
+  [[nodiscard]] double band_share(std::size_t band) const {
+    if (selected_ == 0) throw input_error("strongest_bin_summary", "no bin selected");
+    return static_cast<double>(in_band_.at(band)) / static_cast<double>(selected_);
+  }
+  /// Share of azimuths with at least k bins at or above the floor in the gate.
+  [[nodiscard]] double saturated_share() const {
+    if (azimuths_ == 0) throw input_error("strongest_bin_summary", "no scans added");
+    return static_cast<double>(saturated_) / static_cast<double>(azimuths_);
+  }
+  /// Mean selected bins per azimuth (at most k).
+  [[nodiscard]] double per_azimuth() const {
+    if (azimuths_ == 0) throw input_error("strongest_bin_summary", "no scans added");
+    return static_cast<double>(selected_) / static_cast<double>(azimuths_);
+  }
+  [[nodiscard]] std::size_t k() const noexcept { return k_; }
+  [[nodiscard]] int floor_byte() const noexcept { return floor_; }
+
+ private:
+  std::size_t k_;
+  int floor_;
+  std::vector<std::size_t> in_band_ = std::vector<std::size_t>(calibration_bands().size());
+  std::size_t selected_ = 0;
+  std::size_t saturated_ = 0;
+  std::size_t azimuths_ = 0;
+};
+
+}  // namespace radar_extract::sim
