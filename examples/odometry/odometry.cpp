@@ -231,6 +231,7 @@ int main(int argc, char** argv) {
     if (gt.size() >= 2) {
       // Frame-to-frame errors (relative motion between consecutive scans).
       double sum_t = 0.0, sum_r = 0.0;
+      std::vector<double> signed_heading_rad;  // per pair: estimate - ground truth
       for (std::size_t i = 1; i < gt.size(); ++i) {
         const re::se2 g = re::se2::from_se3(gt[i - 1].pose.inverse() * gt[i].pose);
         const re::se2 e =
@@ -238,6 +239,7 @@ int main(int argc, char** argv) {
         const re::se2 d = g.inverse() * e;
         sum_t += std::hypot(d.x, d.y);
         sum_r += std::abs(d.theta);
+        signed_heading_rad.push_back(d.theta);
       }
       const double n = static_cast<double>(gt.size() - 1);
       const re::se2 g_end = re::se2::from_se3(gt.front().pose.inverse() * gt.back().pose);
@@ -252,6 +254,25 @@ int main(int argc, char** argv) {
           std::remainder(e_end.theta - g_end.theta, 2.0 * std::numbers::pi) * 180.0 /
           std::numbers::pi;
       fmt::print("end heading error: {:+.2f} deg\n", end_heading_error_deg);
+      // The end heading error is the sum of the per-pair signed heading errors; their scatter
+      // says how far it may fall from zero without any bias (docs/odometry.md, "What ten
+      // Oxford steps can resolve").
+      if (signed_heading_rad.size() >= 3) {
+        const auto m = static_cast<double>(signed_heading_rad.size());
+        double mean = 0.0;
+        for (double v : signed_heading_rad) mean += v;
+        mean /= m;
+        double var = 0.0;
+        for (double v : signed_heading_rad) var += (v - mean) * (v - mean);
+        const double sd_deg = std::sqrt(var / (m - 1.0)) * 180.0 / std::numbers::pi;
+        const double end_se_deg = std::sqrt(m) * sd_deg;
+        fmt::print(
+            "heading error per pair: signed mean {:+.4f} deg, standard deviation {:.4f} deg; "
+            "end heading standard error sqrt({}) x {:.4f} = {:.2f} deg (end heading error / "
+            "standard error = {:+.2f})\n",
+            mean * 180.0 / std::numbers::pi, sd_deg, signed_heading_rad.size(), sd_deg, end_se_deg,
+            end_se_deg > 0.0 ? end_heading_error_deg / end_se_deg : 0.0);
+      }
       if (max_end_heading_error_deg &&
           std::abs(end_heading_error_deg) > *max_end_heading_error_deg) {
         fmt::print("FAILED: end heading error |{:.2f}| deg > {:.2f} deg\n", end_heading_error_deg,

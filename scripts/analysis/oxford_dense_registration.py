@@ -36,6 +36,9 @@ ap.add_argument('--hp', type=float, default=0.0, help='DoG high-pass: subtract b
 ap.add_argument('--opt', default='quad', choices=['quad', 'nm'])
 ap.add_argument('--sub', type=int, default=2)
 ap.add_argument('--smooth', type=int, default=-1, help='de-skew twist from a polynomial fit of this degree over all intervals')
+ap.add_argument('--pairs', default='',
+                help='A-B,C-D: register these scans directly (long baselines), de-skewed and '
+                     'initialised by the chain of the --init run; no iterations')
 ap.add_argument('--out', default='out/analysis/oxford_dense.json')
 args = ap.parse_args()
 
@@ -298,6 +301,31 @@ def quad_refine(f, T0):
                 break
     return T, f(T)
 
+
+# ------- direct long-baseline pairs (--pairs): no chain error, an independent end heading -------
+if args.pairs:
+    if not args.init:
+        sys.exit('--pairs needs --init (a skip-1 run of this script)')
+    j = json.load(open(args.init))
+    xi = [log2(np.array(j['final'][f'{k}-{k+1}'])) for k in range(N - 1)]
+    dts = np.diff(tau)
+    dts_ext = np.append(dts, period[-1])
+    V = knot_velocities(xi, dts)
+    imgs = [render(k, xi, V, dts_ext, not args.noskew) for k in range(N)]
+    final = {}
+    for a, b in (tuple(int(v) for v in p.split('-')) for p in args.pairs.split(',')):
+        if not 0 <= a < b < N:
+            sys.exit(f'pair {a}-{b}: scans must satisfy 0 <= A < B < {N}')
+        chain = exp2(xi[a])
+        for k in range(a + 1, b):
+            chain = compose(chain, exp2(xi[k]))
+        T, sc = register(imgs[a], imgs[b], chain, coarse=True)
+        final[f'{a}-{b}'] = list(map(float, T))
+        print(f'pair {a}-{b}: direct x {T[0]:.4f} y {T[1]:.4f} yaw {np.degrees(T[2]):.4f} deg | '
+              f'chain x {chain[0]:.4f} y {chain[1]:.4f} yaw {np.degrees(chain[2]):.4f} deg', flush=True)
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    json.dump(dict(args=vars(args), final=final), open(args.out, 'w'), indent=1)
+    sys.exit(0)
 
 # ---------------- main loop ----------------
 skip = args.skip
