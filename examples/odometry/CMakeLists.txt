@@ -59,3 +59,18 @@ add_test(NAME odometry_sim_f2_1km_no_compensation
 set_tests_properties(odometry_sim_f2_1km_no_compensation PROPERTIES
                      LABELS "odometry;long" TIMEOUT 1800
                      PASS_REGULAR_EXPRESSION "FAILED: [0-9.]+ % > 3.000 %")
+
+# Issue 14's Oxford end heading, as docs/odometry.md ("What ten Oxford steps can resolve")
+# proposes it: within 0.3 deg of the nearest independent reference, the ground truth's -1.96 deg
+# or a direct dense registration of the first and last scans (-2.61 deg, the lower of its two
+# settings; scripts/analysis/oxford_dense_registration.py --pairs 0-10). paper-F1 ends at
+# -2.63 deg (0.02 from the dense reference); paper-F2 (-3.05) does not meet it and is not held.
+# Registered when the shared data is present, as the extract example's Oxford tests; ~1 s.
+set(_oxford "${PROJECT_SOURCE_DIR}/../shared/data/oxford_tiny")
+if(EXISTS "${_oxford}/radar")
+  add_test(NAME odometry_oxford_f1_heading
+           COMMAND odometry --dataset "oxford:${_oxford}" --extractor kstrong --preset paper-F1
+                   --out "${CMAKE_CURRENT_BINARY_DIR}/oxford_f1.tum" --format tum --quiet
+                   --reference-end-heading-deg -2.61 --max-end-heading-error-deg 0.3)
+  set_tests_properties(odometry_oxford_f1_heading PROPERTIES LABELS "odometry" TIMEOUT 300)
+endif()

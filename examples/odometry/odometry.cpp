@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   std::string dataset, extractor, preset, out, format = "tum", plot;
   std::vector<std::string> params;
   std::optional<double> max_kitti_percent, max_end_heading_error_deg;
+  std::vector<double> reference_end_headings_deg;
   bool quiet = false, per_scan = false, skip_bad_scans = false;
   app.add_option("--dataset", dataset, std::string(re::io::dataset_spec_forms))->required();
   app.add_option("--extractor", extractor, "registry name (kstrong, ca, cfear, ...)")->required();
@@ -66,6 +67,16 @@ int main(int argc, char** argv) {
   program::add_real(app, "--max-end-heading-error-deg", max_end_heading_error_deg, re::positive,
                     "exit non-zero if the end heading (in the first frame) is farther than this "
                     "from the ground truth's (checks)");
+  app.add_option_function<std::vector<std::string>>(
+      "--reference-end-heading-deg",
+      [&](const std::vector<std::string>& texts) {
+        for (const auto& t : texts)
+          reference_end_headings_deg.push_back(
+              re::parse_real(t, "--reference-end-heading-deg", {.min = -180.0, .max = 180.0}));
+      },
+      "another reference for the end heading (deg, in the first frame), e.g. an independent "
+      "registration of the first and last scans (repeatable): --max-end-heading-error-deg then "
+      "bounds the distance to the nearest of these and the ground truth's");
   app.add_flag("--skip-bad-scans", skip_bad_scans,
                "skip a scan that cannot be read (reported) instead of stopping");
   app.add_flag("--quiet", quiet, "no progress lines");
@@ -273,9 +284,18 @@ int main(int argc, char** argv) {
             mean * 180.0 / std::numbers::pi, sd_deg, signed_heading_rad.size(), sd_deg, end_se_deg,
             end_se_deg > 0.0 ? end_heading_error_deg / end_se_deg : 0.0);
       }
-      if (max_end_heading_error_deg &&
-          std::abs(end_heading_error_deg) > *max_end_heading_error_deg) {
-        fmt::print("FAILED: end heading error |{:.2f}| deg > {:.2f} deg\n", end_heading_error_deg,
+      // The distance to the nearest reference: the ground truth's, or one given on the command
+      // line (docs/odometry.md, "What ten Oxford steps can resolve").
+      double nearest_deg = end_heading_error_deg;
+      for (double ref_deg : reference_end_headings_deg) {
+        const double d = std::remainder(e_end.theta - ref_deg * std::numbers::pi / 180.0,
+                                        2.0 * std::numbers::pi) *
+                         180.0 / std::numbers::pi;
+        fmt::print("end heading against the reference {:.2f} deg: {:+.2f} deg\n", ref_deg, d);
+        if (std::abs(d) < std::abs(nearest_deg)) nearest_deg = d;
+      }
+      if (max_end_heading_error_deg && std::abs(nearest_deg) > *max_end_heading_error_deg) {
+        fmt::print("FAILED: end heading error |{:.2f}| deg > {:.2f} deg\n", nearest_deg,
                    *max_end_heading_error_deg);
         rc = 1;
       }
