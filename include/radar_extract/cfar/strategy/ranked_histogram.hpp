@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -33,7 +34,8 @@ class ranked_histogram {
   using Rule = typename Job::rule_type;
 
  public:
-  explicit ranked_histogram(const Job& job) : job_(job), screen_(make_prescreen(job)) {
+  explicit ranked_histogram(const Job& job)
+      : job_(job), screen_(make_prescreen(job)), bracket_(make_bracket(job)) {
     if constexpr (Job::authors_tie_policy) {
       if (job.authors_ties()) leave_authors_ties_to_exact_path();
     }
@@ -95,7 +97,6 @@ class ranked_histogram {
     detail::rank_cursor<false> lo;
     lo.reset(rr.first);
     lo.settle_down(c, v);
-    const double denom = static_cast<double>(rr.last - rr.first);
     const std::size_t reach = g + n;  // the span of CUT j is [j - reach, j + reach]
     const std::size_t span = 2 * reach + 1;
     std::size_t at = j0;  // the histogram holds the span of CUT `at`
@@ -121,18 +122,21 @@ class ranked_histogram {
         lo.on_remove(b[i], v);
       }
       lo.settle(c, v);
-      // Ranks [first, last) summed one by one in rank order from the cursor: bit-equal to
-      // the plain estimate over the sorted window (the CUT's power is v[b[j]]), so decided
-      // directly.
-      const double z =
-          single ? v[lo.level]
-                 : detail::ranked_sum(c, v, lo.level, lo.below, rr.first, rr.last) / denom;
       const double cut = v[b[j]];
       p[j] = cut;  // (the row's power may not be converted: see reads_power)
-      cell_state decision = job_.rule.decide(cut, z);
-      if constexpr (Job::authors_tie_policy) {
-        if (single && job_.authors_ties() && job_.near_authors_tie(cut, z))
-          decision = job_.authors_decision(static_cast<float>(b[j]), static_cast<float>(lo.level));
+      cell_state decision;
+      if (lo.level >= screen.from[cut_level]) {
+        decision = screen.state[cut_level];  // the exact level of rank `first` suffices
+      } else if (single) {
+        const double z = v[lo.level];
+        decision = job_.rule.decide(cut, z);
+        if constexpr (Job::authors_tie_policy) {
+          if (job_.authors_ties() && job_.near_authors_tie(cut, z))
+            decision =
+                job_.authors_decision(static_cast<float>(b[j]), static_cast<float>(lo.level));
+        }
+      } else {
+        decision = mean_decision(c, lo.level, lo.below, rr, cut);
       }
       st[j - cuts.first] = decision;
       for (std::size_t i = j - g; i <= j + g; ++i) {
@@ -180,8 +184,44 @@ class ranked_histogram {
     for (; j < cuts.last; ++j) step(j, std::true_type{});
   }
 
+  /// Relative half-width of a bracket around the per-level mean that holds the rank-order
+  /// mean (both are within (terms + 1) * 2^-53 of the exact mean of non-negative values,
+  /// doubled for margin); 0 when there is none: a rule not known to be monotone in Z, a
+  /// single rank (OS, exact anyway), or a table with negative or infinite values.
+  [[nodiscard]] static double make_bracket(const Job& job) {
+    if constexpr (MonotoneRule<Rule>) {
+      const rank_range rr = job.estimator.ranks(2 * job.window.cells, job.mode);
+      const std::size_t terms = rr.last - rr.first;
+      const auto& v = Law::table();
+      const double rel = static_cast<double>(2 * terms + 8) * 0x1p-52;
+      if (terms > 1 && v[0] >= 0.0 && std::isfinite(v[255] * static_cast<double>(terms)) &&
+          rel < 1e-3)
+        return rel;
+    }
+    static_cast<void>(job);
+    return 0.0;
+  }
+
+  /// The rule's decision on the mean of ranks [first, last) of the settled window: from the
+  /// per-level sum when the rule gives one state over the whole bracket around it (so also
+  /// at the rank-order mean, a monotone rule's decision being monotone in Z), else from the
+  /// ranks summed one by one in rank order, bit-equal to the plain estimate over the sorted
+  /// window. Either way the plain estimator's decision.
+  [[nodiscard]] cell_state mean_decision(const detail::level_counts& c, std::size_t level,
+                                         std::size_t below, rank_range rr, double cut) const {
+    const auto& v = Law::table();
+    const double denom = static_cast<double>(rr.last - rr.first);
+    if (bracket_ > 0.0) {
+      const double z = detail::level_sum(c, v, level, below, rr.first, rr.last) / denom;
+      const cell_state low = job_.rule.decide(cut, z * (1.0 - bracket_));
+      if (job_.rule.decide(cut, z * (1.0 + bracket_)) == low) return low;
+    }
+    return job_.rule.decide(cut, detail::ranked_sum(c, v, level, below, rr.first, rr.last) / denom);
+  }
+
   Job job_;
   detail::order_prescreen screen_;
+  double bracket_ = 0.0;
   bool reads_power_ = true;
 };
 
