@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -44,6 +45,49 @@ TEST_CASE("first_at_least finds the first byte at or above the floor") {
       for (const auto level : all_levels)
         CHECK(ex::detail::first_at_least(v.data() + start, v.size() - start,
                                          static_cast<std::uint8_t>(t), level) == ref);
+    }
+  }
+}
+
+TEST_CASE("kth_largest_lower_bound never exceeds the k-th largest byte") {
+  std::size_t bounded = 0;  // cases where the vector path gives a real bound
+  for (const unsigned seed : {3U, 4U, 5U}) {
+    auto v = random_bytes(1800, seed);
+    if (seed == 5U) std::fill(v.begin(), v.end(), std::uint8_t{7});  // all tied
+    for (const std::size_t n : {0UL, 15UL, 16UL, 17UL, 47UL, 48UL, 1800UL}) {
+      std::vector<std::uint8_t> sorted(v.begin(), v.begin() + static_cast<long>(n));
+      std::sort(sorted.begin(), sorted.end(), std::greater<>());
+      for (const std::size_t k : {1UL, 3UL, 5UL, 16UL, 17UL}) {
+        for (const auto level : all_levels) {
+          const std::uint8_t b = ex::detail::kth_largest_lower_bound(v.data(), n, k, level);
+          INFO("seed " << seed << " n " << n << " k " << k);
+          if (k > n) {
+            CHECK(b == 0);
+            continue;
+          }
+          CHECK(b <= sorted[k - 1]);
+          bounded += b > 0 ? 1U : 0U;
+        }
+      }
+    }
+  }
+  CHECK(bounded > 20);
+}
+
+TEST_CASE("for_each_at_least visits the bytes at or above t in ascending order") {
+  const auto v = random_bytes(300, 6);
+  for (const int t : {0, 1, 100, 254, 255}) {
+    for (const std::size_t n : {0UL, 15UL, 16UL, 33UL, 300UL}) {
+      std::vector<std::size_t> ref;
+      for (std::size_t i = 0; i < n; ++i)
+        if (v[i] >= t) ref.push_back(i);
+      for (const auto level : all_levels) {
+        std::vector<std::size_t> got;
+        ex::detail::for_each_at_least(
+            v.data(), n, static_cast<std::uint8_t>(t), [&](std::size_t i) { got.push_back(i); },
+            level);
+        CHECK(got == ref);
+      }
     }
   }
 }

@@ -9,9 +9,11 @@
 // x86-64 build, so these loops are written in AVX2 intrinsics. `simd::path::vector` runs
 // the batch loop and `simd::path::scalar` the tail alone; the tests compare all three.
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <type_traits>
 #include <vector>
 
@@ -37,6 +39,13 @@ namespace simd = radar_extract::detail::simd;
   constexpr std::size_t w = batch::size;
   const batch threshold(t);
   std::size_t i = 0;
+  // Four blocks per test (their maximum), then the block, then the byte.
+  for (; path != simd::path::scalar && i + 4 * w <= n; i += 4 * w) {
+    const batch m01 = simd::max_u8(batch::load_unaligned(p + i), batch::load_unaligned(p + i + w));
+    const batch m23 =
+        simd::max_u8(batch::load_unaligned(p + i + 2 * w), batch::load_unaligned(p + i + 3 * w));
+    if (xsimd::any(simd::at_least_u8(simd::max_u8(m01, m23), threshold))) break;
+  }
   for (; path != simd::path::scalar && i + w <= n; i += w) {
     if (xsimd::any(simd::at_least_u8(batch::load_unaligned(p + i), threshold))) break;
   }
@@ -44,6 +53,48 @@ namespace simd = radar_extract::detail::simd;
     if (p[i] >= t) return i;
   }
   return n;
+}
+
+/// A lower bound of the k-th largest byte of p[0, n): the k-th largest of the per-lane
+/// maxima over the whole SIMD blocks, which are k distinct bytes of p (one pass, one max per
+/// block). 0 (no bound) when k is 0 or exceeds the lanes, without a whole block, or on the
+/// scalar path.
+[[nodiscard]] inline std::uint8_t kth_largest_lower_bound(
+    const std::uint8_t* p, std::size_t n, std::size_t k,
+    simd::path path = simd::path::vector) noexcept {
+  using batch = simd::batch<std::uint8_t>;
+  constexpr std::size_t w = batch::size;
+  if (path == simd::path::scalar || k == 0 || k > w || n < w) return 0;
+  batch m = batch::load_unaligned(p);
+  std::size_t i = w;
+  for (; i + 2 * w <= n; i += 2 * w) {
+    m = simd::max_u8(m,
+                     simd::max_u8(batch::load_unaligned(p + i), batch::load_unaligned(p + i + w)));
+  }
+  if (i + w <= n) m = simd::max_u8(m, batch::load_unaligned(p + i));
+  alignas(64) std::array<std::uint8_t, w> lanes{};
+  m.store_aligned(lanes.data());
+  std::nth_element(lanes.begin(), lanes.begin() + static_cast<std::ptrdiff_t>(k - 1), lanes.end(),
+                   std::greater<>());
+  return lanes[k - 1];
+}
+
+/// Calls f(i) for every i in [0, n) with p[i] >= t, in ascending order: one compare and one
+/// bit mask per SIMD block, then the set bits.
+template <class F>
+void for_each_at_least(const std::uint8_t* p, std::size_t n, std::uint8_t t, F&& f,
+                       simd::path path = simd::path::vector) {
+  using batch = simd::batch<std::uint8_t>;
+  constexpr std::size_t w = batch::size;
+  const batch threshold(t);
+  std::size_t i = 0;
+  for (; path != simd::path::scalar && i + w <= n; i += w) {
+    std::uint64_t m = simd::bits(simd::at_least_u8(batch::load_unaligned(p + i), threshold));
+    for (; m != 0; m &= m - 1) f(i + static_cast<std::size_t>(std::countr_zero(m)));
+  }
+  for (; i < n; ++i) {
+    if (p[i] >= t) f(i);
+  }
 }
 
 /// dst[i] = w[0] c[i] + sum_{k=1..mu} w[k] (c[i-k] + c[i+k]) for i in [0, n): the symmetric

@@ -54,7 +54,10 @@ bool top_k_row(const Sample* row, cfar::bin_span cols, std::size_t k, std::uint8
   const auto tied = [&] { return top.size() == k && left_out && left_out_max == top.back().value; };
   if constexpr (std::is_same_v<Sample, std::uint8_t>) {
     std::size_t j = cols.first;
-    std::uint8_t skip_below = byte_floor;
+    // Bins below a lower bound of the row's k-th largest byte can neither be kept nor tie
+    // the weakest kept one, so they are skipped from the start.
+    std::uint8_t skip_below =
+        std::max(byte_floor, kth_largest_lower_bound(row + cols.first, cols.size(), k));
     while (j < cols.last) {
       j += first_at_least(row + j, cols.last - j, skip_below);
       if (j >= cols.last) break;
@@ -90,11 +93,10 @@ void authors_top_k_row(const Sample* row, cfar::bin_span cols, std::size_t k,
                        std::vector<ranked_bin<Sample>>& all, std::vector<ranked_bin<Sample>>& top) {
   all.clear();
   if constexpr (std::is_same_v<Sample, std::uint8_t>) {
-    for (std::size_t j = cols.first; j < cols.last; ++j) {
-      j += first_at_least(row + j, cols.last - j, byte_floor);
-      if (j >= cols.last) break;
+    for_each_at_least(row + cols.first, cols.size(), byte_floor, [&](std::size_t i) {
+      const std::size_t j = cols.first + i;
       all.push_back({row[j], static_cast<std::uint32_t>(j)});
-    }
+    });
     sorted_prefix(
         all.begin(), all.end(), k,
         [](const ranked_bin<Sample>& a, const ranked_bin<Sample>& b) { return a.value > b.value; });
