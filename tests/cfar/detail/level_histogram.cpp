@@ -41,7 +41,7 @@ TEST_CASE("rank cursor and ranked_sum follow a sliding window exactly") {
     long double exact = 0.0L;
     for (std::size_t i = 37; i < 80; ++i) exact += static_cast<long double>(v[w[i]]);
     const auto levels = static_cast<long double>(w[79] - w[37] + 1);
-    const long double by_level = d::level_sum(c, v, k.level, k.below, 37, 80);
+    const auto by_level = static_cast<long double>(d::level_sum(c, v, k.level, k.below, 37, 80));
     REQUIRE(std::abs(by_level - exact) <= (levels + 4.0L) * 0x1p-53L * exact);
     CHECK(d::level_sum(c, v, k.level, k.below, 37, 38) == v[w[37]]);  // a single rank
   }
