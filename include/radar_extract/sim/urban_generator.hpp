@@ -47,27 +47,30 @@ struct urban_parameters {
 /// Seasons of the suburban presets.
 enum class season { summer, autumn, winter, spring };
 
-/// Boreas-like suburban route: wide streets, houses set back behind fenced yards, many trees,
-/// poles and parked cars, parks; `winter` drops the foliage and adds snow banks at the kerbs.
+/// Boreas-like suburban route: two-lane residential streets (kerb 4.5-8 m right of the ego
+/// lane), houses set back behind deep fenced yards, many trees, poles and parked cars, parks;
+/// `winter` drops the foliage and adds snow banks at the kerbs. The narrow carriageway puts the
+/// kerb, parked cars, poles and fences beside the vehicle, where the real newer-firmware frame
+/// has its strongest returns (docs/simulator.md, "A near road edge in the suburbs").
 [[nodiscard]] inline urban_parameters suburban_parameters(season s) {
   urban_parameters p;
   p.blocks_x = 5;
   p.blocks_y = 5;
   p.block_min_m = 70.0;
   p.block_max_m = 130.0;
-  p.street_half_min_m = 11.0;
-  p.street_half_max_m = 16.0;
+  p.street_half_min_m = 9.5;  // block edge: a 6.5-10 m half carriageway plus the 3 m sidewalk
+  p.street_half_max_m = 13.0;
   p.open_area_probability = 0.2;
   p.gap_probability = 0.7;
   p.parked_car_probability = 0.2;
   p.pole_spacing_m = 30.0;
-  p.street_clutter_spacing_m = 8.0;
+  p.street_clutter_spacing_m = 12.0;  // fewer signs, bins and bikes than in a centre
   p.tree_probability = 0.8;
   p.building_width_min_m = 9.0;
   p.building_width_max_m = 16.0;
   p.setback_probability = 0.9;
-  p.setback_min_m = 3.0;
-  p.setback_max_m = 8.0;
+  p.setback_min_m = 5.0;  // deep front yards: the houses stay where the wide streets had them
+  p.setback_max_m = 10.0;
   p.fence_probability = 0.5;
   p.foliage_db = s == season::summer   ? 2.0
                  : s == season::autumn ? 0.0
