@@ -87,6 +87,27 @@ TEST_CASE("sim band statistics: band quantiles equal a plain sorted reference") 
   CHECK_THROWS_AS((void)sim::band_summary().at(0, 0), input_error);
 }
 
+TEST_CASE(
+    "sim band statistics: band_of_range puts a range in one band (lo <= r < hi, the last band "
+    "closed)") {
+  const auto bands = sim::calibration_bands();
+  CHECK_FALSE(sim::band_of_range(1.999, bands));
+  CHECK(sim::band_of_range(2.0, bands) == 0U);
+  CHECK(sim::band_of_range(9.999, bands) == 0U);
+  CHECK(sim::band_of_range(10.0, bands) == 1U);
+  CHECK(sim::band_of_range(39.99, bands) == 2U);
+  CHECK(sim::band_of_range(40.0, bands) == 3U);
+  CHECK(sim::band_of_range(80.0, bands) == 3U);  // the 2-80 m gate keeps its last bin
+  CHECK_FALSE(sim::band_of_range(80.001, bands));
+  CHECK_FALSE(sim::band_of_range(5.0, {}));
+  // Every range in the gate falls in exactly the band a plain interval test names.
+  for (double r = 2.0; r <= 80.0; r += 0.0437) {
+    std::size_t expected = 0;
+    while (expected + 1 < bands.size() && r >= bands[expected + 1][0]) ++expected;
+    CHECK(sim::band_of_range(r, bands) == expected);
+  }
+}
+
 #ifdef NDEBUG
 TEST_CASE("sim band statistics: sim-F2 against the real newer-firmware scan") {
   const auto dir = test::data_dir("boreas_rt_frame");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <radar_extract/error.hpp>
@@ -18,6 +19,17 @@ namespace radar_extract::sim {
   return {{2, 10}, {10, 20}, {20, 40}, {40, 80}};
 }
 
+/// The index of the band of `bands` (ascending and contiguous, as calibration_bands()) that
+/// holds range `r_m`, or nullopt outside them. Bands are [lo, hi), except that the last one
+/// also holds its upper end, so that a gate closed at 80 m keeps its last bin.
+[[nodiscard]] inline std::optional<std::size_t> band_of_range(
+    double r_m, const std::vector<std::array<double, 2>>& bands) {
+  for (std::size_t b = 0; b < bands.size(); ++b)
+    if (r_m >= bands[b][0] && (r_m < bands[b][1] || (b + 1 == bands.size() && r_m == bands[b][1])))
+      return b;
+  return std::nullopt;
+}
+
 /// @brief Per-band byte median / p90 / p99 over several scans (each scan's quantile, averaged
 /// over scans): what docs/simulator.md compares between real and simulated scans.
 class band_summary {
@@ -25,11 +37,18 @@ class band_summary {
   static constexpr std::size_t quantiles = 3;  ///< median, p90, p99
 
   void add(const polar_scan_view<std::uint8_t>& scan) {
-    const auto s = compute_band_quantiles(scan);
+    const auto bands = calibration_bands();
+    std::vector<std::array<std::uint64_t, 256>> histograms(bands.size());
+    for (std::size_t j = 0; j < scan.bin_count; ++j) {
+      const auto band = band_of_range(scan.range_of_bin(static_cast<double>(j)), bands);
+      if (!band) continue;
+      auto& h = histograms[*band];
+      for (std::size_t a = 0; a < scan.azimuth_count; ++a) ++h[scan.at(a, j)];
+    }
     for (std::size_t b = 0; b < sums_.size(); ++b) {
-      sums_[b][0] += s[b].median;
-      sums_[b][1] += s[b].p90;
-      sums_[b][2] += s[b].p99;
+      sums_[b][0] += detail::histogram_quantile(histograms[b], 0.5);
+      sums_[b][1] += detail::histogram_quantile(histograms[b], 0.9);
+      sums_[b][2] += detail::histogram_quantile(histograms[b], 0.99);
     }
     ++scans_;
   }
@@ -55,11 +74,6 @@ class band_summary {
   }
 
  private:
-  [[nodiscard]] static std::vector<band_statistics> compute_band_quantiles(
-      const polar_scan_view<std::uint8_t>& scan) {
-    return compute_scan_statistics(scan, cfar::dataset::f2, calibration_bands()).bands;
-  }
-
   std::vector<std::array<double, quantiles>> sums_ =
       std::vector<std::array<double, quantiles>>(calibration_bands().size());
   std::size_t scans_ = 0;

@@ -40,11 +40,7 @@ class strongest_bin_summary {
       std::partial_sort(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(n), row.end());
       for (std::size_t t = 0; t < n; ++t) {
         const double r = scan.range_of_bin(static_cast<double>(row[t].second));
-        for (std::size_t band = 0; band < bands.size(); ++band)
-          if (r >= bands[band][0] && (r < bands[band][1] || band + 1 == bands.size())) {
-            ++in_band_.at(band);
-            break;
-          }
+        if (const auto band = band_of_range(r, bands)) ++in_band_.at(*band);
       }
       selected_ += n;
       saturated_ += row.size() >= k_ ? 1U : 0U;
