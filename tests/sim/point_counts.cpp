@@ -8,12 +8,28 @@
 
 #include <doctest/doctest.h>
 
+#include <radar_extract/extractors/presets.hpp>
+#include <radar_extract/io/navtech_png.hpp>
 #include <radar_extract/sim/dataset.hpp>
 #include <radar_extract/sim/point_count_survey.hpp>
+
+#include "support/data.hpp"
 
 using namespace radar_extract;
 
 namespace {
+
+/// Plain reference, per azimuth: how many bins of the paper's 2-80 m gate reach `floor_byte`.
+std::vector<std::size_t> strong_bins_per_azimuth(const polar_scan_view<std::uint8_t>& scan,
+                                                 int floor_byte) {
+  std::vector<std::size_t> n(scan.azimuth_count, 0);
+  for (std::size_t a = 0; a < scan.azimuth_count; ++a)
+    for (std::size_t j = 0; j < scan.bin_count; ++j) {
+      const double r = static_cast<double>(j) * scan.range_resolution + scan.range_offset;
+      if (r >= 2.0 && r <= 80.0 && scan.at(a, j) >= floor_byte) ++n[a];
+    }
+  return n;
+}
 
 #ifdef NDEBUG  // the surveys run in Release only (see below)
 /// A few scans of every testing sequence (the full study uses all of them), spread over each
@@ -56,6 +72,58 @@ TEST_CASE("sim point counts: Table I values are looked up by registry name") {
   CHECK_THROWS_AS((void)sim::paper_points("cfar", cfar::dataset::f2), input_error);
   sim::point_count_survey empty(cfar::dataset::f2);
   CHECK_THROWS_AS((void)empty.mean(0), input_error);
+}
+
+// The independent check behind docs/simulator.md's "K-strongest on F2": K-strongest keeps
+// min(k, n) bins per azimuth, n the bins >= z_min in the gate, so its count is set by one scene
+// statistic, the share of azimuths with k such bins. Table I's 750 (F2, k = 3) within +15 %
+// allows at most 862 / 1200 = 71.9 % of azimuths to have 3; the one real F2 frame has 95.8 %,
+// so any scan that looks like it gives >= 1149 points. The simulator is held to the frame's
+// statistic, not to Table I, for this extractor.
+TEST_CASE(
+    "sim point counts: K-strongest's F2 count is the real frame's share of saturated azimuths") {
+  const auto dir = test::data_dir("boreas_rt_frame");
+  if (!dir) return;
+  const auto frame = io::read_navtech_png(*dir / "test_frame.png");
+  REQUIRE(frame.view().range_resolution == doctest::Approx(0.04381));
+  const auto kstrong = extractors::presets::kstrong(cfar::dataset::f2);
+  REQUIRE(kstrong.k == 3);
+  const int floor_byte = 90;  // z = b/255 >= 0.35
+  CHECK_FALSE(kstrong.passes(floor_byte - 1));
+  CHECK(kstrong.passes(floor_byte));
+  const auto n = strong_bins_per_azimuth(frame.view(), floor_byte);
+  std::size_t kept = 0, saturated = 0;
+  for (const auto c : n) {
+    kept += std::min<std::size_t>(c, kstrong.k);
+    saturated += c >= kstrong.k ? 1U : 0U;
+  }
+  point_cloud cloud;
+  kstrong.extract(frame.view(), cloud);
+  CHECK(cloud.size() == kept);  // the library's count is the plain rule's
+  const double share = static_cast<double>(saturated) / static_cast<double>(n.size());
+  const double allowed = 1.15 * sim::paper_points("kstrong", cfar::dataset::f2) /
+                         static_cast<double>(kstrong.k * n.size());
+  INFO("real frame: " << cloud.size() << " points, " << 100.0 * share
+                      << " % saturated azimuths; Table I + 15 % allows " << 100.0 * allowed
+                      << " %");
+  CHECK(share > allowed + 0.2);  // the frame itself is far outside Table I's band
+#ifdef NDEBUG  // and sim-F2, 2 scans per testing sequence, has the frame's share (±5 points)
+  std::size_t sim_saturated = 0, sim_azimuths = 0;
+  sim::simulated_scan scan;
+  for (const auto& spec : sim::dataset("sim-F2").of(sim::split::testing)) {
+    sim::sequence seq(spec);
+    for (std::size_t k = 0; k < 2; ++k) {
+      seq.render(k * seq.size() / 2 + seq.size() / 4, scan);
+      for (const auto c : strong_bins_per_azimuth(scan.scan.view(), floor_byte)) {
+        sim_saturated += c >= kstrong.k ? 1U : 0U;
+        ++sim_azimuths;
+      }
+    }
+  }
+  const double sim_share = static_cast<double>(sim_saturated) / static_cast<double>(sim_azimuths);
+  INFO("sim-F2: " << 100.0 * sim_share << " % saturated azimuths");
+  CHECK(std::abs(sim_share - share) <= 0.05);
+#endif
 }
 
 // What the calibrated profiles reach (docs/simulator.md): sim-F2 tracks the real
