@@ -150,7 +150,8 @@ void print_strongest(const std::string& label, const std::vector<sim::strongest_
         x.k(), x.floor_byte(), 100.0 * x.saturated_share(), x.per_azimuth());
     for (std::size_t b = 0; b < sim::calibration_bands().size(); ++b)
       fmt::print(" {:4.1f}", 100.0 * x.band_share(b));
-    fmt::print(" %\n");
+    fmt::print(" %, occupied {} m cells per scan {:6.1f}\n", sim::strongest_bin_summary::cell_m,
+               x.cells_per_scan());
   }
 }
 

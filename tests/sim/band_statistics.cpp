@@ -165,5 +165,13 @@ TEST_CASE("sim strongest bins: the k strongest per azimuth by band, on a hand-bu
   CHECK(k20.band_share(0) == doctest::Approx(5.0 / 14.0));
   CHECK(k20.band_share(2) == doctest::Approx(6.0 / 14.0));
   CHECK(k20.saturated_share() == doctest::Approx(0.0));
+  // Occupied 0.5 m cells (azimuths 0, 90, 180, 270 deg): k = 20 puts row 0's five bins at
+  // 5.00-5.20 m in one cell and its five at 30.00-30.20 m in another, row 1's in one, row 2's
+  // three (15, 21, 60 m) in three: 6. k = 3: 1 + 1 + 3. Adding the scan again keeps the mean.
+  CHECK(k20.cells_per_scan() == doctest::Approx(6.0));
+  CHECK(k3.cells_per_scan() == doctest::Approx(5.0));
+  k3.add(view);
+  CHECK(k3.cells_per_scan() == doctest::Approx(5.0));
+  CHECK_THROWS_AS((void)sim::strongest_bin_summary(3, 90).cells_per_scan(), input_error);
   CHECK_THROWS_AS(sim::strongest_bin_summary(0, 90), input_error);
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -18,16 +19,23 @@ namespace radar_extract::sim {
 /// counted per calibration band, and how many azimuths have at least `k` such bins. This is
 /// the per-azimuth structure that sets K-strongest's count (k points on every saturated
 /// azimuth) and CFEAR's (its neighbourhoods are built from these bins), compared between real
-/// and simulated scans in docs/simulator.md.
+/// and simulated scans in docs/simulator.md. It also counts the distinct `cell_m` Cartesian
+/// cells (sensor frame) that the selected bins occupy per scan: CFEAR keeps about one point per
+/// occupied cell of its 0.5 m grid, so this is what sets its count.
 class strongest_bin_summary {
  public:
+  static constexpr double cell_m = 0.5;  ///< the paper's CFEAR grid (r / f = 0.5 m)
+
   strongest_bin_summary(std::size_t k, int floor_byte) : k_(k), floor_(floor_byte) {
     if (k == 0) throw input_error("strongest_bin_summary.k", "must be at least 1");
   }
 
   void add(const polar_scan_view<std::uint8_t>& scan) {
+    if (scan.azimuths_rad.size() != scan.azimuth_count)
+      throw input_error("strongest_bin_summary", "the scan has no azimuth angles");
     const auto bands = calibration_bands();
     std::vector<std::pair<int, std::size_t>> row;  // (-byte, bin): ascending = strongest first
+    std::vector<std::pair<long, long>> cells;      // the selected bins' cells, this scan
     for (std::size_t a = 0; a < scan.azimuth_count; ++a) {
       row.clear();
       const std::uint8_t* b = scan.row(a).data();
@@ -41,11 +49,17 @@ class strongest_bin_summary {
       for (std::size_t t = 0; t < n; ++t) {
         const double r = scan.range_of_bin(static_cast<double>(row[t].second));
         if (const auto band = band_of_range(r, bands)) ++in_band_.at(*band);
+        const double az = scan.azimuths_rad[a];
+        cells.emplace_back(std::lround(std::floor(r * std::cos(az) / cell_m)),
+                           std::lround(std::floor(r * std::sin(az) / cell_m)));
       }
       selected_ += n;
       saturated_ += row.size() >= k_ ? 1U : 0U;
       ++azimuths_;
     }
+    std::sort(cells.begin(), cells.end());
+    cells_ += static_cast<std::size_t>(std::unique(cells.begin(), cells.end()) - cells.begin());
+    ++scans_;
   }
 
   /// Share of all selected bins that lie in calibration band `band` (2-10, 10-20, 20-40,
@@ -64,6 +78,11 @@ class strongest_bin_summary {
     if (azimuths_ == 0) throw input_error("strongest_bin_summary", "no scans added");
     return static_cast<double>(selected_) / static_cast<double>(azimuths_);
   }
+  /// Mean number of distinct cell_m x cell_m cells the selected bins occupy per scan.
+  [[nodiscard]] double cells_per_scan() const {
+    if (scans_ == 0) throw input_error("strongest_bin_summary", "no scans added");
+    return static_cast<double>(cells_) / static_cast<double>(scans_);
+  }
   [[nodiscard]] std::size_t k() const noexcept { return k_; }
   [[nodiscard]] int floor_byte() const noexcept { return floor_; }
 
@@ -74,6 +93,8 @@ class strongest_bin_summary {
   std::size_t selected_ = 0;
   std::size_t saturated_ = 0;
   std::size_t azimuths_ = 0;
+  std::size_t cells_ = 0;
+  std::size_t scans_ = 0;
 };
 
 }  // namespace radar_extract::sim
