@@ -71,7 +71,7 @@ struct unit_plan {
       const odo::scan_result res = odometry->process(f.scan.view());
       s.extract_ms = res.times.extract_ms;
       s.points = odometry->last_cloud().size();
-      s.flagged = res.status != odo::scan_status::ok && res.status != odo::scan_status::first_scan;
+      s.flagged = odo::is_flagged(res.status);
       s.timestamp_us = res.timestamp_us;
       s.estimate = res.pose;
     }

@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
     const re::polar_scan<std::uint8_t>& scan = frame.scan;
     std::optional<re::stamped_pose> gt_pose;
     re::trajectory gt, est_with_gt;
-    std::size_t k = 0, flagged = 0, skipped = 0, points_extracted = 0, points_used = 0;
+    std::size_t k = 0, flagged = 0, capped = 0, skipped = 0, points_extracted = 0, points_used = 0;
     // Completed work survives a failure or an interrupted run: the trajectory so far is kept in
     // OUT.partial (every 100 scans and on failure), removed once OUT is complete.
     const std::string partial = out + ".partial";
@@ -177,7 +177,8 @@ int main(int argc, char** argv) {
       points_extracted += odometry.last_cloud().size();
       points_used += r.points_used;
       if (k % 100 == 0) save_partial();
-      if (r.status != odo::scan_status::ok && r.status != odo::scan_status::first_scan) ++flagged;
+      if (odo::is_flagged(r.status)) ++flagged;
+      if (odo::has(r.status, odo::scan_status::not_converged)) ++capped;
       total_ms += r.times.total_ms;
       extract_ms += r.times.extract_ms;
       assoc_ms += r.times.association_ms;
@@ -225,11 +226,12 @@ int main(int argc, char** argv) {
     if (skipped > 0) fmt::print("skipped {} unreadable scan(s) (--skip-bad-scans)\n", skipped);
     fmt::print(
         "time per scan: {:.1f} ms (extract {:.1f}, association {:.1f}, solve {:.1f}); {} of {} "
-        "scans flagged; second-scan overlap search {:.1f} ms once\n",
+        "scans flagged (placed with the motion prior, odometry::is_flagged), {} at the iteration "
+        "cap (kept); second-scan overlap search {:.1f} ms once\n",
         total_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
         extract_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
         assoc_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
-        solve_ms / static_cast<double>(std::max<std::size_t>(k, 1)), flagged, k, search_ms);
+        solve_ms / static_cast<double>(std::max<std::size_t>(k, 1)), flagged, k, capped, search_ms);
     // Two counts: what the extractor returned (as `extract` and compare_extractors count) and
     // what the ICP kept within icp.min_range_m..max_range_m.
     fmt::print(

@@ -439,7 +439,7 @@ TEST_CASE("ct_icp: injected bad scans are flagged and corrupt neither the map no
           MESSAGE(bad.name << " at scan " << k << ": " << to_string(r.status) << ", inliers "
                            << r.inlier_ratio << ", offset " << r.prior_offset_m << " m");
         if (inject) {
-          bad_flagged = r.status != scan_status::ok;
+          bad_flagged = is_flagged(r.status);
           // Inserted into the map, the first scan from elsewhere makes the second one match.
           if (keep_out || k == 5) CHECK(bad_flagged);
           // The flagged scan is placed with the prediction.
@@ -455,6 +455,88 @@ TEST_CASE("ct_icp: injected bad scans are flagged and corrupt neither the map no
                    << ": worst position error after the bad scans " << worst_after << " m");
       if (keep_out) CHECK(worst_after < 0.05);
     }
+  }
+}
+
+TEST_CASE("ct_icp: is_flagged is exactly the scans placed with the prior and kept out of the map") {
+  // The one definition of a flagged scan that the odometry program and the study count with.
+  // Session 9 found them apparently disagreeing; both counted every status but ok, so a scan
+  // at the iteration cap, whose registration is used, counted as flagged.
+  for (const scan_status f : {scan_status::too_few_points, scan_status::too_few_matches,
+                              scan_status::diverged, scan_status::inconsistent}) {
+    CAPTURE(to_string(f));
+    CHECK(is_flagged(f));
+    CHECK(is_flagged(f | scan_status::not_converged));
+    CHECK(is_flagged(f | scan_status::map_reseeded));
+  }
+  for (const scan_status f :
+       {scan_status::ok, scan_status::first_scan, scan_status::degenerate,
+        scan_status::not_converged, scan_status::degenerate | scan_status::not_converged}) {
+    CAPTURE(to_string(f));
+    CHECK_FALSE(is_flagged(f));
+  }
+
+  // Each kind of scan through the ICP: flagged exactly when it left the map untouched.
+  const auto world = scatter(2500, 120.0, 21);
+  std::vector<Eigen::Vector2d> left;  // a map of half the scene: a used scan adds the rest
+  for (const auto& w : world)
+    if (w.x() < 0.0) left.push_back(w);
+  std::vector<Eigen::Vector2d> walls, left_walls;
+  for (double x = -120.0; x <= 120.0; x += 0.4)
+    for (const double y : {4.0, -4.0}) {
+      walls.emplace_back(x, y);
+      if (x < 0.0) left_walls.emplace_back(x, y);
+    }
+  auto far = world;
+  for (auto& w : far) w += Eigen::Vector2d(500.0, 0.0);
+  const auto sparse = jittered_grid(9.0, 70.0, 4);
+  auto shifted = sparse;  // the scene says the sensor is 1 m behind the prediction
+  for (auto& p : shifted) p.x() += 1.0;
+  const vec3<double> v(10.0, 0.0, 0.05);
+  auto truth = [&](std::int64_t t) {
+    return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t));
+  };
+  ct_icp::settings capped;
+  capped.termination.min_iterations = 1;
+  capped.termination.max_iterations = 1;
+  capped.termination.converge_translation_m = 1e-12;
+  capped.termination.converge_rotation_rad = 1e-12;
+  ct_icp::settings jumpy;  // the 1 m shift passes the velocity gate and is caught as off-prior
+  jumpy.prior.velocity_prior_sigma = {5.0, 5.0, 1.0};
+  jumpy.fallback.max_velocity_change_mps = 100.0;
+  jumpy.fallback.max_yaw_rate_change_rps = 100.0;
+  jumpy.fallback.max_prior_offset_m = 0.3;
+  point_cloud empty;
+  empty.scan_timestamp_us = scan_us;
+  struct kind {
+    std::string name;
+    ct_icp::settings settings;
+    const std::vector<Eigen::Vector2d>* map;
+    point_cloud scan;
+    scan_status expected;
+  };
+  const std::vector<kind> kinds = {
+      {"good", {}, &left, observe(world, 0, scan_us, truth), scan_status::ok},
+      {"iteration cap", capped, &left, observe(world, 0, scan_us, truth),
+       scan_status::not_converged},
+      {"corridor", {}, &left_walls, observe(walls, 0, scan_us, truth), scan_status::degenerate},
+      {"empty", {}, &left, empty, scan_status::too_few_points},
+      {"another place", {}, &far, observe(world, 0, scan_us, truth), scan_status::too_few_matches},
+      {"off the prior", jumpy, &shifted, observe(sparse, 0, scan_us, truth),
+       scan_status::inconsistent},
+  };
+  for (const auto& k : kinds) {
+    CAPTURE(k.name);
+    ct_icp icp(k.settings);
+    icp.start(0, {}, v, *k.map);
+    const auto map_before = icp.submap().points();
+    const scan_result r = icp.register_cloud(k.scan);
+    CAPTURE(to_string(r.status));
+    if (k.expected == scan_status::ok)
+      CHECK(r.status == scan_status::ok);
+    else
+      CHECK(has(r.status, k.expected));
+    CHECK(is_flagged(r.status) == (icp.submap().points() == map_before));
   }
 }
 

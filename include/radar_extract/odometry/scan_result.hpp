@@ -37,6 +37,17 @@ enum class scan_status : std::uint32_t {
          flag != scan_status::ok;
 }
 
+/// @brief True if the scan is flagged: its solve failed or disagreed strongly with the motion
+/// prior, so the scan was placed with the prediction and (by default) kept out of the sub-map.
+/// `not_converged` and `degenerate` alone are not flagged: their registration is used. The one
+/// definition every count of flagged scans uses (the `odometry` program, the study).
+[[nodiscard]] constexpr bool is_flagged(scan_status s) noexcept {
+  constexpr auto prior_only =
+      static_cast<std::uint32_t>(scan_status::too_few_points | scan_status::too_few_matches |
+                                 scan_status::diverged | scan_status::inconsistent);
+  return (static_cast<std::uint32_t>(s) & prior_only) != 0;
+}
+
 /// A readable list of the flags, e.g. "degenerate|not_converged", or "ok".
 [[nodiscard]] inline std::string to_string(scan_status s) {
   static constexpr const char* names[] = {"first_scan",   "too_few_points", "too_few_matches",
