@@ -23,17 +23,35 @@ struct radar_point {
   friend bool operator==(const radar_point&, const radar_point&) = default;
 };
 
+/// @brief The points of one azimuth: its encoder angle's cosine and sine taken once, for an
+/// extractor that emits several points per row. `at` gives exactly make_point's point
+/// (x = range * cos(azimuth), y = range * sin(azimuth), the same cosine and sine).
+struct azimuth_points {
+  double azimuth_rad;
+  double cos_azimuth;
+  double sin_azimuth;
+  std::int64_t timestamp_us;
+  std::uint32_t azimuth_index;
+
+  azimuth_points(double azimuth, std::int64_t timestamp, std::uint32_t index) noexcept
+      : azimuth_rad(azimuth),
+        cos_azimuth(std::cos(azimuth)),
+        sin_azimuth(std::sin(azimuth)),
+        timestamp_us(timestamp),
+        azimuth_index(index) {}
+
+  /// The point of this azimuth at `range_m`.
+  [[nodiscard]] radar_point at(double range_m, float intensity) const noexcept {
+    return {range_m,       azimuth_rad, range_m * cos_azimuth, range_m * sin_azimuth, timestamp_us,
+            azimuth_index, intensity};
+  }
+};
+
 /// Builds a point from polar coordinates, filling x and y.
 [[nodiscard]] inline radar_point make_point(double range_m, double azimuth_rad,
                                             std::int64_t timestamp_us, std::uint32_t azimuth_index,
                                             float intensity) noexcept {
-  return {range_m,
-          azimuth_rad,
-          range_m * std::cos(azimuth_rad),
-          range_m * std::sin(azimuth_rad),
-          timestamp_us,
-          azimuth_index,
-          intensity};
+  return azimuth_points(azimuth_rad, timestamp_us, azimuth_index).at(range_m, intensity);
 }
 
 /// @brief The points extracted from one scan. Extractors append to it, so a caller can

@@ -122,11 +122,10 @@ struct detector {
       decider.decide(a0, nb, [&](std::size_t a, std::size_t r, std::span<const cell_state> st) {
         const std::span<const double> power(ws.power.data() + r * scan.bin_count, scan.bin_count);
         const std::span<const Sample> row = scan.row(a);
-        const auto azimuth_index = static_cast<std::uint32_t>(a);
+        const azimuth_points at_azimuth(scan.azimuths_rad[a], scan.timestamps_us[a],
+                                        static_cast<std::uint32_t>(a));
         grouping.group(st, cuts.first, power, mode, [&](double bin, std::size_t peak) {
-          out.push_back(make_point(scan.range_of_bin(bin), scan.azimuths_rad[a],
-                                   scan.timestamps_us[a], azimuth_index,
-                                   static_cast<float>(row[peak])));
+          out.push_back(at_azimuth.at(scan.range_of_bin(bin), static_cast<float>(row[peak])));
         });
       });
     }

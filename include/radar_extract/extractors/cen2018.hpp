@@ -291,10 +291,11 @@ void cen2018::extract(const polar_scan_view<Sample>& scan, point_cloud& out) con
       for (std::size_t i = 0; i < n; ++i) ws.p_exact[i] = exact_p(i);
       multipath_filter(peaks, ws.p_exact, win.first, win.last);
     }
-    for (const peak& pk : peaks) {
-      out.push_back(make_point(scan.range_of_bin(pk.mean_bin), scan.azimuths_rad[a],
-                               scan.timestamps_us[a], static_cast<std::uint32_t>(a), pk.intensity));
-    }
+    if (peaks.empty()) continue;
+    const azimuth_points at_azimuth(scan.azimuths_rad[a], scan.timestamps_us[a],
+                                    static_cast<std::uint32_t>(a));
+    for (const peak& pk : peaks)
+      out.push_back(at_azimuth.at(scan.range_of_bin(pk.mean_bin), pk.intensity));
   }
 }
 

@@ -92,15 +92,11 @@ struct k_strongest {
                                   top);
       std::sort(top.begin(), top.end(),
                 [](const entry& x, const entry& y) { return x.bin < y.bin; });
-      // make_point's x and y, with the azimuth's cosine and sine taken once per row.
-      const double az = scan.azimuths_rad[a];
-      const double cos_az = std::cos(az);
-      const double sin_az = std::sin(az);
-      for (const entry& e : top) {
-        const double r = scan.range_of_bin(static_cast<double>(e.bin));
-        out.push_back(radar_point{r, az, r * cos_az, r * sin_az, scan.timestamps_us[a],
-                                  static_cast<std::uint32_t>(a), static_cast<float>(e.value)});
-      }
+      const azimuth_points at_azimuth(scan.azimuths_rad[a], scan.timestamps_us[a],
+                                      static_cast<std::uint32_t>(a));
+      for (const entry& e : top)
+        out.push_back(at_azimuth.at(scan.range_of_bin(static_cast<double>(e.bin)),
+                                    static_cast<float>(e.value)));
     }
   }
 };
