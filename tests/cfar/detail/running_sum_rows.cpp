@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <doctest/doctest.h>
@@ -19,7 +21,7 @@ namespace {
 
 constexpr std::size_t rows = detail::sum_rows;
 
-// Four rows of byte-law power with long flat stretches (exact ties with integer T), steps and
+// Rows of byte-law power with long flat stretches (exact ties with integer T), steps and
 // isolated peaks.
 std::array<std::vector<double>, rows> make_rows(std::size_t bins, std::uint32_t seed) {
   std::mt19937 rng(seed);
@@ -45,20 +47,27 @@ struct setup {
   cfar::linear_form rule;
 };
 
+// The per-row bits of running_sum_rows: detected and skipped, one bit per row.
+struct row_masks {
+  std::vector<detail::row_bits> detected;
+  std::vector<detail::row_bits> skipped;
+};
+
 // The definition per row: the authors' running sums, Z = combine / divisor, rule.decide.
 template <cfar::half_sums Combine>
-std::vector<std::uint8_t> plain_masks(const std::array<std::vector<double>, rows>& p,
-                                      std::size_t first, std::size_t last, const setup& s,
-                                      double divisor) {
+row_masks plain_masks(const std::array<std::vector<double>, rows>& p, std::size_t first,
+                      std::size_t last, const setup& s, double divisor) {
   const std::size_t g = s.guard;
   const std::size_t n = s.cells;
-  std::vector<std::uint8_t> masks(last - first, 0);
+  row_masks masks{std::vector<detail::row_bits>(last - first, 0),
+                  std::vector<detail::row_bits>(last - first, 0)};
   for (std::size_t r = 0; r < rows; ++r) {
     double lag = 0.0;
     double lead = 0.0;
     const std::size_t j0 = first - 1;
     for (std::size_t i = j0 - g - n; i < j0 - g; ++i) lag += p[r][i];
     for (std::size_t i = j0 + g + 1; i <= j0 + g + n; ++i) lead += p[r][i];
+    const auto bit = static_cast<detail::row_bits>(1U << r);
     for (std::size_t j = first; j < last; ++j) {
       lag = lag + p[r][j - g - 1] - p[r][j - g - n - 1];
       lead = lead + p[r][j + g + n] - p[r][j + g];
@@ -67,13 +76,11 @@ std::vector<std::uint8_t> plain_masks(const std::array<std::vector<double>, rows
                                                              : std::min(lag, lead);
       const double z = c / divisor;
       const double cut = p[r][j];
-      std::uint8_t bit = 0;
       if (s.rule.skip_below_offset && cut < s.rule.offset) {
-        bit = static_cast<std::uint8_t>(1U << (4 + r));
+        masks.skipped[j - first] = static_cast<detail::row_bits>(masks.skipped[j - first] | bit);
       } else if (cut > s.rule.scale * z + s.rule.offset) {
-        bit = static_cast<std::uint8_t>(1U << r);
+        masks.detected[j - first] = static_cast<detail::row_bits>(masks.detected[j - first] | bit);
       }
-      masks[j - first] = static_cast<std::uint8_t>(masks[j - first] | bit);
     }
   }
   return masks;
@@ -92,8 +99,16 @@ void check(const setup& s, std::size_t halves, std::uint32_t seed) {
   for (std::size_t j = 0; j < bins; ++j)
     for (std::size_t r = 0; r < rows; ++r) q[rows * j + r] = p[r][j];
   const auto expected = plain_masks<Combine>(p, first, last, s, divisor);
-  for (const simd::path path : {simd::path::scalar, simd::path::vector, simd::path::best}) {
+  // (path, AVX-512 allowed): best without AVX-512 is the AVX2 variant on an AVX-512 CPU
+  const std::array<std::pair<simd::path, bool>, 4> variants{{{simd::path::scalar, true},
+                                                             {simd::path::vector, true},
+                                                             {simd::path::best, false},
+                                                             {simd::path::best, true}}};
+  for (const auto& variant : variants) {
+    const simd::path path = variant.first;
+    const bool avx512 = variant.second;
     CAPTURE(static_cast<int>(path));
+    CAPTURE(avx512);
     std::array<double, rows> lag{};
     std::array<double, rows> lead{};
     for (std::size_t r = 0; r < rows; ++r) {
@@ -101,7 +116,9 @@ void check(const setup& s, std::size_t halves, std::uint32_t seed) {
       for (std::size_t i = first + s.guard; i < first + s.guard + s.cells; ++i) lead[r] += p[r][i];
     }
     const detail::sum_rows_form form{s.guard, s.cells, s.rule.scale / divisor, s.rule.offset};
-    std::vector<std::uint8_t> masks(last - first, 0xFF);
+    row_masks masks{
+        std::vector<detail::row_bits>(last - first, 0xFF),
+        std::vector<detail::row_bits>(last - first, s.rule.skip_below_offset ? 0xFF : 0)};
     std::size_t exact_calls = 0;
     const auto exact = [&](std::size_t i, std::size_t r, double lag_sum, double lead_sum) {
       ++exact_calls;
@@ -116,27 +133,30 @@ void check(const setup& s, std::size_t halves, std::uint32_t seed) {
     constexpr bool skip = true;
     if (s.rule.skip_below_offset) {
       detail::running_sum_rows<Combine, skip>(q.data() + rows * first, last - first, form, lag,
-                                              lead, masks.data(), exact, path);
+                                              lead, masks.detected.data(), masks.skipped.data(),
+                                              exact, path, avx512);
     } else {
       detail::running_sum_rows<Combine, !skip>(q.data() + rows * first, last - first, form, lag,
-                                               lead, masks.data(), exact, path);
+                                               lead, masks.detected.data(), masks.skipped.data(),
+                                               exact, path, avx512);
     }
     std::size_t detected = 0;
-    for (std::size_t i = 0; i < masks.size(); ++i) {
+    for (std::size_t i = 0; i < masks.detected.size(); ++i) {
       CAPTURE(i);
-      REQUIRE(masks[i] == expected[i]);
-      detected += static_cast<std::size_t>(std::popcount(static_cast<unsigned>(masks[i] & 0xFU)));
+      REQUIRE(masks.detected[i] == expected.detected[i]);
+      REQUIRE(masks.skipped[i] == expected.skipped[i]);
+      detected += static_cast<std::size_t>(std::popcount(static_cast<unsigned>(masks.detected[i])));
     }
     CHECK(detected > 0);
     if (s.rule.scale == 1.0) CHECK(exact_calls > 0);  // flat stretches: CUT ~ Z
-    std::vector<cfar::cell_state> st(masks.size());
+    std::vector<cfar::cell_state> st(masks.detected.size());
+    const detail::row_bits* skipped = s.rule.skip_below_offset ? masks.skipped.data() : nullptr;
     for (std::size_t r = 0; r < rows; ++r) {
-      detail::states_of_row(masks.data(), masks.size(), r, st.data());
-      for (std::size_t i = 0; i < masks.size(); ++i) {
-        const unsigned m = masks[i];
-        const auto want = (m >> (4 + r)) & 1U ? cfar::cell_state::skipped
-                          : (m >> r) & 1U     ? cfar::cell_state::detected
-                                              : cfar::cell_state::clear;
+      detail::states_of_row(masks.detected.data(), skipped, st.size(), r, st.data());
+      for (std::size_t i = 0; i < st.size(); ++i) {
+        const auto want = (masks.skipped[i] >> r) & 1U    ? cfar::cell_state::skipped
+                          : (masks.detected[i] >> r) & 1U ? cfar::cell_state::detected
+                                                          : cfar::cell_state::clear;
         REQUIRE(st[i] == want);
       }
     }
@@ -145,7 +165,9 @@ void check(const setup& s, std::size_t halves, std::uint32_t seed) {
 
 }  // namespace
 
-TEST_CASE("running_sum_rows decides as the per-row running sums with the exact division") {
+TEST_CASE(
+    "running_sum_rows decides as the per-row running sums with the exact "
+    "division") {
   // T = 1: on flat stretches S is within rounding of the CUT (near ties)
   const setup ca{2, 4, {1.0, 0.0, false}};
   const setup wide{3, 20, {3.0, 0.0, false}};

@@ -29,8 +29,14 @@
 
 namespace radar_extract::cfar::detail {
 
-/// Rows whose sums advance together; their power is interleaved, `q[sum_rows * j + r]`.
-inline constexpr std::size_t sum_rows = 4;
+/// Rows whose sums advance together; their power is interleaved, `q[sum_rows * j + r]`. Eight:
+/// one row per lane of an AVX-512 register (two AVX2 registers), so that a step's additions, a
+/// serial chain per row, cover eight cells (four left the kernel bound by the chain's latency).
+inline constexpr std::size_t sum_rows = 8;
+
+/// Per CUT, one bit per row (bit r: row r), as running_sum_rows writes its states.
+using row_bits = std::uint8_t;
+static_assert(sum_rows == 8 * sizeof(row_bits));
 
 /// Relative band around the approximate threshold within which a cell is decided exactly.
 /// The approximation differs from the exact S by at most ~7 ulp of |T*Z| + |b| (one rounding
@@ -69,110 +75,190 @@ template <half_sums Combine, class V>
 }
 
 #if defined(__x86_64__) || defined(__i386__)
-/// AVX2 body of running_sum_rows' batch loop: the four rows in one register, the same
+/// Whether this CPU runs AVX-512F (checked once).
+[[nodiscard]] inline bool cpu_has_avx512f() noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  static const bool yes = __builtin_cpu_supports("avx512f");
+  return yes;
+#else
+  return false;
+#endif
+}
+
+/// AVX-512 body of running_sum_rows' batch loop: the eight rows in one register, the same
 /// operations per lane (no FMA: the products and sums round as the batch loop's). Runs from
-/// step i and returns after the first step with a lane outside the sure decisions (its bits
-/// in `unsure`, the sums stored after it) or at m.
+/// step i and returns after the first step with a lane outside the sure decisions (its bits in
+/// `unsure`, the sums stored after it) or at m.
+template <half_sums Combine, bool Skip>
+__attribute__((target("avx512f"))) inline std::size_t running_sum_rows_avx512(
+    const double* q, std::size_t i, std::size_t m, const std::ptrdiff_t* offsets,
+    const double* constants, double* lag_sums, double* lead_sums, row_bits* detected,
+    row_bits* skipped, std::uint64_t& unsure) noexcept {
+  static_assert(sum_rows == 8);
+  // No lambdas here: they would not inherit the target attribute.
+  const __m512d factor = _mm512_set1_pd(constants[0]);
+  const __m512d offset = _mm512_set1_pd(constants[1]);
+  const __m512d band = _mm512_set1_pd(constants[2]);
+  const __m512d floor = _mm512_set1_pd(constants[3]);
+  __m512d lag = _mm512_loadu_pd(lag_sums);
+  __m512d lead = _mm512_loadu_pd(lead_sums);
+  unsure = 0;
+  for (; i < m; ++i) {
+    const double* c = q + sum_rows * i;
+    lag = _mm512_sub_pd(_mm512_add_pd(lag, _mm512_loadu_pd(c + offsets[0])),
+                        _mm512_loadu_pd(c + offsets[1]));
+    lead = _mm512_sub_pd(_mm512_add_pd(lead, _mm512_loadu_pd(c + offsets[2])),
+                         _mm512_loadu_pd(c + offsets[3]));
+    __m512d num;
+    if constexpr (Combine == half_sums::added) {
+      num = _mm512_add_pd(lag, lead);
+    } else if constexpr (Combine == half_sums::greater) {
+      num = _mm512_mask_max_pd(lag, 0xFF, lead,
+                               lag);  // (masked: g++ 12 warns on the plain one)
+    } else {
+      num = _mm512_mask_min_pd(lag, 0xFF, lead, lag);
+    }
+    const __m512d t = _mm512_mul_pd(num, factor);
+    const __m512d s = _mm512_add_pd(t, offset);
+    const __m512d cut = _mm512_loadu_pd(c);
+    __mmask8 det = _mm512_cmp_pd_mask(cut, s, _CMP_GT_OQ);
+    const __m512d w = _mm512_add_pd(_mm512_mul_pd(_mm512_abs_pd(t), band), floor);
+    const __mmask8 sure = _mm512_cmp_pd_mask(_mm512_abs_pd(_mm512_sub_pd(cut, s)), w, _CMP_GT_OQ);
+    if constexpr (Skip) {
+      const __mmask8 below = _mm512_cmp_pd_mask(cut, offset, _CMP_LT_OQ);
+      det = static_cast<__mmask8>(det & ~below);
+      skipped[i] = static_cast<row_bits>(below);
+    }
+    detected[i] = static_cast<row_bits>(det);
+    if (sure != 0xFFU) {
+      unsure = static_cast<std::uint64_t>(~sure & 0xFFU);
+      ++i;
+      break;
+    }
+  }
+  _mm512_storeu_pd(lag_sums, lag);
+  _mm512_storeu_pd(lead_sums, lead);
+  return i;
+}
+
+/// AVX2 body of running_sum_rows' batch loop: rows 0-3 and 4-7 in two registers, otherwise as
+/// the AVX-512 body.
 template <half_sums Combine, bool Skip>
 __attribute__((target("avx2"))) inline std::size_t running_sum_rows_avx2(
     const double* q, std::size_t i, std::size_t m, const std::ptrdiff_t* offsets,
-    const double* constants, double* lag_sums, double* lead_sums, std::uint8_t* masks,
-    std::uint64_t& unsure) noexcept {
-  // No lambdas here: they would not inherit the target attribute.
+    const double* constants, double* lag_sums, double* lead_sums, row_bits* detected,
+    row_bits* skipped, std::uint64_t& unsure) noexcept {
+  static_assert(sum_rows == 8);
   const __m256d factor = _mm256_set1_pd(constants[0]);
   const __m256d offset = _mm256_set1_pd(constants[1]);
   const __m256d band = _mm256_set1_pd(constants[2]);
   const __m256d floor = _mm256_set1_pd(constants[3]);
   const __m256d sign = _mm256_set1_pd(-0.0);
-  __m256d lag = _mm256_loadu_pd(lag_sums);
-  __m256d lead = _mm256_loadu_pd(lead_sums);
+  __m256d lag[2] = {_mm256_loadu_pd(lag_sums), _mm256_loadu_pd(lag_sums + 4)};
+  __m256d lead[2] = {_mm256_loadu_pd(lead_sums), _mm256_loadu_pd(lead_sums + 4)};
   unsure = 0;
   for (; i < m; ++i) {
-    const double* c = q + sum_rows * i;
-    lag = _mm256_sub_pd(_mm256_add_pd(lag, _mm256_loadu_pd(c + offsets[0])),
-                        _mm256_loadu_pd(c + offsets[1]));
-    lead = _mm256_sub_pd(_mm256_add_pd(lead, _mm256_loadu_pd(c + offsets[2])),
-                         _mm256_loadu_pd(c + offsets[3]));
-    __m256d num;
-    if constexpr (Combine == half_sums::added) {
-      num = _mm256_add_pd(lag, lead);
-    } else if constexpr (Combine == half_sums::greater) {
-      num = _mm256_max_pd(lead, lag);
-    } else {
-      num = _mm256_min_pd(lead, lag);
+    unsigned det = 0;
+    unsigned sure = 0;
+    unsigned below = 0;
+    for (int h = 0; h < 2; ++h) {
+      const double* c = q + sum_rows * i + 4 * h;
+      lag[h] = _mm256_sub_pd(_mm256_add_pd(lag[h], _mm256_loadu_pd(c + offsets[0])),
+                             _mm256_loadu_pd(c + offsets[1]));
+      lead[h] = _mm256_sub_pd(_mm256_add_pd(lead[h], _mm256_loadu_pd(c + offsets[2])),
+                              _mm256_loadu_pd(c + offsets[3]));
+      __m256d num;
+      if constexpr (Combine == half_sums::added) {
+        num = _mm256_add_pd(lag[h], lead[h]);
+      } else if constexpr (Combine == half_sums::greater) {
+        num = _mm256_max_pd(lead[h], lag[h]);
+      } else {
+        num = _mm256_min_pd(lead[h], lag[h]);
+      }
+      const __m256d t = _mm256_mul_pd(num, factor);
+      const __m256d s = _mm256_add_pd(t, offset);
+      const __m256d cut = _mm256_loadu_pd(c);
+      const int shift = 4 * h;
+      det |= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(cut, s, _CMP_GT_OQ))) << shift;
+      const __m256d w = _mm256_add_pd(_mm256_mul_pd(_mm256_andnot_pd(sign, t), band), floor);
+      sure |= static_cast<unsigned>(_mm256_movemask_pd(
+                  _mm256_cmp_pd(_mm256_andnot_pd(sign, _mm256_sub_pd(cut, s)), w, _CMP_GT_OQ)))
+              << shift;
+      if constexpr (Skip)
+        below |= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(cut, offset, _CMP_LT_OQ)))
+                 << shift;
     }
-    const __m256d t = _mm256_mul_pd(num, factor);
-    const __m256d s = _mm256_add_pd(t, offset);
-    const __m256d cut = _mm256_loadu_pd(c);
-    const auto det = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(cut, s, _CMP_GT_OQ)));
-    const __m256d w = _mm256_add_pd(_mm256_mul_pd(_mm256_andnot_pd(sign, t), band), floor);
-    const auto sure = static_cast<unsigned>(_mm256_movemask_pd(
-        _mm256_cmp_pd(_mm256_andnot_pd(sign, _mm256_sub_pd(cut, s)), w, _CMP_GT_OQ)));
-    unsigned mask = det;
-    if constexpr (Skip) {
-      const auto below =
-          static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(cut, offset, _CMP_LT_OQ)));
-      mask = (det & ~below) | (below << 4);
-    }
-    masks[i] = static_cast<std::uint8_t>(mask);
-    if (sure != 0xFU) {
-      unsure = ~sure & 0xFU;
+    if constexpr (Skip) skipped[i] = static_cast<row_bits>(below);
+    detected[i] = static_cast<row_bits>(det & ~below);
+    if (sure != 0xFFU) {
+      unsure = ~sure & 0xFFU;
       ++i;
       break;
     }
   }
-  _mm256_storeu_pd(lag_sums, lag);
-  _mm256_storeu_pd(lead_sums, lead);
+  _mm256_storeu_pd(lag_sums, lag[0]);
+  _mm256_storeu_pd(lag_sums + 4, lag[1]);
+  _mm256_storeu_pd(lead_sums, lead[0]);
+  _mm256_storeu_pd(lead_sums + 4, lead[1]);
   return i;
 }
 #endif
 
-/// Decides CUTs i in [0, m) of four interleaved rows. `q` points at the CUT bin 0 of the
+/// Decides CUTs i in [0, m) of sum_rows interleaved rows. `q` points at the CUT bin 0 of the
 /// interleaved power (bins i - guard - cells - 1 .. i + guard + cells are read); `lag` and
-/// `lead` hold each row's half sums for CUT -1 and are advanced. Writes masks[i]: bit r is
-/// row r detected, bit 4 + r row r skipped (`Skip`: the rule's skip_below_offset).
-/// `exact(i, r, lag, lead)` decides a cell within the band (its sums are passed).
-/// `path::best` runs the AVX2 variant where the CPU has it (docs/performance.md, "SIMD").
+/// `lead` hold each row's half sums for CUT -1 and are advanced. Writes detected[i] (bit r: row
+/// r detected) and, with `Skip` (the rule's skip_below_offset), skipped[i] (bit r: row r
+/// skipped); without it `skipped` is not touched. `exact(i, r, lag, lead)` decides a cell
+/// within the band (its sums are passed). `path::best` runs the AVX-512 variant where the CPU
+/// has it (unless `avx512` is false: the tests' way to reach the AVX2 one), else the AVX2
+/// variant (docs/performance.md, "SIMD").
 template <half_sums Combine, bool Skip, class Exact>
 inline void running_sum_rows(
     const double* q, std::size_t m, const sum_rows_form& f, std::array<double, sum_rows>& lag,
-    std::array<double, sum_rows>& lead, std::uint8_t* masks, Exact&& exact,
-    radar_extract::detail::simd::path path = radar_extract::detail::simd::path::best) {
+    std::array<double, sum_rows>& lead, row_bits* detected, row_bits* skipped, Exact&& exact,
+    radar_extract::detail::simd::path path = radar_extract::detail::simd::path::best,
+    bool avx512 = true) {
   namespace simd = radar_extract::detail::simd;
-  constexpr auto r4 = static_cast<std::ptrdiff_t>(sum_rows);
+  constexpr auto rn = static_cast<std::ptrdiff_t>(sum_rows);
   const auto g = static_cast<std::ptrdiff_t>(f.guard);
   const auto n = static_cast<std::ptrdiff_t>(f.cells);
   // offsets (in doubles) of the bins entering and leaving each half, from the CUT's
-  const std::ptrdiff_t lag_in = -r4 * (g + 1);
-  const std::ptrdiff_t lag_out = -r4 * (g + n + 1);
-  const std::ptrdiff_t lead_in = r4 * (g + n);
-  const std::ptrdiff_t lead_out = r4 * g;
+  const std::ptrdiff_t lag_in = -rn * (g + 1);
+  const std::ptrdiff_t lag_out = -rn * (g + n + 1);
+  const std::ptrdiff_t lead_in = rn * (g + n);
+  const std::ptrdiff_t lead_out = rn * g;
   const double floor =
       reciprocal_band * std::abs(f.offset) + std::numeric_limits<double>::min();  // (subnormals)
-  const auto record = [&](std::size_t i, std::size_t r, std::uint8_t& mask) {
-    mask = static_cast<std::uint8_t>(mask & ~((1U << r) | (1U << (4 + r))));
+  const auto record = [&](std::size_t i, std::size_t r) {
+    const auto bit = static_cast<row_bits>(1U << r);
     const cell_state s = exact(i, r, lag[r], lead[r]);
-    if (s == cell_state::detected) mask = static_cast<std::uint8_t>(mask | (1U << r));
-    if (s == cell_state::skipped) mask = static_cast<std::uint8_t>(mask | (1U << (4 + r)));
+    detected[i] =
+        static_cast<row_bits>(s == cell_state::detected ? detected[i] | bit : detected[i] & ~bit);
+    if constexpr (Skip)
+      skipped[i] =
+          static_cast<row_bits>(s == cell_state::skipped ? skipped[i] | bit : skipped[i] & ~bit);
   };
 
   if (path == simd::path::scalar) {
-    for (std::size_t i = 0; i < m; ++i) masks[i] = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      detected[i] = 0;
+      if constexpr (Skip) skipped[i] = 0;
+    }
     for (std::size_t r = 0; r < sum_rows; ++r) {
       const double* c = q + r;
-      for (std::size_t i = 0; i < m; ++i, c += r4) {
+      const auto bit = static_cast<row_bits>(1U << r);
+      for (std::size_t i = 0; i < m; ++i, c += rn) {
         lag[r] = lag[r] + c[lag_in] - c[lag_out];
         lead[r] = lead[r] + c[lead_in] - c[lead_out];
         const double t = combine_half_sums<Combine>(lag[r], lead[r]) * f.factor;
         const double s = t + f.offset;
         const bool sure = std::abs(*c - s) > std::abs(t) * reciprocal_band + floor;
-        auto mask = static_cast<std::uint8_t>(masks[i] | ((*c > s ? 1U : 0U) << r));
-        if constexpr (Skip) {
-          if (*c < f.offset)
-            mask = static_cast<std::uint8_t>((mask & ~(1U << r)) | (1U << (4 + r)));
-        }
-        if (!sure) record(i, r, mask);
-        masks[i] = mask;
+        bool below = false;
+        if constexpr (Skip) below = *c < f.offset;
+        if (*c > s && !below) detected[i] = static_cast<row_bits>(detected[i] | bit);
+        if constexpr (Skip)
+          if (below) skipped[i] = static_cast<row_bits>(skipped[i] | bit);
+        if (!sure) record(i, r);
       }
     }
     return;
@@ -182,17 +268,22 @@ inline void running_sum_rows(
   if (path == simd::path::best && simd::cpu_has_avx2_fma()) {
     const std::array<std::ptrdiff_t, 4> offsets{lag_in, lag_out, lead_in, lead_out};
     const std::array<double, 4> constants{f.factor, f.offset, reciprocal_band, floor};
+    const bool wide = avx512 && cpu_has_avx512f();
     for (std::size_t i = 0; i < m;) {
       std::uint64_t unsure = 0;
-      i = running_sum_rows_avx2<Combine, Skip>(q, i, m, offsets.data(), constants.data(),
-                                               lag.data(), lead.data(), masks, unsure);
+      i = wide ? running_sum_rows_avx512<Combine, Skip>(q, i, m, offsets.data(), constants.data(),
+                                                        lag.data(), lead.data(), detected, skipped,
+                                                        unsure)
+               : running_sum_rows_avx2<Combine, Skip>(q, i, m, offsets.data(), constants.data(),
+                                                      lag.data(), lead.data(), detected, skipped,
+                                                      unsure);
       for (; unsure != 0; unsure &= unsure - 1)
-        record(i - 1, static_cast<std::size_t>(std::countr_zero(unsure)), masks[i - 1]);
+        record(i - 1, static_cast<std::size_t>(std::countr_zero(unsure)));
     }
     return;
   }
 #endif
-  // One row per lane: 2 batches of 2 doubles on SSE2, one of 4 on AVX.
+  // One row per lane: batches of 2 doubles on SSE2, 4 on AVX, 8 on AVX-512.
   using batch = std::conditional_t<(simd::lanes<double> <= sum_rows), simd::batch<double>,
                                    simd::batch128<double>>;
   constexpr std::size_t bw = batch::size;
@@ -209,7 +300,7 @@ inline void running_sum_rows(
   const batch band(reciprocal_band);
   const batch vfloor(floor);
   const double* c = q;
-  for (std::size_t i = 0; i < m; ++i, c += r4) {
+  for (std::size_t i = 0; i < m; ++i, c += rn) {
     std::uint64_t det = 0;
     std::uint64_t sure = 0;
     std::uint64_t below = 0;
@@ -225,18 +316,18 @@ inline void running_sum_rows(
       sure |= simd::bits(xsimd::abs(cut - s) > xsimd::abs(t) * band + vfloor) << (v * bw);
       if constexpr (Skip) below |= simd::bits(cut < offset) << (v * bw);
     }
+    detected[i] = static_cast<row_bits>(det & ~below);
+    if constexpr (Skip) skipped[i] = static_cast<row_bits>(below);
     // not sure: NaN lanes too, as in the scalar test
     std::uint64_t unsure = ~sure & ((std::uint64_t{1} << sum_rows) - 1);
-    auto mask = static_cast<std::uint8_t>(Skip ? (det & ~below) | (below << 4) : det);
     if (unsure != 0) [[unlikely]] {
       for (std::size_t v = 0; v < nv; ++v) {
         vlag[v].store_unaligned(lag.data() + v * bw);
         vlead[v].store_unaligned(lead.data() + v * bw);
       }
       for (; unsure != 0; unsure &= unsure - 1)
-        record(i, static_cast<std::size_t>(std::countr_zero(unsure)), mask);
+        record(i, static_cast<std::size_t>(std::countr_zero(unsure)));
     }
-    masks[i] = mask;
   }
   for (std::size_t v = 0; v < nv; ++v) {
     vlag[v].store_unaligned(lag.data() + v * bw);
@@ -250,7 +341,7 @@ inline void interleave_rows(const std::array<const double*, sum_rows>& p, std::s
   namespace simd = radar_extract::detail::simd;
   using pair = simd::batch128<double>;
   std::size_t j = b0;
-  if constexpr (pair::size == 2 && sum_rows == 4) {
+  if constexpr (pair::size == 2 && sum_rows % 2 == 0) {
     // two bins of two rows per zip: (p0[j], p1[j]), (p0[j+1], p1[j+1])
     for (; j + 2 <= b1; j += 2) {
       double* qj = q + sum_rows * (j - b0);
@@ -271,39 +362,36 @@ inline void interleave_rows(const std::array<const double*, sum_rows>& p, std::s
 inline void interleave_levels(const double* table,
                               const std::array<const std::uint8_t*, sum_rows>& in, std::size_t b0,
                               std::size_t b1, double* q) noexcept {
-  static_assert(sum_rows == 4);
-  const std::uint8_t* a = in[0];
-  const std::uint8_t* b = in[1];
-  const std::uint8_t* c = in[2];
-  const std::uint8_t* d = in[3];
   for (std::size_t j = b0; j < b1; ++j, q += sum_rows) {
-    const double v0 = table[a[j]];
-    const double v1 = table[b[j]];
-    const double v2 = table[c[j]];
-    const double v3 = table[d[j]];
-    q[0] = v0;
-    q[1] = v1;
-    q[2] = v2;
-    q[3] = v3;
+    std::array<double, sum_rows> v;  // all loads of the bin before its stores
+    for (std::size_t r = 0; r < sum_rows; ++r) v[r] = table[in[r][j]];
+    for (std::size_t r = 0; r < sum_rows; ++r) q[r] = v[r];
   }
 }
 
-/// Row r's states from the masks of running_sum_rows: detected (1) from bit r, skipped (2)
-/// from bit 4 + r; eight cells per step.
-inline void states_of_row(const std::uint8_t* masks, std::size_t m, std::size_t r,
-                          cell_state* st) noexcept {
+/// Row r's states from the bits of running_sum_rows: detected (1) from detected[i] bit r,
+/// skipped (2) from skipped[i] bit r (none when `skipped` is null); eight cells per step.
+inline void states_of_row(const row_bits* detected, const row_bits* skipped, std::size_t m,
+                          std::size_t r, cell_state* st) noexcept {
   static_assert(sizeof(cell_state) == 1 && static_cast<int>(cell_state::detected) == 1 &&
                 static_cast<int>(cell_state::skipped) == 2);
   constexpr std::uint64_t ones = 0x0101010101010101ULL;
   std::size_t i = 0;
   for (; i + 8 <= m; i += 8) {
-    std::uint64_t w = 0;
-    std::memcpy(&w, masks + i, 8);
-    const std::uint64_t out = ((w >> r) & ones) | (((w >> (4 + r)) & ones) << 1);
+    std::uint64_t d = 0;
+    std::memcpy(&d, detected + i, 8);
+    std::uint64_t out = (d >> r) & ones;
+    if (skipped != nullptr) {
+      std::uint64_t k = 0;
+      std::memcpy(&k, skipped + i, 8);
+      out |= ((k >> r) & ones) << 1;
+    }
     std::memcpy(st + i, &out, 8);
   }
-  for (; i < m; ++i)
-    st[i] = static_cast<cell_state>(((masks[i] >> r) & 1U) | (((masks[i] >> (4 + r)) & 1U) << 1));
+  for (; i < m; ++i) {
+    const unsigned k = skipped != nullptr ? (skipped[i] >> r) & 1U : 0U;
+    st[i] = static_cast<cell_state>(((detected[i] >> r) & 1U) | (k << 1));
+  }
 }
 
 }  // namespace radar_extract::cfar::detail

@@ -14,12 +14,13 @@ namespace radar_extract::cfar::detail {
 /// Scratch buffers of a detector call. One per thread (thread_local), so a const detector
 /// can be shared by threads; buffers grow to the longest row seen and are then reused.
 struct workspace {
-  static constexpr std::size_t rows = 4;  ///< azimuths processed together
+  static constexpr std::size_t rows = 8;  ///< azimuths processed together
   std::vector<double> power;
   std::vector<double> z;
   std::vector<cell_state> state;
   std::vector<cell_state> states;           ///< per row of a block
-  std::vector<std::uint8_t> masks;          ///< per CUT, the block's states as bits (CA family)
+  std::vector<std::uint8_t> masks;          ///< per CUT, the block's detected rows (CA family)
+  std::vector<std::uint8_t> skip_masks;     ///< per CUT, the block's skipped rows (BFAR)
   std::vector<double> sorted;               ///< sorted window (float OS/TM)
   std::vector<double> pre, suf;             ///< block sums of power
   std::vector<double> pre2, suf2;           ///< block sums of squares
@@ -32,6 +33,7 @@ struct workspace {
       state.resize(bins);
       states.resize(rows * bins);
       masks.resize(bins);
+      skip_masks.resize(bins);
       pre.resize(bins);
       suf.resize(bins);
       pre2.resize(bins);

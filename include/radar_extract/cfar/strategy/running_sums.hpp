@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <type_traits>
 
@@ -17,19 +19,19 @@
 
 namespace radar_extract::cfar::strategy {
 
-/// @brief For a RunningSumEstimator (CA, GO, SO, BFAR): the authors' running sums, per side
-/// one cell in and one out, `s = s + in - out`, from CUT first-1; Z = `from_sums`, decided
-/// with `rule.decide` at once (the running sums are the authors' own order of additions, so
-/// no near-tie check is needed). The rows of a block advance together: each row's sum is a
-/// serial chain of adds, and interleaving independent rows hides its latency while keeping
-/// every row's operations (and result) unchanged.
+/// @brief For a RunningSumEstimator (CA, GO, SO, BFAR): the authors' running sums, per side one
+/// cell in and one out, `s = s + in - out`, from CUT first-1; Z = `from_sums`, decided with
+/// `rule.decide` at once (the running sums are the authors' own order of additions, so no
+/// near-tie check is needed). The rows of a block advance together: each row's sum is a serial
+/// chain of adds, and interleaving independent rows hides its latency while keeping every row's
+/// operations (and result) unchanged.
 ///
-/// A DividedSumEstimator under a LinearRule takes detail/running_sum_rows.hpp instead: the
-/// same sums, one row per SIMD lane over an interleaved copy of the block's power, and no
-/// division but for the cells near the threshold (decided by `from_sums`). On 8-bit scans it
-/// converts the block's power itself: into the interleaved copy only, when the Grouping
-/// reads the power of detected bins only (those are then copied to the rows), else into the
-/// rows first.
+/// A DividedSumEstimator under a LinearRule takes detail/running_sum_rows.hpp instead: the same
+/// sums, one row per SIMD lane (the block's eight rows) over an interleaved copy of the block's
+/// power, and no division but for the cells near the threshold (decided by `from_sums`). On
+/// 8-bit scans it converts the block's power itself: into the interleaved copy only, when the
+/// Grouping reads the power of detected bins only (those are then copied to the rows), else
+/// into the rows first.
 template <class Job, class Grouping>
 struct running_sums {
   Job job;
@@ -37,7 +39,7 @@ struct running_sums {
   using estimator_type = typename Job::estimator_type;
   using rule_type = typename Job::rule_type;
   static constexpr std::size_t block = detail::workspace::rows;
-  /// The reciprocal kernel applies (four rows per block).
+  /// The reciprocal kernel applies (a block is its sum_rows rows).
   static constexpr bool interleaved =
       DividedSumEstimator<estimator_type> && LinearRule<rule_type> && block == detail::sum_rows;
   /// 8-bit samples: the strategy converts the power (rows and interleaved copy at once).
@@ -78,27 +80,49 @@ struct running_sums {
     detail::byte_power(Job::law_type::table().data(), job.scan.row(a).data(), lo(), hi(), p);
   }
 
-  /// The four rows of block a0 through the reciprocal kernel; states into block_states.
+  /// The rows of block a0 through the reciprocal kernel; states into block_states. The
+  /// interleaved power is made a chunk of bins at a time into a short buffer (the bins the next
+  /// CUTs read), so that it is still in the L1 cache when the kernel reads it.
   void interleaved_rows(std::size_t a0) const {
     constexpr std::size_t rows = detail::sum_rows;
+    constexpr std::size_t chunk = 256;  // bins made per step (8 rows: 16 kB)
     const std::size_t g = job.window.guard;
     const std::size_t n = job.window.cells;
     const bin_span cuts = job.cuts;
     const std::size_t b0 = lo();
     const std::size_t b1 = hi();
-    double* q = job.ws.z.data();  // interleaved power of bins b0 .., q[rows * (j - b0) + r]
+    const std::size_t span = 2 * (g + n) + 2;  // the bins one CUT's sums read
+    const std::size_t capacity = span - 1 + chunk;
+    double* q = job.ws.z.data();  // interleaved power of bins base .., q[rows * (j - base) + r]
     std::array<double*, rows> p{};
     for (std::size_t r = 0; r < rows; ++r) p[r] = job.power(r);
+    const double* table = nullptr;
+    std::array<const std::uint8_t*, rows> in{};
+    std::array<const double*, rows> rows_power{};
     if constexpr (detected_power_only) {
-      std::array<const std::uint8_t*, rows> in{};
+      table = Job::law_type::table().data();
       for (std::size_t r = 0; r < rows; ++r) in[r] = job.scan.row(a0 + r).data();
-      detail::interleave_levels(Job::law_type::table().data(), in, b0, b1, q);
     } else {
       if constexpr (converts_power)
         for (std::size_t r = 0; r < rows; ++r) convert_row(a0 + r, p[r]);
-      detail::interleave_rows({p[0], p[1], p[2], p[3]}, b0, b1, q);
+      for (std::size_t r = 0; r < rows; ++r) rows_power[r] = p[r];
     }
-    const auto power = [&](std::size_t r, std::size_t j) { return q[rows * (j - b0) + r]; };
+    // the power of bin j of row r, as the rows hold it (equal to the interleaved copy)
+    const auto power = [&](std::size_t r, std::size_t j) {
+      if constexpr (detected_power_only) {
+        return table[in[r][j]];
+      } else {
+        return p[r][j];
+      }
+    };
+    // bins [from, to) into the buffer, which starts at bin `base`
+    const auto make = [&](std::size_t from, std::size_t to, std::size_t base) {
+      if constexpr (detected_power_only) {
+        detail::interleave_levels(table, in, from, to, q + rows * (from - base));
+      } else {
+        detail::interleave_rows(rows_power, from, to, q + rows * (from - base));
+      }
+    };
     // the half sums of CUT first-1, in the definition's order
     const std::size_t j0 = cuts.first - 1;
     std::array<double, rows> lag{};
@@ -111,23 +135,41 @@ struct running_sums {
     const auto& rule = job.rule;
     const linear_form f = rule.linear();
     const detail::sum_rows_form form{g, n, f.scale / estimator.divisor(n), f.offset};
-    std::uint8_t* masks = job.ws.masks.data();
-    const double* q0 = q + rows * (cuts.first - b0);
-    const auto exact = [&](std::size_t i, std::size_t r, double lag_sum, double lead_sum) {
-      const double cut = power(r, cuts.first + i);
-      const window_sums s{lag_sum, lead_sum, 0.0, 0.0, n, cut, job.mode};
-      return rule.decide(cut, estimator.from_sums(s));
-    };
-    if (f.skip_below_offset) {
-      detail::running_sum_rows<estimator_type::combined, true>(q0, cuts.size(), form, lag, lead,
-                                                               masks, exact);
-    } else {
-      detail::running_sum_rows<estimator_type::combined, false>(q0, cuts.size(), form, lag, lead,
-                                                                masks, exact);
+    detail::row_bits* detected = job.ws.masks.data();
+    detail::row_bits* skipped = job.ws.skip_masks.data();
+    // CUT i reads bins [b0 + i, b0 + i + span): CUTs [i, end) need the buffer up to bin b0 +
+    // end - 1 + span; then the buffer slides to start at bin b0 + end.
+    std::size_t base = b0;
+    std::size_t made = std::min(b1, base + capacity);
+    make(b0, made, base);
+    for (std::size_t i = 0; i < cuts.size();) {
+      const std::size_t end = std::min(cuts.size(), made + 1 - span - b0);
+      const double* q0 = q + rows * (cuts.first + i - base);
+      const auto exact = [&](std::size_t k, std::size_t r, double lag_sum, double lead_sum) {
+        const double cut = power(r, cuts.first + i + k);
+        const window_sums s{lag_sum, lead_sum, 0.0, 0.0, n, cut, job.mode};
+        return rule.decide(cut, estimator.from_sums(s));
+      };
+      if (f.skip_below_offset) {
+        detail::running_sum_rows<estimator_type::combined, true>(q0, end - i, form, lag, lead,
+                                                                 detected + i, skipped + i, exact);
+      } else {
+        detail::running_sum_rows<estimator_type::combined, false>(q0, end - i, form, lag, lead,
+                                                                  detected + i, skipped + i, exact);
+      }
+      i = end;
+      if (i == cuts.size()) break;
+      const std::size_t next = b0 + i;
+      std::memmove(q, q + rows * (next - base), rows * (made - next) * sizeof(double));
+      base = next;
+      const std::size_t more = std::min(b1, base + capacity);
+      make(made, more, base);
+      made = more;
     }
+    if (!f.skip_below_offset) skipped = nullptr;
     for (std::size_t r = 0; r < rows; ++r) {
       const std::span<cell_state> st = job.block_states(r);
-      detail::states_of_row(masks, cuts.size(), r, st.data());
+      detail::states_of_row(detected, skipped, cuts.size(), r, st.data());
       if constexpr (detected_power_only)
         for (std::size_t i = detail::next_marked(st, 0); i < st.size();
              i = detail::next_marked(st, i + 1))
