@@ -9,3 +9,16 @@ target_compile_definitions(radar_extract_builtin_registry PUBLIC
                            RADAR_EXTRACT_SEPARATE_BUILTIN_REGISTRY)
 target_link_libraries(radar_extract_builtin_registry PUBLIC radar_extract
                                                      PRIVATE radar_extract_warnings)
+
+# Eigen's fixed-size decompositions (2x2 and 12x12 SelfAdjointEigenSolver, 6x6 LLT) cost about
+# 8 s of g++ each to instantiate in every unit that includes odometry/ct_icp.hpp,
+# odometry/voxel_submap.hpp or extractors/cfear.hpp, used or not. The project's heavy targets
+# compile them once (cmake/compiled/eigen_solvers.cpp) and see explicit instantiation
+# declarations through a forced include; users' builds are unaffected (docs/design.md, "CI").
+add_library(radar_extract_eigen_solvers STATIC ${PROJECT_SOURCE_DIR}/cmake/compiled/eigen_solvers.cpp)
+# Linked into the Python module too.
+set_target_properties(radar_extract_eigen_solvers PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(radar_extract_eigen_solvers PUBLIC
+  "SHELL:-include ${PROJECT_SOURCE_DIR}/cmake/compiled/eigen_solvers.hpp")
+target_link_libraries(radar_extract_eigen_solvers PUBLIC radar_extract PRIVATE radar_extract_warnings)
+target_link_libraries(radar_extract_builtin_registry PRIVATE radar_extract_eigen_solvers)

@@ -42,6 +42,9 @@ target_link_libraries(radar_extract_python PRIVATE radar_extract::io radar_extra
 if(TARGET radar_extract_warnings)
   target_link_libraries(radar_extract_python PRIVATE radar_extract_warnings)
 endif()
+if(TARGET radar_extract_eigen_solvers)  # the project's own build (cmake/radar_extract_compiled.cmake)
+  target_link_libraries(radar_extract_python PRIVATE radar_extract_eigen_solvers)
+endif()
 
 if(RADAR_EXTRACT_INSTALL)
   # Debian's interpreters look in <prefix>/lib/pythonX.Y/dist-packages, others in site-packages.

@@ -5,7 +5,8 @@ endif()
 add_executable(compare_extractors compare_extractors.cpp)
 target_link_libraries(compare_extractors PRIVATE radar_extract::io radar_extract::odometry
                                                  CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
-                                                 radar_extract_builtin_registry radar_extract_warnings)
+                                                 radar_extract_builtin_registry radar_extract_eigen_solvers
+                                                 radar_extract_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(compare_extractors PRIVATE Threads::Threads)
 # The shipped tuning ranges (overridable with --ranges).

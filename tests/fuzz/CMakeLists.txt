@@ -21,6 +21,8 @@ foreach(_name navtech_png pose_text parameters)
   target_link_libraries(fuzz_${_name} PRIVATE radar_extract::io ZLIB::ZLIB radar_extract_warnings)
   add_dependencies(radar_extract_fuzzers fuzz_${_name})
 endforeach()
+# The header-only registry instantiates CFEAR's 2x2 eigen solver: compiled once instead.
+target_link_libraries(fuzz_parameters PRIVATE radar_extract_eigen_solvers)
 
 # simulate's scene JSON (a header of the program, so the fuzzer includes it from there).
 find_package(nlohmann_json REQUIRED)
