@@ -75,16 +75,6 @@ template <half_sums Combine, class V>
 }
 
 #if defined(__x86_64__) || defined(__i386__)
-/// Whether this CPU runs AVX-512F (checked once).
-[[nodiscard]] inline bool cpu_has_avx512f() noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-  static const bool yes = __builtin_cpu_supports("avx512f");
-  return yes;
-#else
-  return false;
-#endif
-}
-
 /// AVX-512 body of running_sum_rows' batch loop: the eight rows in one register, the same
 /// operations per lane (no FMA: the products and sums round as the batch loop's). Runs from
 /// step i and returns after the first step with a lane outside the sure decisions (its bits in
@@ -268,7 +258,7 @@ inline void running_sum_rows(
   if (path == simd::path::best && simd::cpu_has_avx2_fma()) {
     const std::array<std::ptrdiff_t, 4> offsets{lag_in, lag_out, lead_in, lead_out};
     const std::array<double, 4> constants{f.factor, f.offset, reciprocal_band, floor};
-    const bool wide = avx512 && cpu_has_avx512f();
+    const bool wide = avx512 && simd::cpu_has_avx512f();
     for (std::size_t i = 0; i < m;) {
       std::uint64_t unsure = 0;
       i = wide ? running_sum_rows_avx512<Combine, Skip>(q, i, m, offsets.data(), constants.data(),

@@ -13,4 +13,14 @@ namespace radar_extract::detail::simd {
 #endif
 }
 
+/// Whether this CPU runs AVX-512F (checked once).
+[[nodiscard]] inline bool cpu_has_avx512f() noexcept {
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+  static const bool yes = __builtin_cpu_supports("avx512f");
+  return yes;
+#else
+  return false;
+#endif
+}
+
 }  // namespace radar_extract::detail::simd
