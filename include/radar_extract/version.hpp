@@ -4,7 +4,7 @@
 // The version is parsed from these three lines by CMakeLists.txt.
 #define RADAR_EXTRACT_VERSION_MAJOR 0
 #define RADAR_EXTRACT_VERSION_MINOR 1
-#define RADAR_EXTRACT_VERSION_PATCH 0
+#define RADAR_EXTRACT_VERSION_PATCH 1
 
 namespace radar_extract {
 inline constexpr int version_major = RADAR_EXTRACT_VERSION_MAJOR;
