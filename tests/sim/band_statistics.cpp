@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,23 +89,43 @@ TEST_CASE("sim band statistics: band quantiles equal a plain sorted reference") 
 }
 
 TEST_CASE(
-    "sim band statistics: band_of_range puts a range in one band (lo <= r < hi, the last band "
-    "closed)") {
+    "sim band statistics: one band rule, bins_of_band / band_of_bin, lo <= range_of_bin(j) < hi") {
   const auto bands = sim::calibration_bands();
-  CHECK_FALSE(sim::band_of_range(1.999, bands));
-  CHECK(sim::band_of_range(2.0, bands) == 0U);
-  CHECK(sim::band_of_range(9.999, bands) == 0U);
-  CHECK(sim::band_of_range(10.0, bands) == 1U);
-  CHECK(sim::band_of_range(39.99, bands) == 2U);
-  CHECK(sim::band_of_range(40.0, bands) == 3U);
-  CHECK(sim::band_of_range(80.0, bands) == 3U);  // the 2-80 m gate keeps its last bin
-  CHECK_FALSE(sim::band_of_range(80.001, bands));
-  CHECK_FALSE(sim::band_of_range(5.0, {}));
-  // Every range in the gate falls in exactly the band a plain interval test names.
-  for (double r = 2.0; r <= 80.0; r += 0.0437) {
-    std::size_t expected = 0;
-    while (expected + 1 < bands.size() && r >= bands[expected + 1][0]) ++expected;
-    CHECK(sim::band_of_range(r, bands) == expected);
+  // 0.05 m bins from 0 m: the edges fall on bins 40, 200, 400, 800 and 1600 exactly.
+  polar_scan<std::uint8_t> exact(2, 2000, 0.05, 0.0, 5600);
+  const auto v = exact.view();
+  CHECK(sim::bins_of_band(v, 2.0, 10.0) == std::array<std::size_t, 2>{40, 200});
+  CHECK(sim::bins_of_band(v, 40.0, 80.0) == std::array<std::size_t, 2>{800, 1600});
+  CHECK(sim::bins_of_band(v, 90.0, 150.0) == std::array<std::size_t, 2>{1800, 2000});  // clamped
+  CHECK(sim::bins_of_band(v, 200.0, 300.0) == std::array<std::size_t, 2>{2000, 2000});
+  CHECK_FALSE(sim::band_of_bin(v, 39, bands));
+  CHECK(sim::band_of_bin(v, 40, bands) == 0U);
+  CHECK(sim::band_of_bin(v, 199, bands) == 0U);
+  CHECK(sim::band_of_bin(v, 200, bands) == 1U);
+  CHECK(sim::band_of_bin(v, 1599, bands) == 3U);
+  CHECK_FALSE(sim::band_of_bin(v, 1600, bands));  // 80 m: [lo, hi) like every band
+  CHECK_FALSE(sim::band_of_bin(v, 100, {}));
+  // The sensors' resolutions and a range offset: every bin falls in exactly the band a plain
+  // interval test of its range names, and band_histogram counts exactly those bins.
+  for (const auto& geometry : std::vector<std::array<double, 2>>{
+           {0.04381, 0.0}, {0.0432, 0.0}, {0.0596, 0.0}, {0.0438, -0.31}}) {
+    const double res = geometry[0], offset = geometry[1];  // clang 14: no binding in INFO
+    polar_scan<std::uint8_t> scan(3, 2000, res, offset, 5600);
+    const auto view = scan.view();
+    std::vector<std::uint64_t> counts(bands.size());
+    for (std::size_t j = 0; j < scan.bin_count(); ++j) {
+      const double r = static_cast<double>(j) * res + offset;
+      std::optional<std::size_t> expected;
+      for (std::size_t b = 0; b < bands.size(); ++b)
+        if (r >= bands[b][0] && r < bands[b][1]) expected = b;
+      INFO("resolution " << res << ", bin " << j);
+      CHECK(sim::band_of_bin(view, j, bands) == expected);
+      if (expected) counts[*expected] += 3;
+    }
+    for (std::size_t b = 0; b < bands.size(); ++b) {
+      const auto h = sim::band_histogram(view, bands[b][0], bands[b][1]);
+      CHECK(h[0] == counts[b]);  // an all-zero scan: every counted cell is at level 0
+    }
   }
 }
 

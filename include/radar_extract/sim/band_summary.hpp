@@ -19,14 +19,16 @@ namespace radar_extract::sim {
   return {{2, 10}, {10, 20}, {20, 40}, {40, 80}};
 }
 
-/// The index of the band of `bands` (ascending and contiguous, as calibration_bands()) that
-/// holds range `r_m`, or nullopt outside them. Bands are [lo, hi), except that the last one
-/// also holds its upper end, so that a gate closed at 80 m keeps its last bin.
-[[nodiscard]] inline std::optional<std::size_t> band_of_range(
-    double r_m, const std::vector<std::array<double, 2>>& bands) {
-  for (std::size_t b = 0; b < bands.size(); ++b)
-    if (r_m >= bands[b][0] && (r_m < bands[b][1] || (b + 1 == bands.size() && r_m == bands[b][1])))
-      return b;
+/// The index of the band of `bands` that holds bin `bin` of `scan`, or nullopt outside them:
+/// the band whose bins_of_band() contains it, so a bin belongs to a band exactly when
+/// band_summary counts it there ([lo, hi) in range).
+[[nodiscard]] inline std::optional<std::size_t> band_of_bin(
+    const polar_scan_view<std::uint8_t>& scan, std::size_t bin,
+    const std::vector<std::array<double, 2>>& bands) noexcept {
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    const auto [first, last] = bins_of_band(scan, bands[b][0], bands[b][1]);
+    if (bin >= first && bin < last) return b;
+  }
   return std::nullopt;
 }
 
@@ -38,17 +40,11 @@ class band_summary {
 
   void add(const polar_scan_view<std::uint8_t>& scan) {
     const auto bands = calibration_bands();
-    std::vector<std::array<std::uint64_t, 256>> histograms(bands.size());
-    for (std::size_t j = 0; j < scan.bin_count; ++j) {
-      const auto band = band_of_range(scan.range_of_bin(static_cast<double>(j)), bands);
-      if (!band) continue;
-      auto& h = histograms[*band];
-      for (std::size_t a = 0; a < scan.azimuth_count; ++a) ++h[scan.at(a, j)];
-    }
     for (std::size_t b = 0; b < sums_.size(); ++b) {
-      sums_[b][0] += detail::histogram_quantile(histograms[b], 0.5);
-      sums_[b][1] += detail::histogram_quantile(histograms[b], 0.9);
-      sums_[b][2] += detail::histogram_quantile(histograms[b], 0.99);
+      const auto h = band_histogram(scan, bands[b][0], bands[b][1]);
+      sums_[b][0] += detail::histogram_quantile(h, 0.5);
+      sums_[b][1] += detail::histogram_quantile(h, 0.9);
+      sums_[b][2] += detail::histogram_quantile(h, 0.99);
     }
     ++scans_;
   }

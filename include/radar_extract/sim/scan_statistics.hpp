@@ -62,36 +62,46 @@ namespace detail {
 }
 }  // namespace detail
 
+/// The bins [first, last) of `scan` that a range band [lo_m, hi_m) holds: bin j is in when
+/// lo <= range_of_bin(j) < hi, taken on the bin edges ceil(bin_of_range(lo)) and
+/// ceil(bin_of_range(hi)), clamped to the scan. The one band-membership rule of the simulator's
+/// statistics (compute_scan_statistics, band_summary, band_of_bin).
+[[nodiscard]] inline std::array<std::size_t, 2> bins_of_band(
+    const polar_scan_view<std::uint8_t>& scan, double lo_m, double hi_m) noexcept {
+  const double n = static_cast<double>(scan.bin_count);
+  const auto edge = [&](double r_m) {
+    return static_cast<std::size_t>(std::clamp(std::ceil(scan.bin_of_range(r_m)), 0.0, n));
+  };
+  return {edge(lo_m), edge(hi_m)};
+}
+
+/// The 256-level histogram of the bytes of every azimuth in range band [lo_m, hi_m)
+/// (bins_of_band).
+[[nodiscard]] inline std::array<std::uint64_t, 256> band_histogram(
+    const polar_scan_view<std::uint8_t>& scan, double lo_m, double hi_m) {
+  std::array<std::uint64_t, 256> h{};
+  const auto [a, b] = bins_of_band(scan, lo_m, hi_m);
+  for (std::size_t i = 0; i < scan.azimuth_count; ++i)
+    for (std::size_t j = a; j < b; ++j) ++h[scan.at(i, j)];
+  return h;
+}
+
 /// Computes the statistics of one scan. Bands beyond the scan's last range are empty (0).
 /// Point counts use the paper presets of `preset` (F2 suits Oxford's 0.0432 m too).
 [[nodiscard]] inline scan_statistics compute_scan_statistics(
     const polar_scan_view<std::uint8_t>& scan, cfar::dataset preset = cfar::dataset::f2,
     const std::vector<std::array<double, 2>>& bands = default_bands()) {
   if (scan.empty()) throw input_error("compute_scan_statistics", "empty scan");
-  const auto bin_range = [&](double lo_m, double hi_m) {
-    const double a = std::ceil(scan.bin_of_range(lo_m));
-    const double b = std::ceil(scan.bin_of_range(hi_m));
-    const double n = static_cast<double>(scan.bin_count);
-    return std::array<std::size_t, 2>{static_cast<std::size_t>(std::clamp(a, 0.0, n)),
-                                      static_cast<std::size_t>(std::clamp(b, 0.0, n))};
-  };
-  const auto histogram = [&](double lo_m, double hi_m) {
-    std::array<std::uint64_t, 256> h{};
-    const auto [a, b] = bin_range(lo_m, hi_m);
-    for (std::size_t i = 0; i < scan.azimuth_count; ++i)
-      for (std::size_t j = a; j < b; ++j) ++h[scan.at(i, j)];
-    return h;
-  };
   scan_statistics s;
   for (const auto& band : bands) {
-    const auto h = histogram(band[0], band[1]);
+    const auto h = band_histogram(scan, band[0], band[1]);
     s.bands.push_back({band[0], band[1], detail::histogram_quantile(h, 0.5),
                        detail::histogram_quantile(h, 0.9), detail::histogram_quantile(h, 0.99)});
   }
-  s.noise_near_byte = detail::histogram_quantile(histogram(5.0, 40.0), 0.5);
-  s.noise_far_byte = detail::histogram_quantile(histogram(80.0, 150.0), 0.5);
+  s.noise_near_byte = detail::histogram_quantile(band_histogram(scan, 5.0, 40.0), 0.5);
+  s.noise_far_byte = detail::histogram_quantile(band_histogram(scan, 80.0, 150.0), 0.5);
   s.noise_trend_byte = s.noise_far_byte - s.noise_near_byte;
-  const auto [a, b] = bin_range(2.0, 80.0);
+  const auto [a, b] = bins_of_band(scan, 2.0, 80.0);
   std::uint64_t above25 = 0, above35 = 0, runs = 0, run_cells = 0;
   for (std::size_t i = 0; i < scan.azimuth_count; ++i) {
     std::size_t run = 0;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <radar_extract/error.hpp>
+#include <radar_extract/point_cloud.hpp>
 #include <radar_extract/polar_scan.hpp>
 #include <radar_extract/sim/band_summary.hpp>
 
@@ -16,8 +17,8 @@ namespace radar_extract::sim {
 
 /// @brief Where each azimuth's strongest bins lie: per azimuth, the `k` strongest bins at or
 /// above `floor_byte` whose range is in [2, 80] m (the paper's gate; ties: the nearer bin),
-/// counted per calibration band, and how many azimuths have at least `k` such bins. This is
-/// the per-azimuth structure that sets K-strongest's count (k points on every saturated
+/// counted per calibration band (band_of_bin), and how many azimuths have at least `k` such bins.
+/// This is the per-azimuth structure that sets K-strongest's count (k points on every saturated
 /// azimuth) and CFEAR's (its neighbourhoods are built from these bins), compared between real
 /// and simulated scans in docs/simulator.md. It also counts the distinct `cell_m` Cartesian
 /// cells (sensor frame) that the selected bins occupy per scan: CFEAR keeps about one point per
@@ -38,6 +39,8 @@ class strongest_bin_summary {
     std::vector<std::pair<long, long>> cells;      // the selected bins' cells, this scan
     for (std::size_t a = 0; a < scan.azimuth_count; ++a) {
       row.clear();
+      // Only the points' x, y are used: the azimuth's cosine and sine once, for its k bins.
+      const azimuth_points at_azimuth(scan.azimuths_rad[a], 0, static_cast<std::uint32_t>(a));
       const std::uint8_t* b = scan.row(a).data();
       for (std::size_t j = 0; j < scan.bin_count; ++j) {
         const double r = scan.range_of_bin(static_cast<double>(j));
@@ -47,11 +50,11 @@ class strongest_bin_summary {
       const std::size_t n = std::min(k_, row.size());
       std::partial_sort(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(n), row.end());
       for (std::size_t t = 0; t < n; ++t) {
-        const double r = scan.range_of_bin(static_cast<double>(row[t].second));
-        if (const auto band = band_of_range(r, bands)) ++in_band_.at(*band);
-        const double az = scan.azimuths_rad[a];
-        cells.emplace_back(std::lround(std::floor(r * std::cos(az) / cell_m)),
-                           std::lround(std::floor(r * std::sin(az) / cell_m)));
+        const std::size_t bin = row[t].second;
+        if (const auto band = band_of_bin(scan, bin, bands)) ++in_band_.at(*band);
+        const radar_point p = at_azimuth.at(scan.range_of_bin(static_cast<double>(bin)), 0.0F);
+        cells.emplace_back(std::lround(std::floor(p.x_m / cell_m)),
+                           std::lround(std::floor(p.y_m / cell_m)));
       }
       selected_ += n;
       saturated_ += row.size() >= k_ ? 1U : 0U;
