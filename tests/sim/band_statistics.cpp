@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <doctest/doctest.h>
@@ -22,6 +23,12 @@ using namespace radar_extract;
 
 namespace {
 
+// Plain lower quantile: sort the values.
+double lower_quantile(std::vector<int> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1)))];
+}
+
 // Plain reference of one band's lower quantile: sort the band's bytes.
 double sorted_quantile(const polar_scan_view<std::uint8_t>& scan, double lo_m, double hi_m,
                        double q) {
@@ -31,8 +38,7 @@ double sorted_quantile(const polar_scan_view<std::uint8_t>& scan, double lo_m, d
       const double r = static_cast<double>(j) * scan.range_resolution + scan.range_offset;
       if (r >= lo_m && r < hi_m) v.push_back(scan.at(a, j));
     }
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1)))];
+  return lower_quantile(std::move(v), q);
 }
 
 #ifdef NDEBUG  // the dataset surveys run in Release only
@@ -136,8 +142,39 @@ TEST_CASE("sim band statistics: sim-F2 against the real newer-firmware scan") {
   sim::band_summary real;
   real.add(io::read_navtech_png(*dir / "test_frame.png").view());
   const auto s = simulated("sim-F2", 2);
-  // Not met: the 2-10 m p90 and p99 (near-range returns are kept inside the 2 m gate).
+  // Outside 15 % of the whole frame: the 2-10 m p90 and p99, which are one object (below).
   check_bands(s, real, 0.15, {{0, 1}, {0, 2}}, 0.35);
+
+  // What those two cells miss is one object (docs/simulator.md, "The real frame's 2-10 m tail
+  // is one object beside the vehicle"): nearly all of the frame's 2-10 m cells >= 139 bytes lie
+  // within 1 m of the line y = -2.2 m (sensor frame, -3 < x < 40 m), a straight reflector
+  // 2.4 m left of the sensor. Without that strip the frame's 2-10 m p90 / p99 are 79 / 120 and
+  // sim-F2 is within 15 % of both. Plain loops over the PNG's bytes, no library statistic.
+  const auto frame = io::read_navtech_png(*dir / "test_frame.png");
+  const auto v = frame.view();
+  std::size_t strong = 0, strong_on_strip = 0;
+  std::vector<int> off_strip;
+  for (std::size_t a = 0; a < v.azimuth_count; ++a)
+    for (std::size_t j = 0; j < v.bin_count; ++j) {
+      const double r = static_cast<double>(j) * v.range_resolution + v.range_offset;
+      if (r < 2.0 || r >= 10.0) continue;
+      const double x = r * std::cos(v.azimuths_rad[a]), y = r * std::sin(v.azimuths_rad[a]);
+      const bool on_strip = std::abs(y + 2.2) < 1.0 && x > -3.0 && x < 40.0;
+      const int byte = v.at(a, j);
+      if (byte >= 139) {
+        ++strong;
+        strong_on_strip += on_strip ? 1U : 0U;
+      }
+      if (!on_strip) off_strip.push_back(byte);
+    }
+  INFO("2-10 m cells >= 139 bytes: " << strong << ", on the strip " << strong_on_strip);
+  CHECK(static_cast<double>(strong_on_strip) >= 0.9 * static_cast<double>(strong));
+  const double p90 = lower_quantile(off_strip, 0.9), p99 = lower_quantile(off_strip, 0.99);
+  INFO("frame without the strip: 2-10 m p90 " << p90 << ", p99 " << p99 << "; sim-F2 " << s.at(0, 1)
+                                              << ", " << s.at(0, 2));
+  CHECK(std::abs(s.at(0, 1) / p90 - 1.0) <= 0.15);
+  CHECK(std::abs(s.at(0, 2) / p99 - 1.0) <= 0.15);
+  CHECK(s.relative_error(real, 0, 2) < -0.15);  // the full frame's p99 is the object's
 }
 
 TEST_CASE("sim band statistics: sim-oxford against the 11 Oxford scans") {
