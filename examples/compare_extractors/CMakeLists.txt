@@ -7,6 +7,8 @@ target_link_libraries(compare_extractors PRIVATE radar_extract::io radar_extract
                                                  CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                                                  radar_extract_builtin_registry radar_extract_eigen_solvers
                                                  radar_extract_warnings)
+# The stored units' key includes this build's code fingerprint (docs/study.md, "Resumable").
+radar_extract_code_fingerprint(compare_extractors study::code_fingerprint)
 find_package(Threads REQUIRED)
 target_link_libraries(compare_extractors PRIVATE Threads::Threads)
 # The shipped tuning ranges (overridable with --ranges).
@@ -39,6 +41,21 @@ foreach(_check determinism tuning report_html)
   set_tests_properties(compare_extractors_${_check} PROPERTIES LABELS "eval;long" TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "PASS:|SKIPPED:")
 endforeach()
+
+# Stored units of other code are recomputed (tests/study/check_stale_units.sh: another code
+# fingerprint and a 0.1.x file), and the fingerprint follows content, path and build line
+# (tests/study/check_code_fingerprint.cmake runs the generator on files of its own).
+add_test(NAME compare_extractors_stale_units
+         COMMAND bash "${PROJECT_SOURCE_DIR}/tests/study/check_stale_units.sh"
+                 $<TARGET_FILE:compare_extractors> "${CMAKE_CURRENT_BINARY_DIR}/check_stale_units")
+set_tests_properties(compare_extractors_stale_units PROPERTIES LABELS "eval" TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "PASS:")
+add_test(NAME compare_extractors_code_fingerprint
+         COMMAND ${CMAKE_COMMAND} -DWRITER=${PROJECT_SOURCE_DIR}/cmake/radar_extract_write_fingerprint.cmake
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/check_code_fingerprint
+                 -P "${PROJECT_SOURCE_DIR}/tests/study/check_code_fingerprint.cmake")
+set_tests_properties(compare_extractors_code_fingerprint PROPERTIES LABELS "eval"
+                     PASS_REGULAR_EXPRESSION "PASS:")
 
 # The Boreas path end to end: `simulate` writes the short F2 testing sequence, the study reads
 # it through boreas:DIR and must give the built-in dataset's figures (the z-down Boreas truth

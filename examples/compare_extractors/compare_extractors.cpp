@@ -43,6 +43,7 @@
 #include <radar_extract/eval/tuning_sweep.hpp>
 #include <radar_extract/extractors/registry.hpp>
 
+#include "code_fingerprint.hpp"
 #include "io_parameters.hpp"
 #include "program.hpp"
 #include "study_report.hpp"
@@ -101,6 +102,7 @@ study::unit_plan make_plan(const std::string& extractor, const study::sequence_s
   p.unit.extractor = extractor;
   p.unit.parameters = join(ex::registry::builtin().resolve(extractor, p.preset, p.parameters));
   p.unit.sequence = source.name();
+  p.unit.code_version = study::code_fingerprint();
   auto& fp = fingerprints[&source];
   if (fp.empty()) fp = source.fingerprint(p.frames);
   p.unit.dataset_version =
@@ -288,6 +290,8 @@ int main(int argc, char** argv) {
     fmt::print("compare_extractors: {} extractor(s), {} testing sequence(s) of {}{}\n",
                names.size(), sources.size(), datasets, tune ? ", tuning on the training ones" : "");
     std::fflush(stdout);  // before the progress bar on stderr
+    fmt::print(stderr, "study: units stored in {} under code fingerprint {}\n",
+               store.folder().string(), study::code_fingerprint());
 
     // ---- tuning: per (firmware, extractor) the chosen parameters
     std::map<std::pair<std::string, std::string>, ex::parameter_map> tuned;

@@ -96,14 +96,22 @@ struct unit_plan {
   std::vector<eval::unit_result> results(plans.size());
   std::vector<std::size_t> todo;
   std::size_t scans = 0;
+  std::size_t stale = 0;
+  std::string stale_example;
   for (std::size_t i = 0; i < plans.size(); ++i) {
-    if (auto stored = store.load(plans[i].unit)) {
-      results[i] = std::move(*stored);
+    eval::result_store::entry stored = store.lookup(plans[i].unit);
+    if (stored.status == eval::result_store::entry::state::current) {
+      results[i] = std::move(*stored.result);
     } else {
+      if (stored.status == eval::result_store::entry::state::stale && stale++ == 0)
+        stale_example = stored.why;
       todo.push_back(i);
       scans += plans[i].frames;
     }
   }
+  if (stale > 0)
+    fmt::print(stderr, "{}: {} stored unit(s) computed by other code are run again (e.g. {})\n",
+               label, stale, stale_example);
   fmt::print(stderr, "{}: {} unit(s), {} stored, {} to run on {} thread(s)\n", label, plans.size(),
              plans.size() - todo.size(), todo.size(), eval::resolve_thread_count(threads));
   if (todo.empty()) return results;

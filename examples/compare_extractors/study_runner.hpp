@@ -58,15 +58,20 @@ class study_runner {
     if (opt_.mode == run_mode::local) return run_study(plans, store_, threads_, quiet_, label);
     std::vector<eval::unit_result> results(plans.size());
     std::vector<bool> stored(plans.size(), false);
-    std::size_t missing = 0;
+    std::size_t missing = 0, stale = 0;
     corrupt_.clear();
     for (std::size_t i = 0; i < plans.size(); ++i) {
       try {
-        if (auto r = store_.load(plans[i].unit)) {
-          results[i] = std::move(*r);
+        eval::result_store::entry e = store_.lookup(plans[i].unit);
+        if (e.status == eval::result_store::entry::state::current) {
+          results[i] = std::move(*e.result);
           stored[i] = true;
           continue;
         }
+        if (e.status == eval::result_store::entry::state::stale && stale++ == 0)
+          fmt::print(stderr,
+                     "{}: stored units computed by other code count as not stored (e.g. {})\n",
+                     label, e.why);
       } catch (const radar_extract::input_error& e) {  // unreadable: redone by its task
         corrupt_[plans[i].unit.file_name()] = e.what();
       }

@@ -3,8 +3,10 @@
 #include <atomic>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -63,9 +65,10 @@ TEST_CASE("work_queue: a throwing task does not stop the others; the lowest inde
   eval::run_parallel(0, 4, [](std::size_t) { FAIL("no task expected"); });
 }
 
-TEST_CASE("study_unit: the key has all four parts; the file name is stable and safe") {
-  const eval::study_unit u{"ca", "threshold=35,guard=5", "sim-F1-test-0", "v0.1.0;data=ab"};
-  CHECK(u.key() == "ca|threshold=35,guard=5|sim-F1-test-0|v0.1.0;data=ab");
+TEST_CASE("study_unit: the key has all five parts; the file name is stable and safe") {
+  const eval::study_unit u{"ca", "threshold=35,guard=5", "sim-F1-test-0", "v0.1.0;data=ab",
+                           "0123456789abcdef"};
+  CHECK(u.key() == "ca|threshold=35,guard=5|sim-F1-test-0|v0.1.0;data=ab|code=0123456789abcdef");
   const std::string f = u.file_name();
   CHECK(f.rfind("sim-F1-test-0_ca_", 0) == 0);
   CHECK(f.size() == std::string("sim-F1-test-0_ca_").size() + 16 + 5);
@@ -76,6 +79,17 @@ TEST_CASE("study_unit: the key has all four parts; the file name is stable and s
   v = u;
   v.sequence = "a/b c";
   CHECK(v.file_name().find('/') == std::string::npos);
+  // Other code: another key under the same file name (so the new result replaces the stale
+  // one), and that name is the one 0.1.x gave the unit (the hash of its key, the identity).
+  v = u;
+  v.code_version = "fedcba9876543210";
+  CHECK(v.key() != u.key());
+  CHECK(v.file_name() == f);
+  char old_hash[24];
+  std::snprintf(old_hash, sizeof old_hash, "%016llx",
+                static_cast<unsigned long long>(
+                    eval::fnv1a64("ca|threshold=35,guard=5|sim-F1-test-0|v0.1.0;data=ab")));
+  CHECK(f == std::string("sim-F1-test-0_ca_") + old_hash + ".unit");
   // FNV-1a reference values (the published test vectors)
   CHECK(eval::fnv1a64("") == 0xcbf29ce484222325ULL);
   CHECK(eval::fnv1a64("a") == 0xaf63dc4c8601ec8cULL);
@@ -132,7 +146,7 @@ TEST_CASE("result_store: save then load; absent, other key and concurrent saves"
   const fs::path dir = fs::path(RADAR_EXTRACT_TEST_OUTPUT_DIR) / "result_store";
   fs::remove_all(dir);
   const eval::result_store store(dir);
-  const eval::study_unit u{"ca", "threshold=35", "s0", "v1"};
+  const eval::study_unit u{"ca", "threshold=35", "s0", "v1", "c1"};
   CHECK_FALSE(store.load(u).has_value());
   const auto r = sample_result(u.key());
   store.save(u, r);
@@ -141,7 +155,7 @@ TEST_CASE("result_store: save then load; absent, other key and concurrent saves"
   CHECK(same(*back, r));
   // same file name, different key (as after a collision): absent, not a wrong result
   eval::unit_result other = r;
-  other.key = "ca|threshold=36|s0|v1";
+  other.key = "ca|threshold=36|s0|v1|code=c1";
   {
     std::ofstream f(store.path_of(u), std::ios::binary);
     f << other.to_text();
@@ -150,7 +164,7 @@ TEST_CASE("result_store: save then load; absent, other key and concurrent saves"
   CHECK_THROWS_AS(store.save(u, other), radar_extract::input_error);
   // many threads saving different units: each lands complete, no temp file is left
   std::vector<eval::study_unit> units;
-  for (int i = 0; i < 24; ++i) units.push_back({"x" + std::to_string(i), "p", "s", "v"});
+  for (int i = 0; i < 24; ++i) units.push_back({"x" + std::to_string(i), "p", "s", "v", "c"});
   eval::run_parallel(units.size(), 4,
                      [&](std::size_t i) { store.save(units[i], sample_result(units[i].key())); });
   for (const auto& v : units) CHECK(store.contains(v));
@@ -260,4 +274,47 @@ TEST_CASE("progress_bar: counts from several threads and formats durations") {
   CHECK(eval::format_duration(42.4) == "42 s");
   CHECK(eval::format_duration(185) == "3 min 05 s");
   CHECK(eval::format_duration(3725) == "1 h 02 min");
+}
+
+TEST_CASE("result_store: a unit computed by other code or stored by 0.1.x is stale, not reused") {
+  const fs::path dir = fs::path(RADAR_EXTRACT_TEST_OUTPUT_DIR) / "result_store_stale";
+  fs::remove_all(dir);
+  const eval::result_store store(dir);
+  const eval::study_unit built_by_a{"kstrong", "k=3", "s0", "v0.1.1;frames=5", "aaaaaaaaaaaaaaaa"};
+  eval::study_unit built_by_b = built_by_a;
+  built_by_b.code_version = "bbbbbbbbbbbbbbbb";
+  store.save(built_by_a, sample_result(built_by_a.key()));
+  CHECK(store.lookup(built_by_a).status == eval::result_store::entry::state::current);
+
+  // The same unit from a build whose fingerprint differs: stale, and the message names both.
+  const auto e = store.lookup(built_by_b);
+  CHECK(e.status == eval::result_store::entry::state::stale);
+  CHECK_FALSE(e.result.has_value());
+  CHECK(e.why.find("code=aaaaaaaaaaaaaaaa") != std::string::npos);
+  CHECK(e.why.find("code=bbbbbbbbbbbbbbbb") != std::string::npos);
+  CHECK(e.why.find(built_by_b.file_name()) != std::string::npos);
+  CHECK_FALSE(store.load(built_by_b).has_value());
+  // Recomputed, it replaces the stale file: one file, now current for b and stale for a.
+  store.save(built_by_b, sample_result(built_by_b.key()));
+  CHECK(store.lookup(built_by_b).status == eval::result_store::entry::state::current);
+  CHECK(store.lookup(built_by_a).status == eval::result_store::entry::state::stale);
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 1);
+
+  // A file as 0.1.1 wrote it (format v1, key without the code fingerprint) under the same
+  // name: stale with a message naming the format; no exception, no reuse.
+  {
+    std::ofstream f(store.path_of(built_by_b), std::ios::binary | std::ios::trunc);
+    f << "radar_extract unit result v1\nkey " << built_by_b.identity()
+      << "\nscans 1\n# timestamp_us extract_ms points flagged est_x est_y est_theta has_truth "
+         "gt_x gt_y gt_theta\n1 0.5 10 0 0 0 0 0 0 0 0\nend\n";
+  }
+  const auto old = store.lookup(built_by_b);
+  CHECK(old.status == eval::result_store::entry::state::stale);
+  CHECK(old.why.find("'radar_extract unit result v1'") != std::string::npos);
+  CHECK_FALSE(store.load(built_by_b).has_value());
+  CHECK_FALSE(store.contains(built_by_b));
+  // The parser itself refuses v1 text (nothing reads it as a current result).
+  CHECK_THROWS_AS(static_cast<void>(eval::unit_result::parse(
+                      "radar_extract unit result v1\nkey x\nscans 0\nend\n", "old.unit")),
+                  radar_extract::input_error);
 }

@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <system_error>
 
 #include <unistd.h>
@@ -34,18 +35,52 @@ class result_store {
     return folder_ / unit.file_name();
   }
 
-  /// The stored result of `unit`, or nothing when it was never finished. A file under the
-  /// unit's name whose key differs (a hash collision) counts as absent; an unreadable or
-  /// truncated file throws input_error naming it.
-  [[nodiscard]] std::optional<unit_result> load(const study_unit& unit) const {
+  /// What the store holds under a unit's file name.
+  struct entry {
+    enum class state {
+      absent,   ///< nothing, or another unit's result (a hash collision)
+      current,  ///< this unit's result, computed by this code: reuse it
+      stale,    ///< this unit's result from other code or an older format: recompute it
+    };
+    state status = state::absent;
+    std::optional<unit_result> result;  ///< when current
+    std::string why;                    ///< when stale: the file and what differs
+  };
+
+  /// Looks `unit` up. A result of the same unit with another code fingerprint, or a file of an
+  /// older format (0.1.x: keyed on the library version only), is stale, never reused; an
+  /// unreadable or truncated file of the current format throws input_error naming it.
+  [[nodiscard]] entry lookup(const study_unit& unit) const {
     const auto path = path_of(unit);
     std::ifstream in(path, std::ios::binary);
-    if (!in) return std::nullopt;
+    if (!in) return {};
     std::ostringstream text;
     text << in.rdbuf();
-    unit_result r = unit_result::parse(text.str(), path.string());
-    if (r.key != unit.key()) return std::nullopt;
-    return r;
+    const std::string s = text.str();
+    const std::string first = s.substr(0, s.find('\n'));
+    constexpr std::string_view family = "radar_extract unit result v";
+    if (first.rfind(family, 0) == 0 && first != unit_result::format_line)
+      return {entry::state::stale, std::nullopt,
+              path.string() + ": format '" + first +
+                  "' (no code fingerprint), this build writes '" +
+                  std::string(unit_result::format_line) + "'"};
+    unit_result r = unit_result::parse(s, path.string());
+    if (r.key == unit.key()) return {entry::state::current, std::move(r), {}};
+    const std::string same_unit = unit.identity() + "|code=";
+    if (r.key.rfind(same_unit, 0) == 0)
+      return {entry::state::stale, std::nullopt,
+              path.string() + ": computed by other code (code=" + r.key.substr(same_unit.size()) +
+                  ", this build code=" + unit.code_version + ")"};
+    return {};
+  }
+
+  /// The stored result of `unit`, or nothing when it was never finished or is stale (see
+  /// `lookup`). A file under the unit's name whose key differs (a hash collision) counts as
+  /// absent; an unreadable or truncated file throws input_error naming it.
+  [[nodiscard]] std::optional<unit_result> load(const study_unit& unit) const {
+    entry e = lookup(unit);
+    if (e.status != entry::state::current) return std::nullopt;
+    return std::move(e.result);
   }
   /// Whether `unit` has a stored result.
   [[nodiscard]] bool contains(const study_unit& unit) const { return load(unit).has_value(); }

@@ -34,10 +34,14 @@ struct unit_result {
   std::string key;
   std::vector<scan_record> scans;
 
+  /// The text form's first line. v2: the key ends in the code fingerprint (study_unit::key);
+  /// v1 files (0.1.x, keyed on the library version only) are stale, never parsed as results.
+  static constexpr std::string_view format_line = "radar_extract unit result v2";
+
   /// Text form: a header line, the key, then one line per scan (doubles in %.17g, so reading
   /// it back gives the same bits).
   [[nodiscard]] std::string to_text() const {
-    std::string s = "radar_extract unit result v1\nkey " + key + "\nscans " +
+    std::string s = std::string(format_line) + "\nkey " + key + "\nscans " +
                     std::to_string(scans.size()) +
                     "\n# timestamp_us extract_ms points flagged est_x est_y est_theta has_truth "
                     "gt_x gt_y gt_theta\n";
@@ -67,8 +71,8 @@ struct unit_result {
       return true;
     };
     unit_result r;
-    if (!next_line() || line != "radar_extract unit result v1")
-      fail("not a unit result (expected 'radar_extract unit result v1')");
+    if (!next_line() || line != format_line)
+      fail("not a unit result of this format (expected '" + std::string(format_line) + "')");
     if (!next_line() || line.rfind("key ", 0) != 0) fail("expected 'key ...'");
     r.key = line.substr(4);
     if (!next_line() || line.rfind("scans ", 0) != 0) fail("expected 'scans N'");
