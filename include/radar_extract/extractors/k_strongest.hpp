@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <radar_extract/concepts.hpp>
+#include <radar_extract/detail/simd/prefetch.hpp>
 #include <radar_extract/error.hpp>
 #include <radar_extract/extractors/detail/columns.hpp>
 #include <radar_extract/extractors/detail/range_parameters.hpp>
@@ -84,6 +85,10 @@ struct k_strongest {
     const auto key = [](Sample v) { return static_cast<float>(static_cast<double>(v) / 255.0); };
     for (std::size_t a = 0; a < scan.azimuth_count; ++a) {
       const Sample* row = scan.row(a).data();
+      // the next row's gated bytes, fetched while this one is read (detail/simd/prefetch.hpp)
+      if (a + 1 < scan.azimuth_count)
+        radar_extract::detail::simd::prefetch(scan.row(a + 1).data() + cols.first,
+                                              cols.size() * sizeof(Sample));
       const bool tied = detail::top_k_row(
           row, cols, k, byte_floor, [this](double v) { return passes(v); }, top);
       // Float rows: distinct samples may share the authors' z, so always take their sort.

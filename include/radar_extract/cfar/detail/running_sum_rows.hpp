@@ -22,6 +22,7 @@
 #include <radar_extract/detail/simd/batch.hpp>
 #include <radar_extract/detail/simd/bits.hpp>
 #include <radar_extract/detail/simd/cpu.hpp>
+#include <radar_extract/detail/simd/prefetch.hpp>
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -75,6 +76,16 @@ template <half_sums Combine, class V>
 }
 
 #if defined(__x86_64__) || defined(__i386__)
+// The AVX-512 and AVX2 bodies below have the same shape but are written twice on purpose: a
+// run-time-chosen body must itself carry its `target` attribute, because g++ 12 and clang 14
+// both refuse to inline an intrinsic (or an always_inline wrapper of one, the way to write
+// one body over register types) into a function compiled without that target ("inlining
+// failed ... target specific option mismatch" / "requires target feature"), and a target
+// attribute cannot depend on a template parameter. xsimd 8.1's AVX2/AVX-512 batch types exist
+// only in translation units built with -mavx2 / -mavx512f (detail/simd/batch.hpp), so they
+// cannot be that parameter either. One shared body would need a macro or a header included
+// twice; two short bodies are the simpler of the three.
+
 /// AVX-512 body of running_sum_rows' batch loop: the eight rows in one register, the same
 /// operations per lane (no FMA: the products and sums round as the batch loop's). Runs from
 /// step i and returns after the first step with a lane outside the sure decisions (its bits in
@@ -357,6 +368,14 @@ inline void interleave_levels(const double* table,
     for (std::size_t r = 0; r < sum_rows; ++r) v[r] = table[in[r][j]];
     for (std::size_t r = 0; r < sum_rows; ++r) q[r] = v[r];
   }
+}
+
+/// Asks the cache for bytes [b0, b1) of each non-null row: a hint only, no effect on any
+/// result.
+inline void prefetch_rows(const std::array<const std::uint8_t*, sum_rows>& in, std::size_t b0,
+                          std::size_t b1) noexcept {
+  for (const std::uint8_t* row : in)
+    if (row != nullptr && b1 > b0) radar_extract::detail::simd::prefetch(row + b0, b1 - b0);
 }
 
 /// Row r's states from the bits of running_sum_rows: detected (1) from detected[i] bit r,

@@ -116,8 +116,16 @@ struct running_sums {
       }
     };
     // bins [from, to) into the buffer, which starts at bin `base`
+    // the next block's rows, whose bytes are fetched while this block's are read (the scan
+    // is usually not in the cache: each row's first bytes otherwise wait on memory)
+    std::array<const std::uint8_t*, rows> next_in{};
+    if constexpr (detected_power_only)
+      for (std::size_t r = 0; r < rows; ++r)
+        next_in[r] =
+            a0 + rows + r < job.scan.azimuth_count ? job.scan.row(a0 + rows + r).data() : nullptr;
     const auto make = [&](std::size_t from, std::size_t to, std::size_t base) {
       if constexpr (detected_power_only) {
+        detail::prefetch_rows(next_in, from, to);
         detail::interleave_levels(table, in, from, to, q + rows * (from - base));
       } else {
         detail::interleave_rows(rows_power, from, to, q + rows * (from - base));
