@@ -9,8 +9,18 @@ find_package(nlohmann_json QUIET)
 set(RADAR_EXTRACT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Default location of the shared real-data folder (RADAR_EXTRACT_DATA overrides at run time)")
 
+# Optimised builds compile the test binaries at -O1 instead of the build type's -O3: a third
+# to a half less compile time, the same run time of the doctest binaries (docs/design.md,
+# "CI"). The
+# programs, benchmarks and the Python module keep the build type's flags, so the library's
+# headers are still built and run at -O3 (tests/reliability, the odometry and study programs).
+set(RADAR_EXTRACT_TEST_OPTIMIZATION "-O1" CACHE STRING
+    "Optimisation flag of the test binaries in Release/RelWithDebInfo builds (empty: the build type's)")
+set(_test_optimization $<$<CONFIG:Release,RelWithDebInfo>:${RADAR_EXTRACT_TEST_OPTIMIZATION}>)
+
 add_library(radar_extract_test_main OBJECT main.cpp)
 target_link_libraries(radar_extract_test_main PUBLIC doctest::doctest)
+target_compile_options(radar_extract_test_main PRIVATE ${_test_optimization})
 
 function(radar_extract_add_test_layer layer)
   file(GLOB_RECURSE _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp")
@@ -22,6 +32,7 @@ function(radar_extract_add_test_layer layer)
   target_include_directories(${_target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${_target} PRIVATE radar_extract_test_main radar_extract::radar_extract
                                            radar_extract_warnings ${ARGN})
+  target_compile_options(${_target} PRIVATE ${_test_optimization})
   target_compile_definitions(${_target} PRIVATE
     RADAR_EXTRACT_DEFAULT_DATA_DIR="${RADAR_EXTRACT_DATA_DIR}"
     RADAR_EXTRACT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
@@ -71,6 +82,7 @@ if(OpenCV_FOUND)
   target_include_directories(radar_extract_oracle_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(radar_extract_oracle_tests PRIVATE radar_extract_test_main
                         radar_extract::radar_extract radar_extract_warnings opencv_core)
+  target_compile_options(radar_extract_oracle_tests PRIVATE ${_test_optimization})
   doctest_discover_tests(radar_extract_oracle_tests TEST_PREFIX "oracle: "
                          PROPERTIES LABELS "oracle")
 else()
@@ -83,6 +95,7 @@ if(_static_sources)
   add_library(radar_extract_static_checks OBJECT ${_static_sources})
   target_link_libraries(radar_extract_static_checks PRIVATE radar_extract::radar_extract
                                                             radar_extract_warnings ${_common_libs})
+  target_compile_options(radar_extract_static_checks PRIVATE ${_test_optimization})
 endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/package/CMakeLists.txt)
