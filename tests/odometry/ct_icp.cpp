@@ -88,9 +88,23 @@ TEST_CASE("ct_icp: noise-free synthetic scan with known motion is recovered to 1
   const std::int64_t stamp = t0 + scan_us / 2;  // Boreas-style mid-scan stamp
   const point_cloud cloud = observe(world, t0, stamp, truth);
   REQUIRE(cloud.size() > 500);
-  for (auto mode : {interpolation::gp, interpolation::constant_velocity}) {
+  // Constant motion is in every trajectory family: with inner knots, and with the window
+  // ending mid-sweep (the later azimuths extrapolated from its end knot) too.
+  struct variant {
+    interpolation mode;
+    int knots;
+    double end_fraction;
+  };
+  for (const variant var :
+       {variant{interpolation::gp, 1, 1.0}, variant{interpolation::constant_velocity, 1, 1.0},
+        variant{interpolation::gp, 3, 1.0}, variant{interpolation::gp, 1, 0.5},
+        variant{interpolation::gp, 2, 0.75}}) {
+    CAPTURE(var.knots);
+    CAPTURE(var.end_fraction);
     auto s = exact_settings();
-    s.prior.mode = mode;
+    s.prior.mode = var.mode;
+    s.prior.knots_per_scan = var.knots;
+    s.prior.end_knot_fraction = var.end_fraction;
     ct_icp icp(s);
     // Start from a wrong velocity: the scan itself must correct it.
     icp.start(t0, to_se2(pose0), Eigen::Vector3d(11.5, 0.0, 0.35), world);
@@ -134,6 +148,42 @@ TEST_CASE("ct_icp: a sequence from the first scan tracks constant motion; compen
   MESSAGE("worst position error with compensation " << err_on << " m, without " << err_off);
   CHECK(err_on < 0.05);
   CHECK(err_off > 2.0 * err_on);
+}
+
+TEST_CASE("ct_icp: inner knots follow a yaw rate that changes within the sweep") {
+  // Yaw rate 0.3 + 1.2 sin(2 pi t / scan) rad/s at 10 m/s forward: one window's cubic cannot
+  // follow a full period, knots every quarter sweep can. The truth is integrated in 25 us
+  // steps (every azimuth time is a multiple of it).
+  const auto world = jittered_grid(3.0, 70.0, 21);
+  constexpr std::int64_t step_us = 25;
+  std::vector<vec3<double>> table(1);
+  table[0] = vec3<double>::Zero();
+  for (std::int64_t t = 0; t < scan_us; t += step_us) {
+    const double mid = 1e-6 * (static_cast<double>(t) + 0.5 * step_us);
+    const double yaw_rate = 0.3 + 1.2 * std::sin(2 * std::numbers::pi * mid / (1e-6 * scan_us));
+    table.push_back(cv_extrapolate_pose<double>(table.back(), vec3<double>(10.0, 0.0, yaw_rate),
+                                                1e-6 * step_us));
+  }
+  auto truth = [&](std::int64_t t) {
+    return table[static_cast<std::size_t>(std::clamp<std::int64_t>(t, 0, scan_us) / step_us)];
+  };
+  const std::int64_t stamp = (scan_us * 3) / 4;
+  const point_cloud cloud = observe(world, 0, stamp, truth);
+  double err[2] = {0.0, 0.0};
+  for (int variant = 0; variant < 2; ++variant) {
+    auto s = exact_settings();
+    s.prior.knots_per_scan = variant == 0 ? 1 : 4;
+    s.prior.qc[2] = 10.0;  // the points, not the prior, decide the yaw rate's course
+    ct_icp icp(s);
+    icp.start(0, to_se2(vec3<double>::Zero()), Eigen::Vector3d(10.0, 0.0, 0.3), world);
+    const scan_result r = icp.register_cloud(cloud);
+    const vec3<double> d = se2_between<double>(truth(stamp), to_vec(r.pose));
+    err[variant] = d.head<2>().norm() + 10.0 * std::abs(d[2]);  // m + rad at 10 m
+    CHECK(r.matches > 500);
+  }
+  MESSAGE("pose error at 3/4 sweep: 1 knot " << err[0] << ", 4 knots " << err[1]);
+  CHECK(err[1] < 0.05);
+  CHECK(err[1] < 0.25 * err[0]);
 }
 
 TEST_CASE("ct_icp: without compensation an Oxford-stamped scan still corrects the twist") {
@@ -332,6 +382,19 @@ TEST_CASE("ct_icp: bad settings are input errors") {
   CHECK_THROWS_AS(ct_icp{s}, input_error);
   s = {};
   s.prior.previous_pose_sigma[0] = 0.0;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s = {};
+  s.prior.knots_per_scan = 0;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s = {};
+  s.prior.end_knot_fraction = 0.0;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s.prior.end_knot_fraction = 1.5;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s = {};
+  // The carried marginal is knot k1's given knot k alone.
+  s.prior.marginalize_previous = true;
+  s.prior.knots_per_scan = 2;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
 }
 

@@ -88,7 +88,7 @@ class ct_icp {
 
     if (!prev_) {
       // First scan: the origin; the scan's motion is unknown, so it enters the map as is.
-      const std::int64_t t_end = std::max(cloud.scan_timestamp_us, prep.t_max);
+      const std::int64_t t_end = end_knot_time(cloud, prep);
       prev_ = knot{t_end, vec3<double>::Zero(), vec3<double>::Zero()};
       first_ = prep;
       first_t_scan_ = cloud.scan_timestamp_us;
@@ -107,7 +107,7 @@ class ct_icp {
       throw input_error("ct_icp::register_cloud: scan_timestamp_us",
                         "time went backwards (" + std::to_string(cloud.scan_timestamp_us) +
                             " after a scan ending at " + std::to_string(prev_->t_us) + ")");
-    const std::int64_t t_end = std::max({cloud.scan_timestamp_us, prep.t_max, prev_->t_us + 1});
+    const std::int64_t t_end = std::max(end_knot_time(cloud, prep), prev_->t_us + 1);
     window w;
     if (scans_ == 1 && s_.prior.bootstrap) {
       // The first scan entered the map distorted by its unknown motion. Scan 2 is distorted
@@ -169,11 +169,9 @@ class ct_icp {
     if (w.marginal && w.status == scan_status::ok) marginal_ = w.marginal;
 
     // The pose and twist at the scan's own timestamp.
-    const double dt = 1e-6 * static_cast<double>(t_end - prev_->t_us);
-    const window_time at_scan = window_time::at(
-        1e-6 * static_cast<double>(cloud.scan_timestamp_us - prev_->t_us), dt, s_.prior.mode);
-    const vec3<double> pose = at_scan.pose<double>(w.pose0, w.vel0, w.pose1, w.vel1);
-    const vec3<double> vel = detail::velocity_at(at_scan, w.pose0, w.vel0, w.pose1, w.vel1);
+    const detail::segment_time at_scan = detail::locate(w, cloud.scan_timestamp_us, s_.prior.mode);
+    const vec3<double> pose = detail::pose_at(w, at_scan);
+    const vec3<double> vel = detail::velocity_at(w, at_scan);
     out.pose = to_se2(pose);
     out.pose3 = out.pose.to_se3();
     out.velocity = vel;
@@ -269,6 +267,13 @@ class ct_icp {
     return sum / static_cast<double>(recent_points_.size());
   }
 
+  /// The time of the scan's end knot (`end_knot_fraction`).
+  [[nodiscard]] std::int64_t end_knot_time(const point_cloud& cloud, const prepared& prep) const {
+    const double f = s_.prior.end_knot_fraction;
+    if (f >= 1.0 || prep.q.empty()) return std::max(cloud.scan_timestamp_us, prep.t_max);
+    return prep.t_min + std::llround(f * static_cast<double>(prep.t_max - prep.t_min));
+  }
+
   /// Knot k's prior for a regular window.
   [[nodiscard]] start_prior next_start() const {
     start_prior sp;
@@ -294,11 +299,24 @@ class ct_icp {
     w.vel1 = k0.vel;
     w.pose1 = cv_extrapolate_pose<double>(k0.pose, k0.vel, dt);  // constant-velocity guess
     const vec3<double> pred_pose = w.pose1;
+    // Inner knots evenly spaced in time, started at constant velocity (none if the window is
+    // too short to hold them 1 ms apart).
+    const auto segments = static_cast<std::int64_t>(s_.prior.knots_per_scan);
+    if (segments > 1 && t1 - k0.t_us >= 1000 * segments) {
+      for (std::int64_t j = 1; j < segments; ++j) {
+        const std::int64_t tj = k0.t_us + (t1 - k0.t_us) * j / segments;
+        w.inner.push_back(knot{
+            tj,
+            cv_extrapolate_pose<double>(k0.pose, k0.vel, 1e-6 * static_cast<double>(tj - k0.t_us)),
+            k0.vel});
+      }
+    }
     auto fall_back = [&](scan_status why) {
       w.pose0 = k0.pose;
       w.pose1 = pred_pose;
       w.vel0 = k0.vel;
       w.vel1 = k0.vel;
+      w.inner.clear();  // two knots at one twist: constant velocity, as predicted
       w.fallback = true;
       w.converged = false;
       w.status = w.status | why;
@@ -310,10 +328,10 @@ class ct_icp {
       return w;
     }
     const std::size_t groups = prep.group_t.size();
-    std::vector<window_time> when(groups);
+    const std::size_t knots = w.inner.size() + 2;
+    std::vector<detail::segment_time> when(groups);
     for (std::size_t g = 0; g < groups; ++g)
-      when[g] =
-          window_time::at(1e-6 * static_cast<double>(prep.group_t[g] - k0.t_us), dt, s_.prior.mode);
+      when[g] = detail::locate(w, prep.group_t[g], s_.prior.mode);
 
     ceres::Solver::Options options;
     options.linear_solver_type = ceres::DENSE_QR;
@@ -330,14 +348,15 @@ class ct_icp {
       auto ta = clock::now();
       std::size_t count = 0, inliers = 0;
       matched_map.clear();
-      auto cost = std::make_unique<scan_points_cost>();
+      // One cost per segment between two consecutive knots.
+      std::vector<std::unique_ptr<scan_points_cost>> costs(knots - 1);
+      for (auto& c : costs) c = std::make_unique<scan_points_cost>();
       for (std::size_t g = 0; g < groups; ++g) {
         matches.clear();
-        const vec3<double> pose = when[g].pose<double>(w.pose0, w.vel0, w.pose1, w.vel1);
-        const vec3<double> vel =
-            s_.association.doppler_beta == 0.0
-                ? vec3<double>::Zero()
-                : detail::velocity_at(when[g], w.pose0, w.vel0, w.pose1, w.vel1);
+        const vec3<double> pose = detail::pose_at(w, when[g]);
+        const vec3<double> vel = s_.association.doppler_beta == 0.0
+                                     ? vec3<double>::Zero()
+                                     : detail::velocity_at(w, when[g]);
         const double c = std::cos(pose[2]), s = std::sin(pose[2]);
         for (std::size_t i = prep.group_begin[g]; i < prep.group_begin[g + 1]; ++i) {
           const Eigen::Vector2d q = detail::corrected(prep, i, vel, s_.association.doppler_beta);
@@ -351,7 +370,7 @@ class ct_icp {
           ++count;
           if (nb->distance_sq < inlier_sq) ++inliers;
         }
-        cost->add_azimuth(when[g], matches);
+        costs[when[g].segment]->add_azimuth(when[g].when, matches);
       }
       times.association_ms += ms_since(ta);
       w.matches = count;
@@ -363,15 +382,28 @@ class ct_icp {
         return w;
       }
 
-      // Solve: WNOA prior + weak prior on knot k's twist + one cost per matched azimuth.
+      // Solve: WNOA priors between the knots + weak prior on knot k's twist + the points'
+      // cost of each segment.
       auto ts = clock::now();
-      double p0[3] = {w.pose0[0], w.pose0[1], w.pose0[2]};
-      double v0[3] = {w.vel0[0], w.vel0[1], w.vel0[2]};
-      double p1[3] = {w.pose1[0], w.pose1[1], w.pose1[2]};
-      double v1[3] = {w.vel1[0], w.vel1[1], w.vel1[2]};
+      std::vector<std::array<double, 3>> kp(knots), kv(knots);
+      std::vector<std::int64_t> kt(knots);
+      for (std::size_t j = 0; j < knots; ++j) {
+        const knot kj = detail::knot_of(w, j);
+        kt[j] = kj.t_us;
+        kp[j] = {kj.pose[0], kj.pose[1], kj.pose[2]};
+        kv[j] = {kj.vel[0], kj.vel[1], kj.vel[2]};
+      }
+      double* p0 = kp.front().data();
+      double* v0 = kv.front().data();
+      double* p1 = kp.back().data();
+      double* v1 = kv.back().data();
       {
         ceres::Problem problem;
-        problem.AddResidualBlock(wnoa_prior::make_cost(dt, s_.prior.qc), nullptr, p0, v0, p1, v1);
+        for (std::size_t j = 0; j + 1 < knots; ++j)
+          problem.AddResidualBlock(
+              wnoa_prior::make_cost(knots == 2 ? dt : 1e-6 * static_cast<double>(kt[j + 1] - kt[j]),
+                                    s_.prior.qc),
+              nullptr, kp[j].data(), kv[j].data(), kp[j + 1].data(), kv[j + 1].data());
         const bool p0_locked = !start.sqrt_info && !start.pose_free;
         if (start.sqrt_info)
           problem.AddResidualBlock(knot_prior::make_cost(k0.pose, k0.vel, *start.sqrt_info),
@@ -383,24 +415,33 @@ class ct_icp {
         problem.AddResidualBlock(velocity_prior::make_cost({k0.vel[0], k0.vel[1], k0.vel[2]},
                                                            s_.prior.velocity_prior_sigma),
                                  nullptr, v0);
-        problem.AddResidualBlock(new normal_equations_cost<scan_points_cost>(std::move(cost)),
-                                 nullptr, p0, v0, p1, v1);
+        for (std::size_t j = 0; j + 1 < knots; ++j)
+          if (costs[j]->size() > 0)
+            problem.AddResidualBlock(
+                new normal_equations_cost<scan_points_cost>(std::move(costs[j])), nullptr,
+                kp[j].data(), kv[j].data(), kp[j + 1].data(), kv[j + 1].data());
         ceres::Solver::Summary summary;
         ceres::Solve(options, &problem, &summary);
         times.solve_ms += ms_since(ts);
-        const vec3<double> np0(p0[0], p0[1], p0[2]);
-        const vec3<double> np1(p1[0], p1[1], p1[2]), nv0(v0[0], v0[1], v0[2]),
-            nv1(v1[0], v1[1], v1[2]);
-        if (!summary.IsSolutionUsable() || !np0.allFinite() || !np1.allFinite() ||
-            !nv0.allFinite() || !nv1.allFinite()) {
+        bool finite = true;
+        for (std::size_t j = 0; j < knots; ++j)
+          finite = finite && std::isfinite(kp[j][0]) && std::isfinite(kp[j][1]) &&
+                   std::isfinite(kp[j][2]) && std::isfinite(kv[j][0]) && std::isfinite(kv[j][1]) &&
+                   std::isfinite(kv[j][2]);
+        if (!summary.IsSolutionUsable() || !finite) {
           fall_back(scan_status::diverged);
           return w;
         }
+        const vec3<double> np1(p1[0], p1[1], p1[2]);
         const vec3<double> step = se2_between<double>(w.pose1, np1);
-        w.pose0 = np0;
+        w.pose0 = vec3<double>(p0[0], p0[1], p0[2]);
         w.pose1 = np1;
-        w.vel0 = nv0;
-        w.vel1 = nv1;
+        w.vel0 = vec3<double>(v0[0], v0[1], v0[2]);
+        w.vel1 = vec3<double>(v1[0], v1[1], v1[2]);
+        for (std::size_t j = 1; j + 1 < knots; ++j) {
+          w.inner[j - 1].pose = vec3<double>(kp[j][0], kp[j][1], kp[j][2]);
+          w.inner[j - 1].vel = vec3<double>(kv[j][0], kv[j][1], kv[j][2]);
+        }
         const bool done = it >= s_.termination.min_iterations &&
                           step.head<2>().norm() < s_.termination.converge_translation_m &&
                           std::abs(wrap(step[2])) < s_.termination.converge_rotation_rad;
@@ -416,7 +457,9 @@ class ct_icp {
       }
     }
     if ((s_.fallback.gate_reset_after == 0 || fallbacks_in_row_ < s_.fallback.gate_reset_after) &&
-        (jumped(w.vel1, k0.vel) || jumped(w.vel0, k0.vel))) {
+        (jumped(w.vel1, k0.vel) || jumped(w.vel0, k0.vel) ||
+         std::any_of(w.inner.begin(), w.inner.end(),
+                     [&](const knot& kj) { return jumped(kj.vel, k0.vel); }))) {
       fall_back(scan_status::diverged);
       return w;
     }

@@ -52,6 +52,9 @@ inline void check_degeneracy(const std::vector<Eigen::Vector2d>& matched_map,
     const Eigen::Vector2d dv = v->head<2>() - pred_vel.head<2>();
     v->head<2>() -= dv.dot(weak_body) * weak_body;
   }
+  // Inner knots were solved with the unobserved direction free: the corrected ends alone
+  // carry the trajectory.
+  w.inner.clear();
   w.status = w.status | scan_status::degenerate;
 }
 

@@ -55,15 +55,12 @@ inline void update_map(voxel_submap& map, const prepared& prep, const knot& k0, 
   std::vector<Eigen::Vector2d> world;
   world.reserve(prep.q.size());
   const bool as_is = (w.t1 == 0 && w.t0 == 0);
-  const double dt = as_is ? 1.0 : std::max(1e-9, 1e-6 * static_cast<double>(w.t1 - w.t0));
   for (std::size_t g = 0; g + 1 < prep.group_begin.size(); ++g) {
     vec3<double> pose = k0.pose, vel = vec3<double>::Zero();
     if (!as_is) {
-      const window_time wt = window_time::at(1e-6 * static_cast<double>(prep.group_t[g] - w.t0), dt,
-                                             settings.prior.mode);
-      pose = wt.pose<double>(w.pose0, w.vel0, w.pose1, w.vel1);
-      if (settings.association.doppler_beta != 0.0)
-        vel = velocity_at(wt, w.pose0, w.vel0, w.pose1, w.vel1);
+      const segment_time st = locate(w, prep.group_t[g], settings.prior.mode);
+      pose = pose_at(w, st);
+      if (settings.association.doppler_beta != 0.0) vel = velocity_at(w, st);
     }
     const double c = std::cos(pose[2]), s = std::sin(pose[2]);
     for (std::size_t i = prep.group_begin[g]; i < prep.group_begin[g + 1]; ++i) {

@@ -21,6 +21,16 @@ struct prior_settings {
   /// enough to carry the velocity from scan to scan (a loose one, 5 / 5 / 1, let the twist
   /// be re-guessed from each scan alone: 5.9 % KITTI drift on sim-F2 instead of 1.2 %).
   std::array<double, 3> velocity_prior_sigma = {0.3, 0.3, 0.05};
+  /// Trajectory segments per scan: 1 = knot k and knot k1 only; n > 1 adds n - 1 knots
+  /// evenly spaced in time between them, each with its own pose and twist under the same
+  /// WNOA prior (more freedom within the sweep; docs/odometry.md, session 11).
+  int knots_per_scan = 1;
+  static constexpr int max_knots_per_scan = 16;
+  /// Where in the sweep the window ends (knot k1, the next window's knot k): the fraction of
+  /// the span from the scan's earliest to its latest point time. 1 = the latest point (or the
+  /// scan stamp, if later); below 1 the later points are extrapolated from knot k1 at
+  /// constant velocity (docs/odometry.md, session 11).
+  double end_knot_fraction = 1.0;
   /// true: knot k's pose is locked (vtr3 2023); false: free under a prior of
   /// `previous_pose_sigma` around the previous window's estimate, so this scan's points can
   /// still refine it (matters when the scan stamp is the first azimuth, as on Oxford).
@@ -54,6 +64,12 @@ struct prior_settings {
                            &s::velocity_prior_sigma, {0, 1}, positive),
         array_parameter<s>("velocity_prior_sigma_yaw", "prior on knot k's yaw rate (rad/s)",
                            &s::velocity_prior_sigma, {2}, positive),
+        count_parameter<s>("knots_per_scan",
+                           "trajectory segments per scan (n - 1 knots inside the sweep)",
+                           &s::knots_per_scan, {.min = 1, .max = max_knots_per_scan}),
+        real_parameter<s>("end_knot_fraction",
+                          "where in the sweep the window ends (1 = the latest point)",
+                          &s::end_knot_fraction, {.min = 0.0, .max = 1.0, .min_open = true}),
         flag_parameter<s>("lock_previous_pose", "knot k's pose locked (else under a prior)",
                           &s::lock_previous_pose),
         array_parameter<s>("previous_pose_sigma_xy", "that prior's x and y sigma (m)",

@@ -31,7 +31,8 @@ struct prepared {
   std::vector<float> intensity;          ///< per point (map insertion order)
   std::vector<std::int64_t> group_t;     ///< per group: time
   std::vector<std::size_t> group_begin;  ///< per group: first point; size groups+1
-  std::int64_t t_max = 0;
+  std::int64_t t_max = 0;                ///< latest point time (or the scan stamp, if later)
+  std::int64_t t_min = 0;  ///< earliest point time (the scan stamp if there is no point)
 };
 
 /// @brief A scan's points within the range filter, sorted and grouped by azimuth time (one
@@ -88,6 +89,7 @@ struct prepared {
   });
   prepared out;
   out.t_max = t_scan;
+  out.t_min = pts.empty() ? t_scan : pts.front()->timestamp_us;
   out.q.reserve(pts.size());
   out.ray.reserve(pts.size());
   out.intensity.reserve(pts.size());
@@ -98,6 +100,7 @@ struct prepared {
     out.intensity.push_back(pts[i]->intensity);
     const std::int64_t t = time_of(pts[i]);
     out.t_max = std::max(out.t_max, pts[i]->timestamp_us);
+    out.t_min = std::min(out.t_min, pts[i]->timestamp_us);
     if (out.group_t.empty() || out.group_t.back() != t) {
       out.group_t.push_back(t);
       out.group_begin.push_back(i);

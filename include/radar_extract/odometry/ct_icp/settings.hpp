@@ -57,6 +57,10 @@ struct ct_icp_settings {
                                       a::max_pair_distance_voxels * map.voxel_size_m)});
     if (!(association.max_range_m > association.min_range_m))
       throw input_error(prefix + "min_range_m/max_range_m", "need 0 <= min < max");
+    // The carried marginal is of knot k1 given knot k only (detail::marginalize).
+    if (prior.marginalize_previous && prior.knots_per_scan > 1)
+      throw input_error(prefix + "marginalize_previous/knots_per_scan",
+                        "the sliding window needs knots_per_scan = 1");
     if (termination.max_iterations < termination.min_iterations)
       throw input_error(prefix + "min_iterations/max_iterations", "need 1 <= min <= max");
   }
