@@ -94,17 +94,20 @@ TEST_CASE("ct_icp: noise-free synthetic scan with known motion is recovered to 1
     interpolation mode;
     int knots;
     double end_fraction;
+    bool centre_stamp;
   };
   for (const variant var :
-       {variant{interpolation::gp, 1, 1.0}, variant{interpolation::constant_velocity, 1, 1.0},
-        variant{interpolation::gp, 3, 1.0}, variant{interpolation::gp, 1, 0.5},
-        variant{interpolation::gp, 2, 0.75}}) {
+       {variant{interpolation::gp, 1, 1.0, false},
+        variant{interpolation::constant_velocity, 1, 1.0, false},
+        variant{interpolation::gp, 3, 1.0, false}, variant{interpolation::gp, 1, 0.5, false},
+        variant{interpolation::gp, 2, 0.75, false}, variant{interpolation::gp, 1, 1.0, true}}) {
     CAPTURE(var.knots);
     CAPTURE(var.end_fraction);
     auto s = exact_settings();
     s.prior.mode = var.mode;
     s.prior.knots_per_scan = var.knots;
     s.prior.end_knot_fraction = var.end_fraction;
+    s.prior.end_knot_centres_stamp = var.centre_stamp;
     ct_icp icp(s);
     // Start from a wrong velocity: the scan itself must correct it.
     icp.start(t0, to_se2(pose0), Eigen::Vector3d(11.5, 0.0, 0.35), world);
@@ -223,12 +226,16 @@ TEST_CASE("ct_icp: the sliding-window and dense-map options track the same motio
   auto truth = [&](std::int64_t t) {
     return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t));
   };
-  for (int variant = 0; variant < 3; ++variant) {
+  // 0 sliding window, 1 dense map, 2 sliding window with a free bootstrap start, 3 the end
+  // knot half a sweep after the (first-azimuth) stamp, 4 three knots per scan.
+  for (int variant = 0; variant < 5; ++variant) {
     ct_icp::settings s;
     s.association.initial_search_m =
         4.0;  // enough for 3 m per scan, and a quarter of the default's cost
-    s.prior.marginalize_previous = variant != 1;
+    s.prior.marginalize_previous = variant == 0 || variant == 2;
     s.prior.bootstrap_free_start = variant == 2;
+    s.prior.end_knot_centres_stamp = variant == 3;
+    s.prior.knots_per_scan = variant == 4 ? 3 : 1;
     if (variant == 1) {
       s.map.max_points_per_voxel = 5;
       s.map.min_point_spacing_m = 0.25;
@@ -390,6 +397,9 @@ TEST_CASE("ct_icp: bad settings are input errors") {
   s.prior.end_knot_fraction = 0.0;
   CHECK_THROWS_AS(ct_icp{s}, input_error);
   s.prior.end_knot_fraction = 1.5;
+  CHECK_THROWS_AS(ct_icp{s}, input_error);
+  s.prior.end_knot_fraction = 0.5;
+  s.prior.end_knot_centres_stamp = true;  // two placements of one knot
   CHECK_THROWS_AS(ct_icp{s}, input_error);
   s = {};
   // The carried marginal is knot k1's given knot k alone.

@@ -267,8 +267,10 @@ class ct_icp {
     return sum / static_cast<double>(recent_points_.size());
   }
 
-  /// The time of the scan's end knot (`end_knot_fraction`).
+  /// The time of the scan's end knot (`end_knot_centres_stamp`, `end_knot_fraction`).
   [[nodiscard]] std::int64_t end_knot_time(const point_cloud& cloud, const prepared& prep) const {
+    if (s_.prior.end_knot_centres_stamp && !prep.q.empty())
+      return cloud.scan_timestamp_us + (prep.t_max - prep.t_min) / 2;
     const double f = s_.prior.end_knot_fraction;
     if (f >= 1.0 || prep.q.empty()) return std::max(cloud.scan_timestamp_us, prep.t_max);
     return prep.t_min + std::llround(f * static_cast<double>(prep.t_max - prep.t_min));
