@@ -101,6 +101,9 @@ TEST_CASE("ct_icp: noise-free synthetic scan with known motion is recovered to 1
         variant{interpolation::constant_velocity, 1, 1.0, false},
         variant{interpolation::gp, 3, 1.0, false}, variant{interpolation::gp, 1, 0.5, false},
         variant{interpolation::gp, 2, 0.75, false}, variant{interpolation::gp, 1, 1.0, true}}) {
+#ifndef NDEBUG
+    if (var.end_fraction < 1.0) continue;  // sanitizer runs: the Release build covers these
+#endif
     CAPTURE(var.knots);
     CAPTURE(var.end_fraction);
     auto s = exact_settings();
@@ -157,7 +160,11 @@ TEST_CASE("ct_icp: inner knots follow a yaw rate that changes within the sweep")
   // Yaw rate 0.3 + 1.2 sin(2 pi t / scan) rad/s at 10 m/s forward: one window's cubic cannot
   // follow a full period, knots every quarter sweep can. The truth is integrated in 25 us
   // steps (every azimuth time is a multiple of it).
+#ifdef NDEBUG
   const auto world = jittered_grid(3.0, 70.0, 21);
+#else
+  const auto world = jittered_grid(5.0, 70.0, 21);  // fewer points in sanitizer runs
+#endif
   constexpr std::int64_t step_us = 25;
   std::vector<vec3<double>> table(1);
   table[0] = vec3<double>::Zero();
@@ -177,6 +184,9 @@ TEST_CASE("ct_icp: inner knots follow a yaw rate that changes within the sweep")
     auto s = exact_settings();
     s.prior.knots_per_scan = variant == 0 ? 1 : 4;
     s.prior.qc[2] = 10.0;  // the points, not the prior, decide the yaw rate's course
+    s.termination.converge_translation_m = 1e-5;
+    s.termination.converge_rotation_rad = 1e-6;
+    s.termination.solver_iterations = 10;
     ct_icp icp(s);
     icp.start(0, to_se2(vec3<double>::Zero()), Eigen::Vector3d(10.0, 0.0, 0.3), world);
     const scan_result r = icp.register_cloud(cloud);
