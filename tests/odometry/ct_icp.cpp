@@ -238,7 +238,12 @@ TEST_CASE("ct_icp: the sliding-window and dense-map options track the same motio
   };
   // 0 sliding window, 1 dense map, 2 sliding window with a free bootstrap start, 3 the end
   // knot half a sweep after the (first-azimuth) stamp, 4 three knots per scan.
-  for (int variant = 0; variant < 5; ++variant) {
+#ifdef NDEBUG
+  constexpr int variants = 5;
+#else
+  constexpr int variants = 3;  // sanitizer runs: the Release build covers 3 and 4
+#endif
+  for (int variant = 0; variant < variants; ++variant) {
     ct_icp::settings s;
     s.association.initial_search_m =
         4.0;  // enough for 3 m per scan, and a quarter of the default's cost
