@@ -115,7 +115,6 @@ struct running_sums {
         return p[r][j];
       }
     };
-    // bins [from, to) into the buffer, which starts at bin `base`
     // the next block's rows, whose bytes are fetched while this block's are read (the scan
     // is usually not in the cache: each row's first bytes otherwise wait on memory)
     std::array<const std::uint8_t*, rows> next_in{};
@@ -123,6 +122,7 @@ struct running_sums {
       for (std::size_t r = 0; r < rows; ++r)
         next_in[r] =
             a0 + rows + r < job.scan.azimuth_count ? job.scan.row(a0 + rows + r).data() : nullptr;
+    // bins [from, to) into the buffer, which starts at bin `base`
     const auto make = [&](std::size_t from, std::size_t to, std::size_t base) {
       if constexpr (detected_power_only) {
         detail::prefetch_rows(next_in, from, to);
