@@ -11,9 +11,9 @@ set(RADAR_EXTRACT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 
 # Optimised builds compile the test binaries at -O1 instead of the build type's -O3: a third
 # to a half less compile time, the same run time of the doctest binaries (docs/design.md,
-# "CI"). The
-# programs, benchmarks and the Python module keep the build type's flags, so the library's
-# headers are still built and run at -O3 (tests/reliability, the odometry and study programs).
+# "CI"). The programs, benchmarks and the Python module keep the build type's flags, so the
+# library's headers are still built and run at -O3 (tests/reliability, the odometry and study
+# programs).
 set(RADAR_EXTRACT_TEST_OPTIMIZATION "-O1" CACHE STRING
     "Optimisation flag of the test binaries in Release/RelWithDebInfo builds (empty: the build type's)")
 set(_test_optimization $<$<CONFIG:Release,RelWithDebInfo>:${RADAR_EXTRACT_TEST_OPTIMIZATION}>)
