@@ -21,23 +21,41 @@ namespace {
 
 constexpr std::size_t rows = detail::sum_rows;
 
-// Rows of byte-law power with long flat stretches (exact ties with integer T), steps and
-// isolated peaks.
-std::array<std::vector<double>, rows> make_rows(std::size_t bins, std::uint32_t seed) {
+// The byte law of the rows below.
+const std::array<double, 256>& law_table() {
+  static const std::array<double, 256> t = [] {
+    std::array<double, 256> v{};
+    for (int b = 0; b < 256; ++b) v[static_cast<std::size_t>(b)] = std::pow(10.0, b / 20.0);
+    return v;
+  }();
+  return t;
+}
+
+// Rows of bytes with long flat stretches (exact ties with integer T), steps and isolated peaks.
+std::array<std::vector<std::uint8_t>, rows> make_bytes(std::size_t bins, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> byte(0, 255);
   std::uniform_int_distribution<int> kind(0, 9);
-  std::array<std::vector<double>, rows> p;
-  for (auto& row : p) {
+  std::array<std::vector<std::uint8_t>, rows> levels;
+  for (auto& row : levels) {
     row.resize(bins);
     int level = byte(rng);
     for (std::size_t j = 0; j < bins; ++j) {
       const int k = kind(rng);
       if (k == 0) level = byte(rng);                                        // a step
       const int b = k == 1 ? std::min(255, level + byte(rng) / 4) : level;  // a peak
-      row[j] = std::pow(10.0, b / 20.0);
+      row[j] = static_cast<std::uint8_t>(b);
     }
   }
+  return levels;
+}
+
+// Their power through the law.
+std::array<std::vector<double>, rows> power_of(
+    const std::array<std::vector<std::uint8_t>, rows>& levels) {
+  std::array<std::vector<double>, rows> p;
+  for (std::size_t r = 0; r < rows; ++r)
+    for (const std::uint8_t b : levels[r]) p[r].push_back(law_table()[b]);
   return p;
 }
 
@@ -90,7 +108,8 @@ template <cfar::half_sums Combine>
 void check(const setup& s, std::size_t halves, std::uint32_t seed) {
   const auto divisor = static_cast<double>(halves * s.cells);  // 2N (CA) or N (GO, SO)
   const std::size_t bins = 700;
-  const auto p = make_rows(bins, seed);
+  const auto levels = make_bytes(bins, seed);
+  const auto p = power_of(levels);
   const std::size_t reach = s.guard + s.cells;
   const std::size_t first = reach + 1 + 3;
   const std::size_t last = bins - reach - 5;
@@ -104,11 +123,27 @@ void check(const setup& s, std::size_t halves, std::uint32_t seed) {
                                                              {simd::path::vector, true},
                                                              {simd::path::best, false},
                                                              {simd::path::best, true}}};
-  for (const auto& variant : variants) {
+  // Without pending bins, and with the bins from `made` on made from the bytes by the call
+  // (the first step reads up to bin first + reach; the kernel makes one bin per step).
+  const std::size_t made = first + reach;
+  for (const auto& [variant, pending] :
+       {std::pair{variants[0], false}, std::pair{variants[1], false}, std::pair{variants[2], false},
+        std::pair{variants[3], false}, std::pair{variants[0], true}, std::pair{variants[1], true},
+        std::pair{variants[2], true}, std::pair{variants[3], true}}) {
     const simd::path path = variant.first;
     const bool avx512 = variant.second;
     CAPTURE(static_cast<int>(path));
     CAPTURE(avx512);
+    CAPTURE(pending);
+    std::vector<double> q_in = q;
+    detail::pending_levels later;
+    if (pending) {
+      std::fill(q_in.begin() + static_cast<std::ptrdiff_t>(rows * made), q_in.end(), -1.0);
+      later.table = law_table().data();
+      for (std::size_t r = 0; r < rows; ++r) later.src[r] = levels[r].data() + made;
+      later.dst = q_in.data() + rows * made;
+      later.count = bins - made;
+    }
     std::array<double, rows> lag{};
     std::array<double, rows> lead{};
     for (std::size_t r = 0; r < rows; ++r) {
@@ -132,14 +167,15 @@ void check(const setup& s, std::size_t halves, std::uint32_t seed) {
     };
     constexpr bool skip = true;
     if (s.rule.skip_below_offset) {
-      detail::running_sum_rows<Combine, skip>(q.data() + rows * first, last - first, form, lag,
+      detail::running_sum_rows<Combine, skip>(q_in.data() + rows * first, last - first, form, lag,
                                               lead, masks.detected.data(), masks.skipped.data(),
-                                              exact, path, avx512);
+                                              exact, path, avx512, later);
     } else {
-      detail::running_sum_rows<Combine, !skip>(q.data() + rows * first, last - first, form, lag,
+      detail::running_sum_rows<Combine, !skip>(q_in.data() + rows * first, last - first, form, lag,
                                                lead, masks.detected.data(), masks.skipped.data(),
-                                               exact, path, avx512);
+                                               exact, path, avx512, later);
     }
+    REQUIRE(q_in == q);  // every pending bin made, as the law gives it
     std::size_t detected = 0;
     for (std::size_t i = 0; i < masks.detected.size(); ++i) {
       CAPTURE(i);

@@ -53,6 +53,61 @@ struct sum_rows_form {
   double offset = 0.0;  ///< b
 };
 
+/// Bins of the interleaved power still to be made from 8-bit rows while the kernel runs: bin k
+/// (k < count) goes to `dst + sum_rows * k`, row r's power `table[src[r][k]]`. The kernel makes
+/// one bin per step, before that step's reads, so the conversion's loads and stores fill the
+/// slots that the sums' serial chains leave idle; the caller makes the first bins so that each
+/// stays ahead of the reads (docs/performance.md, "CA family: the power made in the kernel").
+struct pending_levels {
+  const double* table = nullptr;
+  std::array<const std::uint8_t*, sum_rows> src{};
+  double* dst = nullptr;
+  std::size_t count = 0;
+  std::size_t done = 0;  ///< bins made so far
+};
+
+/// d[r] = table[src[r][k]] for the rows r: one interleaved bin.
+inline void make_level_bin(const double* table,
+                           const std::array<const std::uint8_t*, sum_rows>& src, std::size_t k,
+                           double* d) noexcept {
+  std::array<double, sum_rows> v;  // all loads of the bin before its stores
+  for (std::size_t r = 0; r < sum_rows; ++r) v[r] = table[src[r][k]];
+  for (std::size_t r = 0; r < sum_rows; ++r) d[r] = v[r];
+}
+
+/// Makes the bins of `p` not made yet.
+inline void make_pending(pending_levels& p) noexcept {
+  for (; p.done < p.count; ++p.done)
+    make_level_bin(p.table, p.src, p.done, p.dst + sum_rows * p.done);
+}
+
+/// A copy of pending_levels for the kernels' loops, kept in registers (the byte stores of the
+/// loops may alias the caller's struct, which would be re-read every step).
+struct level_cursor {
+  explicit level_cursor(const pending_levels& p) noexcept
+      : table(p.table), src(p.src), dst(p.dst), count(p.count), done(p.done) {}
+  /// Makes the next pending bin, if any.
+  void step() noexcept {
+    if (done < count) {
+      make_level_bin(table, src, done, dst + sum_rows * done);
+      ++done;
+    }
+  }
+  const double* table;
+  std::array<const std::uint8_t*, sum_rows> src;
+  double* dst;
+  std::size_t count;
+  std::size_t done;
+};
+
+/// Offsets (in doubles) of the bins entering and leaving each half sum, from the CUT's.
+struct sum_offsets {
+  std::ptrdiff_t lag_in;
+  std::ptrdiff_t lag_out;
+  std::ptrdiff_t lead_in;
+  std::ptrdiff_t lead_out;
+};
+
 /// The combination of the half sums, as the estimators' `from_sums` writes it. On x86
 /// (SSE2/AVX max/min: `a > b ? a : b`, `a < b ? a : b`) xsimd::max(lead, lag) is exactly
 /// std::max(lag, lead), NaN and signed zeros included; likewise for min.
@@ -92,24 +147,26 @@ template <half_sums Combine, class V>
 /// `unsure`, the sums stored after it) or at m.
 template <half_sums Combine, bool Skip>
 __attribute__((target("avx512f"))) inline std::size_t running_sum_rows_avx512(
-    const double* q, std::size_t i, std::size_t m, const std::ptrdiff_t* offsets,
-    const double* constants, double* lag_sums, double* lead_sums, row_bits* detected,
-    row_bits* skipped, std::uint64_t& unsure) noexcept {
+    const double* q, std::size_t i, std::size_t m, sum_offsets o, const double* constants,
+    double* lag_sums, double* lead_sums, row_bits* detected, row_bits* skipped,
+    std::uint64_t& unsure, pending_levels& pending) noexcept {
   static_assert(sum_rows == 8);
   // No lambdas here: they would not inherit the target attribute.
   const __m512d factor = _mm512_set1_pd(constants[0]);
   const __m512d offset = _mm512_set1_pd(constants[1]);
   const __m512d band = _mm512_set1_pd(constants[2]);
   const __m512d floor = _mm512_set1_pd(constants[3]);
+  level_cursor next(pending);
   __m512d lag = _mm512_loadu_pd(lag_sums);
   __m512d lead = _mm512_loadu_pd(lead_sums);
   unsure = 0;
   for (; i < m; ++i) {
+    next.step();
     const double* c = q + sum_rows * i;
-    lag = _mm512_sub_pd(_mm512_add_pd(lag, _mm512_loadu_pd(c + offsets[0])),
-                        _mm512_loadu_pd(c + offsets[1]));
-    lead = _mm512_sub_pd(_mm512_add_pd(lead, _mm512_loadu_pd(c + offsets[2])),
-                         _mm512_loadu_pd(c + offsets[3]));
+    lag = _mm512_sub_pd(_mm512_add_pd(lag, _mm512_loadu_pd(c + o.lag_in)),
+                        _mm512_loadu_pd(c + o.lag_out));
+    lead = _mm512_sub_pd(_mm512_add_pd(lead, _mm512_loadu_pd(c + o.lead_in)),
+                         _mm512_loadu_pd(c + o.lead_out));
     __m512d num;
     if constexpr (Combine == half_sums::added) {
       num = _mm512_add_pd(lag, lead);
@@ -139,6 +196,7 @@ __attribute__((target("avx512f"))) inline std::size_t running_sum_rows_avx512(
   }
   _mm512_storeu_pd(lag_sums, lag);
   _mm512_storeu_pd(lead_sums, lead);
+  pending.done = next.done;
   return i;
 }
 
@@ -146,28 +204,30 @@ __attribute__((target("avx512f"))) inline std::size_t running_sum_rows_avx512(
 /// the AVX-512 body.
 template <half_sums Combine, bool Skip>
 __attribute__((target("avx2"))) inline std::size_t running_sum_rows_avx2(
-    const double* q, std::size_t i, std::size_t m, const std::ptrdiff_t* offsets,
-    const double* constants, double* lag_sums, double* lead_sums, row_bits* detected,
-    row_bits* skipped, std::uint64_t& unsure) noexcept {
+    const double* q, std::size_t i, std::size_t m, sum_offsets o, const double* constants,
+    double* lag_sums, double* lead_sums, row_bits* detected, row_bits* skipped,
+    std::uint64_t& unsure, pending_levels& pending) noexcept {
   static_assert(sum_rows == 8);
   const __m256d factor = _mm256_set1_pd(constants[0]);
   const __m256d offset = _mm256_set1_pd(constants[1]);
   const __m256d band = _mm256_set1_pd(constants[2]);
   const __m256d floor = _mm256_set1_pd(constants[3]);
   const __m256d sign = _mm256_set1_pd(-0.0);
+  level_cursor next(pending);
   __m256d lag[2] = {_mm256_loadu_pd(lag_sums), _mm256_loadu_pd(lag_sums + 4)};
   __m256d lead[2] = {_mm256_loadu_pd(lead_sums), _mm256_loadu_pd(lead_sums + 4)};
   unsure = 0;
   for (; i < m; ++i) {
+    next.step();
     unsigned det = 0;
     unsigned sure = 0;
     unsigned below = 0;
     for (int h = 0; h < 2; ++h) {
       const double* c = q + sum_rows * i + 4 * h;
-      lag[h] = _mm256_sub_pd(_mm256_add_pd(lag[h], _mm256_loadu_pd(c + offsets[0])),
-                             _mm256_loadu_pd(c + offsets[1]));
-      lead[h] = _mm256_sub_pd(_mm256_add_pd(lead[h], _mm256_loadu_pd(c + offsets[2])),
-                              _mm256_loadu_pd(c + offsets[3]));
+      lag[h] = _mm256_sub_pd(_mm256_add_pd(lag[h], _mm256_loadu_pd(c + o.lag_in)),
+                             _mm256_loadu_pd(c + o.lag_out));
+      lead[h] = _mm256_sub_pd(_mm256_add_pd(lead[h], _mm256_loadu_pd(c + o.lead_in)),
+                              _mm256_loadu_pd(c + o.lead_out));
       __m256d num;
       if constexpr (Combine == half_sums::added) {
         num = _mm256_add_pd(lag[h], lead[h]);
@@ -201,6 +261,7 @@ __attribute__((target("avx2"))) inline std::size_t running_sum_rows_avx2(
   _mm256_storeu_pd(lag_sums + 4, lag[1]);
   _mm256_storeu_pd(lead_sums, lead[0]);
   _mm256_storeu_pd(lead_sums + 4, lead[1]);
+  pending.done = next.done;
   return i;
 }
 #endif
@@ -212,13 +273,16 @@ __attribute__((target("avx2"))) inline std::size_t running_sum_rows_avx2(
 /// skipped); without it `skipped` is not touched. `exact(i, r, lag, lead)` decides a cell
 /// within the band (its sums are passed). `path::best` runs the AVX-512 variant where the CPU
 /// has it (unless `avx512` is false: the tests' way to reach the AVX2 one), else the AVX2
-/// variant (docs/performance.md, "SIMD").
+/// variant (docs/performance.md, "SIMD"). The bins of `pending` (none by default) are made
+/// by the end: one per step by the AVX-512 and AVX2 variants, all first by the others; the
+/// caller makes sure each is made before a step reads it (count <= m, the bins before them
+/// made).
 template <half_sums Combine, bool Skip, class Exact>
 inline void running_sum_rows(
     const double* q, std::size_t m, const sum_rows_form& f, std::array<double, sum_rows>& lag,
     std::array<double, sum_rows>& lead, row_bits* detected, row_bits* skipped, Exact&& exact,
     radar_extract::detail::simd::path path = radar_extract::detail::simd::path::best,
-    bool avx512 = true) {
+    bool avx512 = true, pending_levels pending = {}) {
   namespace simd = radar_extract::detail::simd;
   constexpr auto rn = static_cast<std::ptrdiff_t>(sum_rows);
   const auto g = static_cast<std::ptrdiff_t>(f.guard);
@@ -241,6 +305,7 @@ inline void running_sum_rows(
   };
 
   if (path == simd::path::scalar) {
+    make_pending(pending);
     for (std::size_t i = 0; i < m; ++i) {
       detected[i] = 0;
       if constexpr (Skip) skipped[i] = 0;
@@ -267,23 +332,25 @@ inline void running_sum_rows(
 
 #if defined(__x86_64__) || defined(__i386__)
   if (path == simd::path::best && simd::cpu_has_avx2_fma()) {
-    const std::array<std::ptrdiff_t, 4> offsets{lag_in, lag_out, lead_in, lead_out};
+    const sum_offsets offsets{lag_in, lag_out, lead_in, lead_out};
     const std::array<double, 4> constants{f.factor, f.offset, reciprocal_band, floor};
     const bool wide = avx512 && simd::cpu_has_avx512f();
     for (std::size_t i = 0; i < m;) {
       std::uint64_t unsure = 0;
-      i = wide ? running_sum_rows_avx512<Combine, Skip>(q, i, m, offsets.data(), constants.data(),
+      i = wide ? running_sum_rows_avx512<Combine, Skip>(q, i, m, offsets, constants.data(),
                                                         lag.data(), lead.data(), detected, skipped,
-                                                        unsure)
-               : running_sum_rows_avx2<Combine, Skip>(q, i, m, offsets.data(), constants.data(),
+                                                        unsure, pending)
+               : running_sum_rows_avx2<Combine, Skip>(q, i, m, offsets, constants.data(),
                                                       lag.data(), lead.data(), detected, skipped,
-                                                      unsure);
+                                                      unsure, pending);
       for (; unsure != 0; unsure &= unsure - 1)
         record(i - 1, static_cast<std::size_t>(std::countr_zero(unsure)));
     }
+    make_pending(pending);  // (count > m)
     return;
   }
 #endif
+  make_pending(pending);
   // One row per lane: batches of 2 doubles on SSE2, 4 on AVX, 8 on AVX-512.
   using batch = std::conditional_t<(simd::lanes<double> <= sum_rows), simd::batch<double>,
                                    simd::batch128<double>>;
@@ -363,11 +430,7 @@ inline void interleave_rows(const std::array<const double*, sum_rows>& p, std::s
 inline void interleave_levels(const double* table,
                               const std::array<const std::uint8_t*, sum_rows>& in, std::size_t b0,
                               std::size_t b1, double* q) noexcept {
-  for (std::size_t j = b0; j < b1; ++j, q += sum_rows) {
-    std::array<double, sum_rows> v;  // all loads of the bin before its stores
-    for (std::size_t r = 0; r < sum_rows; ++r) v[r] = table[in[r][j]];
-    for (std::size_t r = 0; r < sum_rows; ++r) q[r] = v[r];
-  }
+  for (std::size_t j = b0; j < b1; ++j) make_level_bin(table, in, j, q + sum_rows * (j - b0));
 }
 
 /// Asks the cache for bytes [b0, b1) of each non-null row: a hint only, no effect on any

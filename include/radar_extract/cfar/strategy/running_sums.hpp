@@ -3,15 +3,16 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <span>
 #include <type_traits>
+#include <vector>
 
 #include <radar_extract/cfar/concepts.hpp>
 #include <radar_extract/cfar/detail/byte_power.hpp>
-#include <radar_extract/cfar/detail/next_marked.hpp>
 #include <radar_extract/cfar/detail/running_sum_rows.hpp>
 #include <radar_extract/cfar/detail/workspace.hpp>
 #include <radar_extract/cfar/linear_form.hpp>
@@ -93,7 +94,8 @@ struct running_sums {
     const std::size_t b1 = hi();
     const std::size_t span = 2 * (g + n) + 2;  // the bins one CUT's sums read
     const std::size_t capacity = span - 1 + chunk;
-    double* q = job.ws.z.data();  // interleaved power of bins base .., q[rows * (j - base) + r]
+    double* q = aligned_buffer(rows * (b1 - b0));  // interleaved power of bins base ..,
+                                                   // q[rows * (j - base) + r]
     std::array<double*, rows> p{};
     for (std::size_t r = 0; r < rows; ++r) p[r] = job.power(r);
     const double* table = nullptr;
@@ -122,34 +124,46 @@ struct running_sums {
       for (std::size_t r = 0; r < rows; ++r)
         next_in[r] =
             a0 + rows + r < job.scan.azimuth_count ? job.scan.row(a0 + rows + r).data() : nullptr;
-    // bins [from, to) into the buffer, which starts at bin `base`
-    const auto make = [&](std::size_t from, std::size_t to, std::size_t base) {
+    // Bins [from, to) into the buffer, which starts at bin `base`: from the bytes, those up to
+    // `ready` at once and the rest by the kernel, one per step (returned as pending), `ahead`
+    // bins before a step reads them.
+    constexpr std::size_t ahead = 16;
+    const auto make = [&](std::size_t from, std::size_t to, std::size_t base, std::size_t ready) {
+      detail::pending_levels pending;
       if constexpr (detected_power_only) {
         detail::prefetch_rows(next_in, from, to);
-        detail::interleave_levels(table, in, from, to, q + rows * (from - base));
+        const std::size_t now = std::clamp(ready, from, to);
+        detail::interleave_levels(table, in, from, now, q + rows * (from - base));
+        pending.table = table;
+        for (std::size_t r = 0; r < rows; ++r) pending.src[r] = in[r] + now;
+        pending.dst = q + rows * (now - base);
+        pending.count = to - now;
       } else {
         detail::interleave_rows(rows_power, from, to, q + rows * (from - base));
       }
+      return pending;
     };
     // the half sums of CUT first-1, in the definition's order
     const std::size_t j0 = cuts.first - 1;
     std::array<double, rows> lag{};
     std::array<double, rows> lead{};
-    for (std::size_t r = 0; r < rows; ++r) {
-      for (std::size_t i = j0 - g - n; i < j0 - g; ++i) lag[r] += power(r, i);
-      for (std::size_t i = j0 + g + 1; i <= j0 + g + n; ++i) lead[r] += power(r, i);
-    }
+    // (the rows side by side: sixteen independent chains, each in the definition's order)
+    for (std::size_t i = j0 - g - n; i < j0 - g; ++i)
+      for (std::size_t r = 0; r < rows; ++r) lag[r] += power(r, i);
+    for (std::size_t i = j0 + g + 1; i <= j0 + g + n; ++i)
+      for (std::size_t r = 0; r < rows; ++r) lead[r] += power(r, i);
     const auto& estimator = job.estimator;
     const auto& rule = job.rule;
     const linear_form f = rule.linear();
     const detail::sum_rows_form form{g, n, f.scale / estimator.divisor(n), f.offset};
     detail::row_bits* detected = job.ws.masks.data();
     detail::row_bits* skipped = job.ws.skip_masks.data();
+    constexpr auto simd_path = radar_extract::detail::simd::path::best;
     // CUT i reads bins [b0 + i, b0 + i + span): CUTs [i, end) need the buffer up to bin b0 +
     // end - 1 + span; then the buffer slides to start at bin b0 + end.
     std::size_t base = b0;
     std::size_t made = std::min(b1, base + capacity);
-    make(b0, made, base);
+    detail::pending_levels pending = make(b0, made, base, b0 + span + ahead);
     for (std::size_t i = 0; i < cuts.size();) {
       const std::size_t end = std::min(cuts.size(), made + 1 - span - b0);
       const double* q0 = q + rows * (cuts.first + i - base);
@@ -160,10 +174,12 @@ struct running_sums {
       };
       if (f.skip_below_offset) {
         detail::running_sum_rows<estimator_type::combined, true>(q0, end - i, form, lag, lead,
-                                                                 detected + i, skipped + i, exact);
+                                                                 detected + i, skipped + i, exact,
+                                                                 simd_path, true, pending);
       } else {
         detail::running_sum_rows<estimator_type::combined, false>(q0, end - i, form, lag, lead,
-                                                                  detected + i, skipped + i, exact);
+                                                                  detected + i, skipped + i, exact,
+                                                                  simd_path, true, pending);
       }
       i = end;
       if (i == cuts.size()) break;
@@ -171,18 +187,38 @@ struct running_sums {
       std::memmove(q, q + rows * (next - base), rows * (made - next) * sizeof(double));
       base = next;
       const std::size_t more = std::min(b1, base + capacity);
-      make(made, more, base);
+      pending = make(made, more, base, b0 + i + span + ahead);
       made = more;
     }
     if (!f.skip_below_offset) skipped = nullptr;
-    for (std::size_t r = 0; r < rows; ++r) {
-      const std::span<cell_state> st = job.block_states(r);
-      detail::states_of_row(detected, skipped, cuts.size(), r, st.data());
-      if constexpr (detected_power_only)
-        for (std::size_t i = detail::next_marked(st, 0); i < st.size();
-             i = detail::next_marked(st, i + 1))
-          p[r][cuts.first + i] = power(r, cuts.first + i);
+    for (std::size_t r = 0; r < rows; ++r)
+      detail::states_of_row(detected, skipped, cuts.size(), r, job.block_states(r).data());
+    // the detected bins' power, found in the bits (eight CUTs of all rows per word)
+    if constexpr (detected_power_only) {
+      const std::size_t m = cuts.size();
+      for (std::size_t i = 0; i < m; i += 8) {
+        std::uint64_t word = 0;
+        if (i + 8 <= m) {
+          std::memcpy(&word, detected + i, 8);
+        } else {
+          for (std::size_t k = i; k < m; ++k) word |= std::uint64_t{detected[k]} << (8 * (k - i));
+        }
+        for (; word != 0; word &= word - 1) {
+          const auto bit = static_cast<std::size_t>(std::countr_zero(word));
+          const std::size_t j = cuts.first + i + bit / rows;
+          p[bit % rows][j] = power(bit % rows, j);
+        }
+      }
     }
+  }
+
+  /// The workspace's z buffer as `count` doubles, from a 64-byte boundary when it has the room
+  /// (the kernel's loads of eight doubles then never straddle two cache lines).
+  [[nodiscard]] double* aligned_buffer(std::size_t count) const noexcept {
+    std::vector<double>& z = job.ws.z;
+    const auto misaligned = reinterpret_cast<std::uintptr_t>(z.data()) % 64;
+    const std::size_t skip = misaligned == 0 ? 0 : (64 - misaligned) / sizeof(double);
+    return skip + count <= z.size() ? z.data() + skip : z.data();
   }
 
   /// The running sums of NB rows at once (block rows first_row ..).
