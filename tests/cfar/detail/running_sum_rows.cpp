@@ -126,12 +126,10 @@ void check(const setup& s, std::size_t halves, std::uint32_t seed) {
   // Without pending bins, and with the bins from `made` on made from the bytes by the call
   // (the first step reads up to bin first + reach; the kernel makes one bin per step).
   const std::size_t made = first + reach;
-  for (const auto& [variant, pending] :
-       {std::pair{variants[0], false}, std::pair{variants[1], false}, std::pair{variants[2], false},
-        std::pair{variants[3], false}, std::pair{variants[0], true}, std::pair{variants[1], true},
-        std::pair{variants[2], true}, std::pair{variants[3], true}}) {
-    const simd::path path = variant.first;
-    const bool avx512 = variant.second;
+  for (std::size_t run = 0; run < 2 * variants.size(); ++run) {
+    const simd::path path = variants[run % variants.size()].first;
+    const bool avx512 = variants[run % variants.size()].second;
+    const bool pending = run >= variants.size();  // (no structured binding: CAPTURE's lambda)
     CAPTURE(static_cast<int>(path));
     CAPTURE(avx512);
     CAPTURE(pending);
