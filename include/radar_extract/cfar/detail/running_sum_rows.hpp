@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-// The authors' running sums of four rows at once, one row per lane, for a DividedSumEstimator
+// The authors' running sums of eight rows at once, one row per lane, for a DividedSumEstimator
 // under a LinearRule (strategy/running_sums.hpp). Each lane does the per-cell definition's
 // additions in its order (`s = s + in - out` per half), so the sums are the definition's own;
 // only the division is replaced: S ~ (combined sums) * (T / divisor) + b decides every cell
