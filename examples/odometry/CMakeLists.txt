@@ -74,4 +74,11 @@ if(EXISTS "${_oxford}/radar")
                    --out "${CMAKE_CURRENT_BINARY_DIR}/oxford_f1.tum" --format tum --quiet
                    --reference-end-heading-deg -2.61 --max-end-heading-error-deg 0.3)
   set_tests_properties(odometry_oxford_f1_heading PROPERTIES LABELS "odometry" TIMEOUT 300)
+  # paper-F2 in range since the end knot centres the first-azimuth stamp (-2.85 deg; -3.05
+  # with the knot at the latest point).
+  add_test(NAME odometry_oxford_f2_heading
+           COMMAND odometry --dataset "oxford:${_oxford}" --extractor kstrong --preset paper-F2
+                   --out "${CMAKE_CURRENT_BINARY_DIR}/oxford_f2.tum" --format tum --quiet
+                   --reference-end-heading-deg -2.61 --max-end-heading-error-deg 0.3)
+  set_tests_properties(odometry_oxford_f2_heading PROPERTIES LABELS "odometry" TIMEOUT 300)
 endif()

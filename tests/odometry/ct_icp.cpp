@@ -237,7 +237,8 @@ TEST_CASE("ct_icp: the sliding-window and dense-map options track the same motio
     return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t));
   };
   // 0 sliding window, 1 dense map, 2 sliding window with a free bootstrap start, 3 the end
-  // knot half a sweep after the (first-azimuth) stamp, 4 three knots per scan.
+  // knot at the latest point (not half a rotation after the first-azimuth stamp), 4 three
+  // knots per scan.
 #ifdef NDEBUG
   constexpr int variants = 5;
 #else
@@ -249,7 +250,7 @@ TEST_CASE("ct_icp: the sliding-window and dense-map options track the same motio
         4.0;  // enough for 3 m per scan, and a quarter of the default's cost
     s.prior.marginalize_previous = variant == 0 || variant == 2;
     s.prior.bootstrap_free_start = variant == 2;
-    s.prior.end_knot_centres_stamp = variant == 3;
+    s.prior.end_knot_centres_stamp = variant != 3;
     s.prior.knots_per_scan = variant == 4 ? 3 : 1;
     if (variant == 1) {
       s.map.max_points_per_voxel = 5;
@@ -277,6 +278,35 @@ TEST_CASE("ct_icp: the sliding-window and dense-map options track the same motio
   ct_icp icp(dense);
   (void)icp.register_cloud(observe(jittered_grid(0.3, 30.0, 1), 0, scan_us / azimuths, truth));
   CHECK(icp.submap().size() > icp.submap().voxel_count());
+}
+
+TEST_CASE("ct_icp: the end knot centres a first-azimuth stamp and keeps a mid-scan one's") {
+  const auto world = scatter(option_points, 120.0, 8);
+  const vec3<double> v(12.0, 0.1, 0.1);
+  auto truth = [&](std::int64_t t) {
+    return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t));
+  };
+  // The poses of a sequence with the end knot half a rotation after the stamp, and with it at
+  // the latest point.
+  auto run = [&](std::int64_t stamp_offset, bool centred) {
+    ct_icp::settings s;
+    s.association.initial_search_m = 4.0;
+    s.prior.end_knot_centres_stamp = centred;
+    ct_icp icp(s);
+    std::vector<vec3<double>> poses;
+    for (int k = 0; k < option_scans; ++k) {
+      const std::int64_t t_start = k * scan_us;
+      const scan_result r =
+          icp.register_cloud(observe(world, t_start, t_start + stamp_offset, truth));
+      poses.push_back(to_vec(r.pose));
+    }
+    return poses;
+  };
+  // Mid-scan stamp (simulator, Boreas): half a rotation later is the latest azimuth, so the
+  // trajectory is the default's to the bit.
+  CHECK(run(scan_us / 2, true) == run(scan_us / 2, false));
+  // First-azimuth stamp (Oxford): the knot moves to mid-sweep, the trajectory changes.
+  CHECK(run(scan_us / azimuths, true) != run(scan_us / azimuths, false));
 }
 
 TEST_CASE("ct_icp: failures are flagged, the prior carries on, nothing is NaN") {

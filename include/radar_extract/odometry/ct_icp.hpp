@@ -100,6 +100,7 @@ class ct_icp {
       out.converged = true;
       out.times.total_ms = ms_since(start);
       ++scans_;
+      prev_stamp_ = cloud.scan_timestamp_us;
       return out;
     }
 
@@ -107,6 +108,12 @@ class ct_icp {
       throw input_error("ct_icp::register_cloud: scan_timestamp_us",
                         "time went backwards (" + std::to_string(cloud.scan_timestamp_us) +
                             " after a scan ending at " + std::to_string(prev_->t_us) + ")");
+    if (scans_ == 1 && s_.prior.end_knot_centres_stamp) {
+      // The first scan's end knot, placed as end_knot_time now that its period is known (its
+      // pose is the origin at zero velocity, so only the time moves).
+      prev_->t_us =
+          std::min(prev_->t_us, first_t_scan_ + (cloud.scan_timestamp_us - first_t_scan_) / 2);
+    }
     const std::int64_t t_end = std::max(end_knot_time(cloud, prep), prev_->t_us + 1);
     window w;
     if (scans_ == 1 && s_.prior.bootstrap) {
@@ -200,6 +207,7 @@ class ct_icp {
     out.times.map_ms = ms_since(tm);
     *prev_ = knot{t_end, w.pose1, w.vel1};
     ++scans_;
+    prev_stamp_ = cloud.scan_timestamp_us;
     out.times.total_ms = ms_since(start);
     return out;
   }
@@ -221,6 +229,7 @@ class ct_icp {
     first_ = prepared{};
     marginal_.reset();
     scans_ = 0;
+    prev_stamp_.reset();
     fallbacks_in_row_ = 0;
     recent_points_.clear();
   }
@@ -269,10 +278,16 @@ class ct_icp {
 
   /// The time of the scan's end knot (`end_knot_centres_stamp`, `end_knot_fraction`).
   [[nodiscard]] std::int64_t end_knot_time(const point_cloud& cloud, const prepared& prep) const {
-    if (s_.prior.end_knot_centres_stamp && !prep.q.empty())
-      return cloud.scan_timestamp_us + (prep.t_max - prep.t_min) / 2;
+    const std::int64_t latest = std::max(cloud.scan_timestamp_us, prep.t_max);
+    if (prep.q.empty()) return latest;
+    // Half a rotation (the time since the previous scan's stamp) after the stamp, never after
+    // the latest point: mid-sweep for a first-azimuth stamp (Oxford), the latest point for a
+    // mid-scan one (simulator, Boreas). The first scan's period is known with the second.
+    if (s_.prior.end_knot_centres_stamp && prev_stamp_)
+      return std::min(latest,
+                      cloud.scan_timestamp_us + (cloud.scan_timestamp_us - *prev_stamp_) / 2);
     const double f = s_.prior.end_knot_fraction;
-    if (f >= 1.0 || prep.q.empty()) return std::max(cloud.scan_timestamp_us, prep.t_max);
+    if (f >= 1.0) return latest;
     return prep.t_min + std::llround(f * static_cast<double>(prep.t_max - prep.t_min));
   }
 
@@ -425,11 +440,12 @@ class ct_icp {
         ceres::Solver::Summary summary;
         ceres::Solve(options, &problem, &summary);
         times.solve_ms += ms_since(ts);
-        bool finite = true;
-        for (std::size_t j = 0; j < knots; ++j)
-          finite = finite && std::isfinite(kp[j][0]) && std::isfinite(kp[j][1]) &&
-                   std::isfinite(kp[j][2]) && std::isfinite(kv[j][0]) && std::isfinite(kv[j][1]) &&
-                   std::isfinite(kv[j][2]);
+        auto all_finite = [](const std::vector<std::array<double, 3>>& blocks) {
+          return std::all_of(blocks.begin(), blocks.end(), [](const std::array<double, 3>& b) {
+            return std::all_of(b.begin(), b.end(), [](double x) { return std::isfinite(x); });
+          });
+        };
+        const bool finite = all_finite(kp) && all_finite(kv);
         if (!summary.IsSolutionUsable() || !finite) {
           fall_back(scan_status::diverged);
           return w;
@@ -489,6 +505,7 @@ class ct_icp {
   std::optional<knot_matrix> marginal_;  ///< information of prev_ (marginalize_previous)
   prepared first_;
   std::int64_t first_t_scan_ = 0;
+  std::optional<std::int64_t> prev_stamp_;  ///< the previous scan's stamp (its rotation period)
   std::size_t scans_ = 0;
   int fallbacks_in_row_ = 0;
   std::vector<std::size_t> recent_points_;  ///< point counts of the recent scans

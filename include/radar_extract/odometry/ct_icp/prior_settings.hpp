@@ -31,12 +31,13 @@ struct prior_settings {
   /// scan stamp, if later); below 1 the later points are extrapolated from knot k1 at
   /// constant velocity (docs/odometry.md, session 11).
   double end_knot_fraction = 1.0;
-  /// true: the end knot half a sweep (the span of the scan's point times) after the scan
-  /// stamp, so the stamp's pose, the one reported, is interpolated mid-window between two
-  /// solved knots instead of read off a window end. With an Oxford stamp (the first azimuth)
-  /// that is the sweep's middle; with a mid-scan stamp (simulator, Boreas) the latest point,
-  /// as the default. Overrides `end_knot_fraction`.
-  bool end_knot_centres_stamp = false;
+  /// true: the end knot half a rotation (the time since the previous scan's stamp) after the
+  /// scan stamp, at most at the latest point, so the stamp's pose, the one reported, is
+  /// interpolated mid-window between two solved knots instead of read off the locked knot k.
+  /// With an Oxford stamp (the first azimuth) that is the sweep's middle (per-step heading
+  /// 0.17 -> 0.10-0.12 deg); with a mid-scan stamp (simulator, Boreas) the latest point, so
+  /// the trajectory is the one with false to the bit (docs/odometry.md, session 12).
+  bool end_knot_centres_stamp = true;
   /// true: knot k's pose is locked (vtr3 2023); false: free under a prior of
   /// `previous_pose_sigma` around the previous window's estimate, so this scan's points can
   /// still refine it (matters when the scan stamp is the first azimuth, as on Oxford).
@@ -77,7 +78,7 @@ struct prior_settings {
                           "where in the sweep the window ends (1 = the latest point)",
                           &s::end_knot_fraction, {.min = 0.0, .max = 1.0, .min_open = true}),
         flag_parameter<s>("end_knot_centres_stamp",
-                          "end knot half a sweep after the scan stamp (stamp mid-window)",
+                          "end knot half a rotation after the scan stamp (stamp mid-window)",
                           &s::end_knot_centres_stamp),
         flag_parameter<s>("lock_previous_pose", "knot k's pose locked (else under a prior)",
                           &s::lock_previous_pose),

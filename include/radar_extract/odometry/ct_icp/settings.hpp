@@ -62,8 +62,9 @@ struct ct_icp_settings {
       throw input_error(prefix + "marginalize_previous/knots_per_scan",
                         "the sliding window needs knots_per_scan = 1");
     if (prior.end_knot_centres_stamp && prior.end_knot_fraction < 1.0)
-      throw input_error(prefix + "end_knot_centres_stamp/end_knot_fraction",
-                        "choose one placement of the end knot (end_knot_fraction = 1 with it)");
+      throw input_error(
+          prefix + "end_knot_centres_stamp/end_knot_fraction",
+          "choose one placement of the end knot (end_knot_centres_stamp = 0 for a fraction)");
     if (termination.max_iterations < termination.min_iterations)
       throw input_error(prefix + "min_iterations/max_iterations", "need 1 <= min <= max");
   }
