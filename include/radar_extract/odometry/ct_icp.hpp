@@ -45,8 +45,9 @@ namespace radar_extract::odometry {
 
 /// @brief Continuous-time point-to-point ICP against a sub-map of recent scans, with a WNOA
 /// motion prior (paper Sec. III-A). One window per scan: knot k at the end of the previous
-/// scan (pose locked, velocity free under a weak prior) and knot k1 at the latest point time
-/// of this scan. Every point is placed with the pose interpolated at its azimuth's time.
+/// window (pose locked, velocity free under a weak prior) and knot k1 half a rotation after
+/// this scan's stamp, at most at its latest point time (`end_knot_centres_stamp`). Every point
+/// is placed with the pose interpolated at its azimuth's time.
 class ct_icp {
  public:
   /// Every tunable, grouped by concern (ct_icp/settings.hpp).
