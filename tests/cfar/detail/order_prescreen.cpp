@@ -142,6 +142,63 @@ TEST_CASE("TM pre-screen is conservative for means of values above the bound, in
   for (std::size_t b = 0; b < 256; ++b) CHECK(tm.from[b] >= os.from[b]);
 }
 
+TEST_CASE("TM pre-screen on a share of the terms: conservative, and tight enough to be caught") {
+  // `above` of the m values at or above the bound, the rest anywhere down to level 0
+  std::mt19937 rng(29);
+  const auto& sq = cfar::square_law::table();
+  for (const std::size_t m : {12U, 40U}) {
+    for (const std::size_t above : {1U, 5U, 13U}) {
+      for (const double t : {1050.0, 100.0}) {
+        const auto rule = cfar::scaled_threshold{t}.bind(cfar::square_law{}, cfar::fidelity::paper);
+        const d::order_prescreen p = d::make_order_prescreen(rule, sq, m, above);
+        const d::order_prescreen all = d::make_order_prescreen(rule, sq, m);
+        INFO("m=" << m << " above=" << above << " T=" << t);
+        std::size_t tried = 0;
+        std::size_t broken = 0;  // the same values judged by the whole-mean table
+        for (std::size_t b = 0; b < 256; b += 5) {
+          if (p.from[b] > 255) continue;
+          REQUIRE(p.from[b] >= all.from[b]);
+          std::uniform_int_distribution<std::size_t> high(p.from[b], 255);
+          std::uniform_int_distribution<std::size_t> any(0, 255);
+          std::vector<double> x(m);
+          for (int trial = 0; trial < 20; ++trial) {
+            for (std::size_t i = 0; i < m; ++i) {
+              const bool up = i < above;
+              x[i] = sq[trial == 0 ? (up ? p.from[b] : 0) : up ? high(rng) : any(rng) % (b + 1)];
+            }
+            std::shuffle(x.begin(), x.end(), rng);
+            const double z = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(m);
+            REQUIRE(rule.decide(sq[b], z) == p.state[b]);
+            ++tried;
+            // a table that ignores the share (above = m) is wrong on the lowest of these
+            if (trial == 0 && all.from[b] <= p.from[b] - 1 && p.from[b] >= 1) {
+              for (std::size_t i = 0; i < m; ++i) x[i] = sq[i < above ? p.from[b] - 1 : 0];
+              const double low = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(m);
+              if (rule.decide(sq[b], low) != p.state[b]) ++broken;
+            }
+          }
+        }
+        CHECK(tried > 0);
+        if (above < m) CHECK(broken > 0);  // the bound is as low as it can be, not loose
+      }
+    }
+  }
+}
+
+TEST_CASE("screen_rank stays in the trimmed ranks and keeps first where a higher one cannot gain") {
+  const auto& sq = cfar::square_law::table();
+  CHECK(d::screen_rank(sq, 50, 51) == 50);  // OS: one rank
+  for (const std::size_t first : {0U, 30U, 44U}) {
+    for (const std::size_t terms : {2U, 12U, 40U, 100U}) {
+      const std::size_t r = d::screen_rank(sq, first, first + terms);
+      CHECK(r >= first);
+      CHECK(r < first + terms);
+    }
+  }
+  // on the identity table a share of the terms costs more levels than any rank gains
+  CHECK(d::screen_rank(cfar::identity_law::table(), 30, 70) == 30);
+}
+
 TEST_CASE("tables with negative powers give a trimmed mean no early decisions") {
   table v{};
   for (std::size_t i = 0; i < 256; ++i) v[i] = static_cast<double>(i) - 100.0;

@@ -65,20 +65,56 @@ inline constexpr std::size_t prescreen_block = 16;
   return need <= 255 && count_below(b + j0 - reach, 2 * reach + prescreen_block, need) <= first;
 }
 
+/// Levels gained per rank by the level of a rank of the sorted window, measured on Oxford
+/// rows (the span between ranks 30 and 69 is ~20 levels of 1 dB); only the screen's speed
+/// depends on it, never a decision.
+inline constexpr double levels_per_rank = 0.5;
+
+/// The rank r in [first, last) whose level the trimmed-mean pre-screen bounds: every rank
+/// from r to last - 1 lies at or above it, so Z >= v[level] * (last - r) / (last - first).
+/// A higher rank sits on a higher level (about levels_per_rank each) but the factor costs
+/// levels of the table `v` (the shift that makes v[c + shift] >= v[c] / factor at mid
+/// scale); the rank with the best expected net gain is taken, `first` when none gains.
+[[nodiscard]] inline std::size_t screen_rank(const std::array<double, 256>& v, std::size_t first,
+                                             std::size_t last) noexcept {
+  if (last <= first + 1 || !(v[128] > 0.0)) return first;
+  const double terms = static_cast<double>(last - first);
+  std::size_t best = first;
+  double gain = 0.0;
+  for (std::size_t r = first + 1; r < last; ++r) {
+    const double need = v[128] * terms / static_cast<double>(last - r);
+    std::size_t shift = 0;
+    while (128 + shift < 255 && v[128 + shift] < need) ++shift;
+    const double g = levels_per_rank * static_cast<double>(r - first) - static_cast<double>(shift);
+    if (g > gain) {
+      gain = g;
+      best = r;
+    }
+  }
+  return best;
+}
+
 /// Builds the pre-screen for a `MonotoneRule` (cfar/concepts.hpp) and level powers `v`
-/// (non-decreasing), for a clutter estimate that is the mean of `terms` values at levels in [c,
-/// 255]. With `terms == 1` (OS) Z is exactly a table value. Otherwise (TM) the computed mean of
-/// values in [v[lo], v[hi]], in any summation order, lies within a relative
+/// (non-decreasing), for a clutter estimate that is the mean of `terms` values in [0, 255]
+/// of which at least `above` (default: all) lie at levels >= c, so that Z >= v[c] * above /
+/// terms. With `terms == 1` (OS) Z is exactly a table value. Otherwise (TM) the computed mean
+/// of values in [v[lo], v[hi]], in any summation order, lies within a relative
 /// `(terms + 2) * 2^-52` of that interval (non-negative terms), so each level's interval is
-/// widened by it; a table with negative values gets no early decisions for TM.
+/// widened by it (and by two more ulps for the product with above / terms); a table with
+/// negative values gets no early decisions for TM.
 template <class Rule>
 [[nodiscard]] order_prescreen make_order_prescreen(const Rule& rule,
                                                    const std::array<double, 256>& v,
-                                                   std::size_t terms) {
+                                                   std::size_t terms, std::size_t above = 0) {
   order_prescreen p;
   double rel = 0.0;
+  double part = 1.0;  // above / terms
+  if (above != 0 && above < terms) {
+    part = static_cast<double>(above) / static_cast<double>(terms);
+    rel = 0x1p-51;
+  }
   if (terms > 1) {
-    rel = static_cast<double>(terms + 2) * 0x1p-52;
+    rel += static_cast<double>(terms + 2) * 0x1p-52;
     if (!(v[0] >= 0.0) || !std::isfinite(v[255]) || !(rel < 1e-3)) {
       p.from.fill(256);
       p.block_from.fill(256);
@@ -86,7 +122,7 @@ template <class Rule>
       return p;
     }
   }
-  const auto lower = [&](std::size_t c) { return v[c] * (1.0 - rel); };
+  const auto lower = [&](std::size_t c) { return v[c] * part * (1.0 - rel); };
   const double top = v[255] * (1.0 + rel);
   for (std::size_t b = 0; b < 256; ++b) {
     const double cut = v[b];

@@ -35,7 +35,10 @@ class ranked_histogram {
 
  public:
   explicit ranked_histogram(const Job& job)
-      : job_(job), screen_(make_prescreen(job)), bracket_(make_bracket(job)) {
+      : job_(job),
+        screened_(screen_rank(job)),
+        screen_(make_prescreen(job, screened_)),
+        bracket_(make_bracket(job)) {
     if constexpr (Job::authors_tie_policy) {
       if (job.authors_ties()) leave_authors_ties_to_exact_path();
     }
@@ -55,15 +58,30 @@ class ranked_histogram {
 
  private:
   /// The pre-screen; a rule not known to be monotone in Z gets none.
-  [[nodiscard]] static detail::order_prescreen make_prescreen(const Job& job) {
+  [[nodiscard]] static detail::order_prescreen make_prescreen(const Job& job,
+                                                              std::size_t screened) {
     if constexpr (MonotoneRule<Rule>) {
       const rank_range rr = job.estimator.ranks(2 * job.window.cells, job.mode);
-      return detail::make_order_prescreen(job.rule, Law::table(), rr.last - rr.first);
+      return detail::make_order_prescreen(job.rule, Law::table(), rr.last - rr.first,
+                                          rr.last - screened);
     } else {
+      static_cast<void>(screened);
       detail::order_prescreen p;
       p.from.fill(256);
       p.block_from.fill(256);
       return p;
+    }
+  }
+
+  /// The rank whose level the cursor bounds and the pre-screen tests: `first` for OS and
+  /// for a rule without a pre-screen; for TM a higher rank when its level pays for the
+  /// smaller share of the mean it bounds (detail::screen_rank).
+  [[nodiscard]] static std::size_t screen_rank(const Job& job) {
+    const rank_range rr = job.estimator.ranks(2 * job.window.cells, job.mode);
+    if constexpr (MonotoneRule<Rule>) {
+      return detail::screen_rank(Law::table(), rr.first, rr.last);
+    } else {
+      return rr.first;
     }
   }
 
@@ -86,6 +104,7 @@ class ranked_histogram {
     const std::size_t n = job_.window.cells;
     const rank_range rr = job_.estimator.ranks(2 * n, job_.mode);
     const bool single = rr.last == rr.first + 1;
+    const std::size_t screened = screened_;  // the rank `lo` bounds
     const auto& v = Law::table();
     const std::uint8_t* b = job_.scan.row(a).data();
     double* p = job_.power(r);
@@ -95,7 +114,7 @@ class ranked_histogram {
     const std::size_t j0 = cuts.first - 1;
     for (std::size_t i = j0 - g - n; i <= j0 + g + n; ++i) ++c[b[i]];
     detail::rank_cursor<false> lo;
-    lo.reset(rr.first);
+    lo.reset(screened);
     lo.settle_down(c, v);
     const std::size_t reach = g + n;  // the span of CUT j is [j - reach, j + reach]
     const std::size_t span = 2 * reach + 1;
@@ -136,7 +155,7 @@ class ranked_histogram {
                 job_.authors_decision(static_cast<float>(b[j]), static_cast<float>(lo.level));
         }
       } else {
-        decision = mean_decision(c, lo.level, lo.below, rr, cut);
+        decision = trimmed_decision(c, lo, rr, cut);
       }
       st[j - cuts.first] = decision;
       for (std::size_t i = j - g; i <= j + g; ++i) {
@@ -175,7 +194,7 @@ class ranked_histogram {
     };
     std::size_t j = cuts.first;
     for (; j + block <= cuts.last; j += block) {
-      if (detail::block_decided(screen, b, j, reach, rr.first)) continue;
+      if (detail::block_decided(screen, b, j, reach, screened)) continue;
       catch_up(j - 1);
       for (std::size_t k = j; k < j + block; ++k) step(k, std::true_type{});
       at = j + block - 1;
@@ -202,6 +221,33 @@ class ranked_histogram {
     return 0.0;
   }
 
+  /// The rule's decision on the trimmed mean of the settled window, the cursor `at` being
+  /// exact on some rank: the levels L and H of ranks first and last - 1 (short walks from
+  /// it) bound the mean between (m v[H] + (terms - m) v[L]) / terms, m the ranks at H, and
+  /// v[H]; when the rule gives one state over both bounds (widened by the bracket) that is
+  /// the decision (most of the CUTs here, detections included), else mean_decision().
+  [[nodiscard]] cell_state trimmed_decision(const detail::level_counts& c,
+                                            const detail::rank_cursor<false>& at, rank_range rr,
+                                            double cut) const {
+    const auto& v = Law::table();
+    detail::rank_cursor<false> low = at;
+    low.rank = rr.first;
+    low.settle(c, v);
+    if (bracket_ > 0.0) {
+      detail::rank_cursor<false> high = at;
+      high.rank = rr.last - 1;
+      high.settle(c, v);
+      const std::size_t terms = rr.last - rr.first;
+      const std::size_t m = rr.last - (high.below > rr.first ? high.below : rr.first);
+      const double sum =
+          static_cast<double>(m) * v[high.level] + static_cast<double>(terms - m) * v[low.level];
+      const cell_state up = job_.rule.decide(cut, v[high.level] * (1.0 + bracket_));
+      if (job_.rule.decide(cut, sum / static_cast<double>(terms) * (1.0 - bracket_)) == up)
+        return up;
+    }
+    return mean_decision(c, low.level, low.below, rr, cut);
+  }
+
   /// The rule's decision on the mean of ranks [first, last) of the settled window: from the
   /// per-level sum when the rule gives one state over the whole bracket around it (so also
   /// at the rank-order mean, a monotone rule's decision being monotone in Z), else from the
@@ -220,6 +266,7 @@ class ranked_histogram {
   }
 
   Job job_;
+  std::size_t screened_;
   detail::order_prescreen screen_;
   double bracket_ = 0.0;
   bool reads_power_ = true;
