@@ -36,26 +36,7 @@ TEST_CASE("rank cursor and ranked_sum follow a sliding window exactly") {
     double expect = 0.0;
     for (std::size_t i = 37; i < 80; ++i) expect += v[w[i]];
     CHECK(d::ranked_sum(c, v, k.level, k.below, 37, 80) == expect);  // same bits, rank order
-    // The per-level sum: another order, within a relative (levels + 4) 2^-53 of the exact
-    // sum (long double here), the bound the TM bracket relies on.
-    long double exact = 0.0L;
-    for (std::size_t i = 37; i < 80; ++i) exact += static_cast<long double>(v[w[i]]);
-    const auto levels = static_cast<long double>(w[79] - w[37] + 1);
-    const auto by_level = static_cast<long double>(d::level_sum(c, v, k.level, k.below, 37, 80));
-    REQUIRE(std::abs(by_level - exact) <= (levels + 4.0L) * 0x1p-53L * exact);
-    CHECK(d::level_sum(c, v, k.level, k.below, 37, 38) == v[w[37]]);  // a single rank
   }
-}
-
-TEST_CASE("level_sum spans the top levels and empty levels between ranks") {
-  const auto& v = radar_extract::units::byte_lookup<radar_extract::units::domain::decibel>();
-  d::level_counts c{};
-  c[3] = 2;    // ranks 0, 1
-  c[250] = 3;  // ranks 2 .. 4
-  c[255] = 4;  // ranks 5 .. 8 (the last chunk of four levels, then the scalar tail)
-  CHECK(d::level_sum(c, v, 3, 0, 1, 9) == v[3] + 3.0 * v[250] + 4.0 * v[255]);
-  CHECK(d::level_sum(c, v, 250, 2, 3, 6) == 2.0 * v[250] + v[255]);
-  CHECK(d::level_sum(c, v, 255, 5, 6, 9) == 3.0 * v[255]);
 }
 
 TEST_CASE("settle_down keeps a lower bound of the rank's level, with or without room") {

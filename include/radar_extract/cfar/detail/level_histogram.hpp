@@ -103,43 +103,6 @@ struct rank_cursor {
   }
 };
 
-/// Sum of the values with ranks [first, last) as one product per level (count x value),
-/// from the level holding `first` with `below` elements under it (below <= first < below +
-/// count[level]). Not the rank-order sum: for non-negative values it lies within a relative
-/// (levels + 4) * 2^-53 of the exact sum, the rank-order one within (last - first) * 2^-53,
-/// which is what the ranked path's bracket (strategy/ranked_histogram.hpp) relies on.
-/// Branch-free over four levels at a time (four partial sums), the walk's only branch being
-/// its exit, instead of one dependent addition per rank.
-[[nodiscard]] inline double level_sum(const level_counts& count, const std::array<double, 256>& v,
-                                      std::size_t level, std::size_t below, std::size_t first,
-                                      std::size_t last) noexcept {
-  const auto upto = [last](std::size_t top) { return top < last ? top : last; };
-  std::size_t top = below;   // ranks [.., top) lie at levels < l
-  std::size_t done = first;  // ranks [first, done) are summed
-  double s0 = 0.0;
-  double s1 = 0.0;
-  double s2 = 0.0;
-  double s3 = 0.0;
-  std::size_t l = level;
-  for (; l + 4 <= count.size() && done < last; l += 4) {
-    const std::size_t e0 = upto(top += count[l]);
-    const std::size_t e1 = upto(top += count[l + 1]);
-    const std::size_t e2 = upto(top += count[l + 2]);
-    const std::size_t e3 = upto(top += count[l + 3]);
-    s0 += static_cast<double>(e0 - done) * v[l];
-    s1 += static_cast<double>(e1 - e0) * v[l + 1];
-    s2 += static_cast<double>(e2 - e1) * v[l + 2];
-    s3 += static_cast<double>(e3 - e2) * v[l + 3];
-    done = e3;
-  }
-  for (; l < count.size() && done < last; ++l) {
-    const std::size_t e = upto(top += count[l]);
-    s0 += static_cast<double>(e - done) * v[l];
-    done = e;
-  }
-  return (s0 + s1) + (s2 + s3);
-}
-
 /// Sum of the values with ranks [first, last), starting from the level holding `first`
 /// with `below` elements under it. One addition per rank, in rank order from 0.0: the same
 /// operations, so the same bits, as summing the sorted window (what the plain estimator

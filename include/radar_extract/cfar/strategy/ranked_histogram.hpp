@@ -155,7 +155,7 @@ class ranked_histogram {
                 job_.authors_decision(static_cast<float>(b[j]), static_cast<float>(lo.level));
         }
       } else {
-        decision = trimmed_decision(c, lo, rr, cut);
+        decision = trimmed_decision(c, v, lo, rr, cut);
       }
       st[j - cuts.first] = decision;
       for (std::size_t i = j - g; i <= j + g; ++i) {
@@ -222,47 +222,54 @@ class ranked_histogram {
   }
 
   /// The rule's decision on the trimmed mean of the settled window, the cursor `at` being
-  /// exact on some rank: the levels L and H of ranks first and last - 1 (short walks from
-  /// it) bound the mean between (m v[H] + (terms - m) v[L]) / terms, m the ranks at H, and
-  /// v[H]; when the rule gives one state over both bounds (widened by the bracket) that is
-  /// the decision (most of the CUTs here, detections included), else mean_decision().
+  /// exact on its rank r (first <= r < last). Ranks [r, last) are summed one product per
+  /// level walking up from it (a few levels: the top ranks carry most of the mean); ranks
+  /// [first, r) lie in [0, v[at.level]], so Z is bracketed by up / terms and (up + (r - first)
+  /// v[at.level]) / terms, and when the rule gives one state over both (widened by the
+  /// bracket) that is the decision. Else the walk goes on down to rank first: from the
+  /// per-level sum when one state holds over the bracket around it (so also at the rank-order
+  /// mean, a monotone rule's decision being monotone in Z), else from the ranks summed one by
+  /// one in rank order, bit-equal to the plain estimate over the sorted window. Either way the
+  /// plain estimator's decision. (Per-level sums of non-negative values, in any order, lie
+  /// within a relative (terms + 3) * 2^-53 of the exact sum; the bracket is wider.)
   [[nodiscard]] cell_state trimmed_decision(const detail::level_counts& c,
+                                            const std::array<double, 256>& v,
                                             const detail::rank_cursor<false>& at, rank_range rr,
                                             double cut) const {
-    const auto& v = Law::table();
-    detail::rank_cursor<false> low = at;
-    low.rank = rr.first;
-    low.settle(c, v);
-    if (bracket_ > 0.0) {
-      detail::rank_cursor<false> high = at;
-      high.rank = rr.last - 1;
-      high.settle(c, v);
-      const std::size_t terms = rr.last - rr.first;
-      const std::size_t m = rr.last - (high.below > rr.first ? high.below : rr.first);
-      const double sum =
-          static_cast<double>(m) * v[high.level] + static_cast<double>(terms - m) * v[low.level];
-      const cell_state up = job_.rule.decide(cut, v[high.level] * (1.0 + bracket_));
-      if (job_.rule.decide(cut, sum / static_cast<double>(terms) * (1.0 - bracket_)) == up)
-        return up;
-    }
-    return mean_decision(c, low.level, low.below, rr, cut);
-  }
-
-  /// The rule's decision on the mean of ranks [first, last) of the settled window: from the
-  /// per-level sum when the rule gives one state over the whole bracket around it (so also
-  /// at the rank-order mean, a monotone rule's decision being monotone in Z), else from the
-  /// ranks summed one by one in rank order, bit-equal to the plain estimate over the sorted
-  /// window. Either way the plain estimator's decision.
-  [[nodiscard]] cell_state mean_decision(const detail::level_counts& c, std::size_t level,
-                                         std::size_t below, rank_range rr, double cut) const {
-    const auto& v = Law::table();
     const double denom = static_cast<double>(rr.last - rr.first);
+    const auto upto = [](std::size_t x, std::size_t y) { return x < y ? x : y; };
+    std::size_t l = at.level;
+    double up = 0.0;
     if (bracket_ > 0.0) {
-      const double z = detail::level_sum(c, v, level, below, rr.first, rr.last) / denom;
+      std::size_t top = at.below + c[l];  // ranks [.., top) lie at levels <= l
+      std::size_t done = upto(top, rr.last);
+      up = static_cast<double>(done - at.rank) * v[l];
+      while (done < rr.last) {
+        top += c[++l];
+        const std::size_t e = upto(top, rr.last);
+        up += static_cast<double>(e - done) * v[l];
+        done = e;
+      }
+      const double rest = static_cast<double>(at.rank - rr.first) * v[at.level];
+      const cell_state high = job_.rule.decide(cut, (up + rest) / denom * (1.0 + bracket_));
+      if (job_.rule.decide(cut, up / denom * (1.0 - bracket_)) == high) return high;
+    }
+    // down from rank r to the level holding rank first (below <= first < below + c[l])
+    l = at.level;
+    std::size_t below = at.below;
+    double down = static_cast<double>(at.rank - (below > rr.first ? below : rr.first)) * v[l];
+    while (below > rr.first) {
+      --l;
+      const std::size_t from = below - c[l] > rr.first ? below - c[l] : rr.first;
+      down += static_cast<double>(below - from) * v[l];
+      below -= c[l];
+    }
+    if (bracket_ > 0.0) {
+      const double z = (down + up) / denom;
       const cell_state low = job_.rule.decide(cut, z * (1.0 - bracket_));
       if (job_.rule.decide(cut, z * (1.0 + bracket_)) == low) return low;
     }
-    return job_.rule.decide(cut, detail::ranked_sum(c, v, level, below, rr.first, rr.last) / denom);
+    return job_.rule.decide(cut, detail::ranked_sum(c, v, l, below, rr.first, rr.last) / denom);
   }
 
   Job job_;
