@@ -323,6 +323,18 @@ void cfear::extract(const polar_scan_view<Sample>& scan, point_cloud& out) const
   }
   auto& members = ws.members;
   const std::size_t first_out = out.size();
+  // The paper's test hypot(dx, dy) < r, settled by the squared distance unless it is within
+  // 1e-12 of r^2 (d^2 carries < 3 ulp, hypot < 1 ulp): the same answers, hypot only in a
+  // near-tie (or a NaN). hypot was a quarter of the paper row's instructions.
+  const bool screen = r > 1e-100 && r < 1e100;
+  const double inside_below = screen ? r * r * (1.0 - 1e-12) : -1.0;
+  const double outside_above = screen ? r * r * (1.0 + 1e-12) : -1.0;
+  const auto within_r = [&](double dx, double dy) {
+    const double d2 = dx * dx + dy * dy;
+    if (screen && d2 < inside_below) return true;
+    if (screen && d2 > outside_above) return false;
+    return std::hypot(dx, dy) < r;
+  };
   for (const auto& [gx, gy] : ws.cells) {
     double cx = 0.0;
     double cy = 0.0;
@@ -354,7 +366,7 @@ void cfear::extract(const polar_scan_view<Sample>& scan, point_cloud& out) const
           const float dy = fcy - static_cast<float>(p.y);
           inside = static_cast<double>(std::sqrt(dx * dx + dy * dy)) < r;
         } else {
-          inside = std::hypot(cx - p.x, cy - p.y) < r;
+          inside = within_r(cx - p.x, cy - p.y);
         }
         if (inside) members.push_back(m);
       }
