@@ -276,6 +276,24 @@ TEST_CASE("progress_bar: counts from several threads and formats durations") {
   CHECK(eval::format_duration(3725) == "1 h 02 min");
 }
 
+TEST_CASE("progress_bar: no ETA before 1 % is done, then the remaining time at the rate so far") {
+  std::FILE* log = std::tmpfile();
+  REQUIRE(log != nullptr);
+  eval::progress_bar bar(1000, "t", log);
+  bar.advance(1);    // 0.1 %: its rate would mostly be start-up time
+  bar.advance(199);  // 20 %: the next decile, so a log gets a line
+  bar.finish();
+  std::rewind(log);
+  std::string text;
+  for (int c = std::fgetc(log); c != EOF; c = std::fgetc(log)) text.push_back(static_cast<char>(c));
+  std::fclose(log);
+  const auto first = text.substr(0, text.find('\n'));
+  CHECK(first.find("ETA ?") != std::string::npos);
+  const auto second = text.substr(text.find('\n') + 1);
+  CHECK(second.find("20 %") != std::string::npos);
+  CHECK(second.find("ETA ?") == std::string::npos);
+}
+
 TEST_CASE("result_store: a unit computed by other code or stored by 0.1.x is stale, not reused") {
   const fs::path dir = fs::path(RADAR_EXTRACT_TEST_OUTPUT_DIR) / "result_store_stale";
   fs::remove_all(dir);

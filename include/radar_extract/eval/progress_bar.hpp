@@ -29,7 +29,7 @@ namespace radar_extract::eval {
 /// @brief One progress bar over a whole job of `total` work items (e.g. scans over all
 /// units), safe to advance from several threads. On a terminal it redraws one line at most
 /// every 0.2 s; otherwise (a log file, CI) it prints a line every 10 % or every 30 s. The ETA
-/// is the remaining work at the average rate so far.
+/// is the remaining work at the average rate so far, shown from 1 % done on.
 class progress_bar {
  public:
   progress_bar(std::size_t total, std::string label, std::FILE* out = stderr, bool enabled = true)
@@ -81,8 +81,12 @@ class progress_bar {
     last_ = now;
     last_decile_ = decile;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
+    // No ETA ("?") before 1 % is done: the first items' time includes the job's start-up
+    // (a study generates its sequences first), which would predict hours.
     const double eta =
-        done_ ? elapsed * static_cast<double>(total_ - done_) / static_cast<double>(done_) : -1.0;
+        100 * done_ >= total_ && done_ > 0
+            ? elapsed * static_cast<double>(total_ - done_) / static_cast<double>(done_)
+            : -1.0;
     constexpr int width = 30;
     std::string bar(width, '.');
     for (int i = 0; i < static_cast<int>(fraction * width) && i < width; ++i)
