@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 
+#include <radar_extract/cfar/cell_state.hpp>
 #include <radar_extract/cfar/reference_cells.hpp>
 #include <radar_extract/cfar/reference_window.hpp>
 #include <radar_extract/cfar/row_context.hpp>
@@ -43,6 +44,29 @@ struct minimum_selected {
   /// Fast path: the minima once per bin (vectorised), then cancellation-free block sums of
   /// them (detail/switching_split_sums.hpp), O(1) per CUT.
   void estimate_row(const row_context& r, std::span<double> z) const;
+
+  static constexpr bool decides_rows = true;  ///< the detector may call decide_row
+  /// The row's states for a LinearRule S = T*Z (offset 0, no skipping) directly, Z not
+  /// stored: a CUT at or below T*Z lowered by a rounding margin is clear; every other CUT i
+  /// is decided by `decide(i, Z)` with estimate_row's Z (the detector's per-cell decision,
+  /// near ties re-decided on the cells). Returns false for other rules, T < 0, negative or
+  /// too large powers: the detector then takes estimate_row.
+  template <class Rule, class Decide>
+  bool decide_row(const row_context& r, const Rule& rule, std::span<cell_state> states,
+                  Decide&& decide) const;
+
+ private:
+  /// Where a row's window sums of the minima lie: CUT i's lag window is lag_suffix[i] +
+  /// lag_prefix[i], its lead window lead_suffix[i] + lead_prefix[i]; Z = (lag + lead) * scale.
+  struct split_windows {
+    const double* lag_suffix;
+    const double* lag_prefix;
+    const double* lead_suffix;
+    const double* lead_prefix;
+    double scale;
+  };
+  /// The minima and their split sums for row r (per-thread scratch, valid until the next row).
+  [[nodiscard]] split_windows row_sums(const row_context& r) const;
 };
 
 }  // namespace radar_extract::cfar

@@ -1,4 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
 #include <doctest/doctest.h>
 
 #include <radar_extract/cfar/detail/minimum_selected_row.hpp>
@@ -8,6 +13,35 @@
 namespace cfar = radar_extract::cfar;
 namespace test = radar_extract::test;
 namespace ref = radar_extract::test::as_coded;
+namespace simd = radar_extract::detail::simd;
+
+TEST_CASE("the two-window screen flags exactly the CUTs above the scaled sum (NaN included)") {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 4.0);
+  for (const std::size_t n : {0U, 1U, 7U, 8U, 9U, 31U, 64U, 67U, 515U, 1100U}) {
+    std::vector<double> s1(n), p1(n), s2(n), p2(n), cut(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      s1[i] = u(rng);
+      p1[i] = u(rng);
+      s2[i] = u(rng);
+      p2[i] = u(rng);
+      cut[i] = u(rng);
+      if (i % 5 == 2) cut[i] = ((s1[i] + p1[i]) + (s2[i] + p2[i])) * 0.25;  // a tie: settled
+      if (i % 11 == 4) cut[i] = std::numeric_limits<double>::quiet_NaN();   // never settled
+    }
+    for (const auto path : {simd::path::scalar, simd::path::vector, simd::path::best}) {
+      std::vector<int> seen(n, 0);
+      cfar::detail::flag_above_two_windows(
+          s1.data(), p1.data(), s2.data(), p2.data(), cut.data(), 0.25, n,
+          [&](std::size_t i) { ++seen[i]; }, path);
+      for (std::size_t i = 0; i < n; ++i) {
+        const bool above = !(cut[i] <= ((s1[i] + p1[i]) + (s2[i] + p2[i])) * 0.25);
+        INFO("n " << n << " i " << i << " path " << static_cast<int>(path));
+        CHECK(seen[i] == (above ? 1 : 0));
+      }
+    }
+  }
+}
 
 TEST_CASE("MSCA row fast path equals the per-cell estimate for every CUT") {
 #ifdef NDEBUG
