@@ -123,24 +123,29 @@ void check(const setup& s, std::size_t halves, std::uint32_t seed) {
                                                              {simd::path::vector, true},
                                                              {simd::path::best, false},
                                                              {simd::path::best, true}}};
-  // Without pending bins, and with the bins from `made` on made from the bytes by the call
-  // (the first step reads up to bin first + reach; the kernel makes one bin per step).
+  // The rows' bytes interleaved as q, which the kernel may make its entering lead bins from.
+  std::array<const std::uint8_t*, rows> in{};
+  for (std::size_t r = 0; r < rows; ++r) in[r] = levels[r].data();
+  std::vector<std::uint8_t> bytes(rows * bins);
+  detail::interleave_bytes(in, 0, bins, bytes.data());
+  for (std::size_t j = 0; j < bins; ++j)
+    for (std::size_t r = 0; r < rows; ++r) REQUIRE(bytes[rows * j + r] == levels[r][j]);
+  // With q made, and with the steps' entering lead bins (first + reach on) left to the call,
+  // which makes them from the bytes.
   const std::size_t made = first + reach;
   for (std::size_t run = 0; run < 2 * variants.size(); ++run) {
     const simd::path path = variants[run % variants.size()].first;
     const bool avx512 = variants[run % variants.size()].second;
-    const bool pending = run >= variants.size();  // (no structured binding: CAPTURE's lambda)
+    const bool from_bytes = run >= variants.size();  // (no structured binding: CAPTURE's lambda)
     CAPTURE(static_cast<int>(path));
     CAPTURE(avx512);
-    CAPTURE(pending);
+    CAPTURE(from_bytes);
     std::vector<double> q_in = q;
-    detail::pending_levels later;
-    if (pending) {
-      std::fill(q_in.begin() + static_cast<std::ptrdiff_t>(rows * made), q_in.end(), -1.0);
-      later.table = law_table().data();
-      for (std::size_t r = 0; r < rows; ++r) later.src[r] = levels[r].data() + made;
-      later.dst = q_in.data() + rows * made;
-      later.count = bins - made;
+    detail::level_source later;
+    if (from_bytes) {
+      std::fill(q_in.begin() + static_cast<std::ptrdiff_t>(rows * made),
+                q_in.begin() + static_cast<std::ptrdiff_t>(rows * (last + reach)), -1.0);
+      later = {law_table().data(), bytes.data() + rows * first};
     }
     std::array<double, rows> lag{};
     std::array<double, rows> lead{};
@@ -173,7 +178,7 @@ void check(const setup& s, std::size_t halves, std::uint32_t seed) {
                                                lead, masks.detected.data(), masks.skipped.data(),
                                                exact, path, avx512, later);
     }
-    REQUIRE(q_in == q);  // every pending bin made, as the law gives it
+    REQUIRE(q_in == q);  // every entering bin made, as the law gives it
     std::size_t detected = 0;
     for (std::size_t i = 0; i < masks.detected.size(); ++i) {
       CAPTURE(i);

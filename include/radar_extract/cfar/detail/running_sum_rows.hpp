@@ -18,6 +18,7 @@
 #include <type_traits>
 
 #include <radar_extract/cfar/cell_state.hpp>
+#include <radar_extract/cfar/detail/byte_power.hpp>
 #include <radar_extract/cfar/reference_cells.hpp>
 #include <radar_extract/detail/simd/batch.hpp>
 #include <radar_extract/detail/simd/bits.hpp>
@@ -53,52 +54,53 @@ struct sum_rows_form {
   double offset = 0.0;  ///< b
 };
 
-/// Bins of the interleaved power still to be made from 8-bit rows while the kernel runs: bin k
-/// (k < count) goes to `dst + sum_rows * k`, row r's power `table[src[r][k]]`. The kernel makes
-/// one bin per step, before that step's reads, so the conversion's loads and stores fill the
-/// slots that the sums' serial chains leave idle; the caller makes the first bins so that each
-/// stays ahead of the reads (docs/performance.md, "CA family: the power made in the kernel").
-struct pending_levels {
-  const double* table = nullptr;
-  std::array<const std::uint8_t*, sum_rows> src{};
-  double* dst = nullptr;
-  std::size_t count = 0;
-  std::size_t done = 0;  ///< bins made so far
+/// The bins a kernel call makes itself, from 8-bit samples: with `table` set, the bin each
+/// step's lead sum takes in (bin guard + cells past its CUT) is not read from q but made from
+/// `bytes` (the samples, interleaved and indexed as q: `bytes[sum_rows * j + r]`) through the
+/// law's table, stored into q for the later steps' reads and added at once. Making the power
+/// inside the kernel puts its loads in the slots the sums' serial chains leave idle, and the
+/// bin is added from the register it was made in (docs/performance.md, "CA family: the power
+/// made inside the sums kernel", "... the entering bin from one byte pointer").
+struct level_source {
+  const double* table = nullptr;        ///< the law's 256 powers; null: q holds every bin
+  const std::uint8_t* bytes = nullptr;  ///< interleaved samples, at q's CUT 0
 };
 
-/// d[r] = table[src[r][k]] for the rows r: one interleaved bin.
-inline void make_level_bin(const double* table,
-                           const std::array<const std::uint8_t*, sum_rows>& src, std::size_t k,
-                           double* d) noexcept {
-  std::array<double, sum_rows> v;  // all loads of the bin before its stores
-  for (std::size_t r = 0; r < sum_rows; ++r) v[r] = table[src[r][k]];
-  for (std::size_t r = 0; r < sum_rows; ++r) d[r] = v[r];
-}
-
-/// Makes the bins of `p` not made yet.
-inline void make_pending(pending_levels& p) noexcept {
-  for (; p.done < p.count; ++p.done)
-    make_level_bin(p.table, p.src, p.done, p.dst + sum_rows * p.done);
-}
-
-/// A copy of pending_levels for the kernels' loops, kept in registers (the byte stores of the
-/// loops may alias the caller's struct, which would be re-read every step).
-struct level_cursor {
-  explicit level_cursor(const pending_levels& p) noexcept
-      : table(p.table), src(p.src), dst(p.dst), count(p.count), done(p.done) {}
-  /// Makes the next pending bin, if any.
-  void step() noexcept {
-    if (done < count) {
-      make_level_bin(table, src, done, dst + sum_rows * done);
-      ++done;
+/// The interleaved samples q[sum_rows * (j - b0) + r] = in[r][j] of bins [b0, b1): with SSE2
+/// an 8 x 16 byte transpose per sixteen bins (three rounds of unpacks), else bin by bin.
+inline void interleave_bytes(const std::array<const std::uint8_t*, sum_rows>& in, std::size_t b0,
+                             std::size_t b1, std::uint8_t* q) noexcept {
+  std::size_t j = b0;
+#if defined(__SSE2__)
+  static_assert(sum_rows == 8);
+  const auto load = [&](std::size_t r) {
+    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(in[r] + j));
+  };
+  for (; j + 16 <= b1; j += 16) {
+    __m128i a[8];  // rows 2h, 2h + 1 in 16-bit pairs: bins 0-7 (a[2h]), 8-15
+    for (std::size_t h = 0; h < 4; ++h) {
+      const __m128i x = load(2 * h);
+      const __m128i y = load(2 * h + 1);
+      a[2 * h] = _mm_unpacklo_epi8(x, y);
+      a[2 * h + 1] = _mm_unpackhi_epi8(x, y);
+    }
+    __m128i b[8];  // rows 0-3 (b[k]) and 4-7 (b[4 + k]) of bins 4k .. 4k + 3
+    for (std::size_t h = 0; h < 8; h += 4) {
+      b[h] = _mm_unpacklo_epi16(a[h], a[h + 2]);
+      b[h + 1] = _mm_unpackhi_epi16(a[h], a[h + 2]);
+      b[h + 2] = _mm_unpacklo_epi16(a[h + 1], a[h + 3]);
+      b[h + 3] = _mm_unpackhi_epi16(a[h + 1], a[h + 3]);
+    }
+    auto* d = reinterpret_cast<__m128i*>(q + sum_rows * (j - b0));
+    for (std::size_t k = 0; k < 4; ++k) {
+      _mm_storeu_si128(d + 2 * k, _mm_unpacklo_epi32(b[k], b[4 + k]));
+      _mm_storeu_si128(d + 2 * k + 1, _mm_unpackhi_epi32(b[k], b[4 + k]));
     }
   }
-  const double* table;
-  std::array<const std::uint8_t*, sum_rows> src;
-  double* dst;
-  std::size_t count;
-  std::size_t done;
-};
+#endif
+  for (; j < b1; ++j)
+    for (std::size_t r = 0; r < sum_rows; ++r) q[sum_rows * (j - b0) + r] = in[r][j];
+}
 
 /// Offsets (in doubles) of the bins entering and leaving each half sum, from the CUT's.
 struct sum_offsets {
@@ -144,29 +146,37 @@ template <half_sums Combine, class V>
 /// AVX-512 body of running_sum_rows' batch loop: the eight rows in one register, the same
 /// operations per lane (no FMA: the products and sums round as the batch loop's). Runs from
 /// step i and returns after the first step with a lane outside the sure decisions (its bits in
-/// `unsure`, the sums stored after it) or at m.
-template <half_sums Combine, bool Skip>
+/// `unsure`, the sums stored after it) or at m. With `Make`, each step makes its entering lead
+/// bin from `levels` (level_source).
+template <half_sums Combine, bool Skip, bool Make>
 __attribute__((target("avx512f"))) inline std::size_t running_sum_rows_avx512(
-    const double* q, std::size_t i, std::size_t m, sum_offsets o, const double* constants,
-    double* lag_sums, double* lead_sums, row_bits* detected, row_bits* skipped,
-    std::uint64_t& unsure, pending_levels& pending) noexcept {
+    double* q, level_source levels, std::size_t i, std::size_t m, sum_offsets o,
+    const double* constants, double* lag_sums, double* lead_sums, row_bits* detected,
+    row_bits* skipped, std::uint64_t& unsure) noexcept {
   static_assert(sum_rows == 8);
   // No lambdas here: they would not inherit the target attribute.
   const __m512d factor = _mm512_set1_pd(constants[0]);
   const __m512d offset = _mm512_set1_pd(constants[1]);
   const __m512d band = _mm512_set1_pd(constants[2]);
   const __m512d floor = _mm512_set1_pd(constants[3]);
-  level_cursor next(pending);
+  const double* table = levels.table;
   __m512d lag = _mm512_loadu_pd(lag_sums);
   __m512d lead = _mm512_loadu_pd(lead_sums);
   unsure = 0;
   for (; i < m; ++i) {
-    next.step();
-    const double* c = q + sum_rows * i;
+    double* c = q + sum_rows * i;
+    __m512d in;
+    if constexpr (Make) {
+      const std::uint8_t* b = levels.bytes + sum_rows * i + o.lead_in;
+      in = _mm512_set_pd(table[b[7]], table[b[6]], table[b[5]], table[b[4]], table[b[3]],
+                         table[b[2]], table[b[1]], table[b[0]]);
+      _mm512_storeu_pd(c + o.lead_in, in);
+    } else {
+      in = _mm512_loadu_pd(c + o.lead_in);
+    }
     lag = _mm512_sub_pd(_mm512_add_pd(lag, _mm512_loadu_pd(c + o.lag_in)),
                         _mm512_loadu_pd(c + o.lag_out));
-    lead = _mm512_sub_pd(_mm512_add_pd(lead, _mm512_loadu_pd(c + o.lead_in)),
-                         _mm512_loadu_pd(c + o.lead_out));
+    lead = _mm512_sub_pd(_mm512_add_pd(lead, in), _mm512_loadu_pd(c + o.lead_out));
     __m512d num;
     if constexpr (Combine == half_sums::added) {
       num = _mm512_add_pd(lag, lead);
@@ -181,53 +191,59 @@ __attribute__((target("avx512f"))) inline std::size_t running_sum_rows_avx512(
     const __m512d cut = _mm512_loadu_pd(c);
     __mmask8 det = _mm512_cmp_pd_mask(cut, s, _CMP_GT_OQ);
     const __m512d w = _mm512_add_pd(_mm512_mul_pd(_mm512_abs_pd(t), band), floor);
-    const __mmask8 sure = _mm512_cmp_pd_mask(_mm512_abs_pd(_mm512_sub_pd(cut, s)), w, _CMP_GT_OQ);
+    // (not sure: |CUT - S'| not above the band, NaN included)
+    const __mmask8 open = _mm512_cmp_pd_mask(_mm512_abs_pd(_mm512_sub_pd(cut, s)), w, _CMP_NGT_UQ);
     if constexpr (Skip) {
       const __mmask8 below = _mm512_cmp_pd_mask(cut, offset, _CMP_LT_OQ);
       det = static_cast<__mmask8>(det & ~below);
       skipped[i] = static_cast<row_bits>(below);
     }
     detected[i] = static_cast<row_bits>(det);
-    if (sure != 0xFFU) {
-      unsure = static_cast<std::uint64_t>(~sure & 0xFFU);
+    if (open != 0) {
+      unsure = open;
       ++i;
       break;
     }
   }
   _mm512_storeu_pd(lag_sums, lag);
   _mm512_storeu_pd(lead_sums, lead);
-  pending.done = next.done;
   return i;
 }
 
 /// AVX2 body of running_sum_rows' batch loop: rows 0-3 and 4-7 in two registers, otherwise as
 /// the AVX-512 body.
-template <half_sums Combine, bool Skip>
+template <half_sums Combine, bool Skip, bool Make>
 __attribute__((target("avx2"))) inline std::size_t running_sum_rows_avx2(
-    const double* q, std::size_t i, std::size_t m, sum_offsets o, const double* constants,
-    double* lag_sums, double* lead_sums, row_bits* detected, row_bits* skipped,
-    std::uint64_t& unsure, pending_levels& pending) noexcept {
+    double* q, level_source levels, std::size_t i, std::size_t m, sum_offsets o,
+    const double* constants, double* lag_sums, double* lead_sums, row_bits* detected,
+    row_bits* skipped, std::uint64_t& unsure) noexcept {
   static_assert(sum_rows == 8);
   const __m256d factor = _mm256_set1_pd(constants[0]);
   const __m256d offset = _mm256_set1_pd(constants[1]);
   const __m256d band = _mm256_set1_pd(constants[2]);
   const __m256d floor = _mm256_set1_pd(constants[3]);
   const __m256d sign = _mm256_set1_pd(-0.0);
-  level_cursor next(pending);
+  const double* table = levels.table;
   __m256d lag[2] = {_mm256_loadu_pd(lag_sums), _mm256_loadu_pd(lag_sums + 4)};
   __m256d lead[2] = {_mm256_loadu_pd(lead_sums), _mm256_loadu_pd(lead_sums + 4)};
   unsure = 0;
   for (; i < m; ++i) {
-    next.step();
     unsigned det = 0;
     unsigned sure = 0;
     unsigned below = 0;
     for (int h = 0; h < 2; ++h) {
-      const double* c = q + sum_rows * i + 4 * h;
+      double* c = q + sum_rows * i + 4 * h;
+      __m256d in;
+      if constexpr (Make) {
+        const std::uint8_t* b = levels.bytes + sum_rows * i + 4 * h + o.lead_in;
+        in = _mm256_set_pd(table[b[3]], table[b[2]], table[b[1]], table[b[0]]);
+        _mm256_storeu_pd(c + o.lead_in, in);
+      } else {
+        in = _mm256_loadu_pd(c + o.lead_in);
+      }
       lag[h] = _mm256_sub_pd(_mm256_add_pd(lag[h], _mm256_loadu_pd(c + o.lag_in)),
                              _mm256_loadu_pd(c + o.lag_out));
-      lead[h] = _mm256_sub_pd(_mm256_add_pd(lead[h], _mm256_loadu_pd(c + o.lead_in)),
-                              _mm256_loadu_pd(c + o.lead_out));
+      lead[h] = _mm256_sub_pd(_mm256_add_pd(lead[h], in), _mm256_loadu_pd(c + o.lead_out));
       __m256d num;
       if constexpr (Combine == half_sums::added) {
         num = _mm256_add_pd(lag[h], lead[h]);
@@ -261,7 +277,6 @@ __attribute__((target("avx2"))) inline std::size_t running_sum_rows_avx2(
   _mm256_storeu_pd(lag_sums + 4, lag[1]);
   _mm256_storeu_pd(lead_sums, lead[0]);
   _mm256_storeu_pd(lead_sums + 4, lead[1]);
-  pending.done = next.done;
   return i;
 }
 #endif
@@ -273,16 +288,16 @@ __attribute__((target("avx2"))) inline std::size_t running_sum_rows_avx2(
 /// skipped); without it `skipped` is not touched. `exact(i, r, lag, lead)` decides a cell
 /// within the band (its sums are passed). `path::best` runs the AVX-512 variant where the CPU
 /// has it (unless `avx512` is false: the tests' way to reach the AVX2 one), else the AVX2
-/// variant (docs/performance.md, "SIMD"). The bins of `pending` (none by default) are made
-/// by the end: one per step by the AVX-512 and AVX2 variants, all first by the others; the
-/// caller makes sure each is made before a step reads it (count <= m, the bins before them
-/// made).
+/// variant (docs/performance.md, "SIMD"). With `levels.table` set, the steps' entering lead
+/// bins (i + guard + cells, i < m) are made from `levels.bytes` into q (level_source): one per
+/// step by the AVX-512 and AVX2 variants, all first by the others; the bins before them are
+/// read as q holds them.
 template <half_sums Combine, bool Skip, class Exact>
 inline void running_sum_rows(
-    const double* q, std::size_t m, const sum_rows_form& f, std::array<double, sum_rows>& lag,
+    double* q, std::size_t m, const sum_rows_form& f, std::array<double, sum_rows>& lag,
     std::array<double, sum_rows>& lead, row_bits* detected, row_bits* skipped, Exact&& exact,
     radar_extract::detail::simd::path path = radar_extract::detail::simd::path::best,
-    bool avx512 = true, pending_levels pending = {}) {
+    bool avx512 = true, level_source levels = {}) {
   namespace simd = radar_extract::detail::simd;
   constexpr auto rn = static_cast<std::ptrdiff_t>(sum_rows);
   const auto g = static_cast<std::ptrdiff_t>(f.guard);
@@ -304,8 +319,12 @@ inline void running_sum_rows(
           static_cast<row_bits>(s == cell_state::skipped ? skipped[i] | bit : skipped[i] & ~bit);
   };
 
+  const auto make_all = [&] {
+    if (levels.table != nullptr)
+      byte_power(levels.table, levels.bytes + lead_in, 0, sum_rows * m, q + lead_in);
+  };
   if (path == simd::path::scalar) {
-    make_pending(pending);
+    make_all();
     for (std::size_t i = 0; i < m; ++i) {
       detected[i] = 0;
       if constexpr (Skip) skipped[i] = 0;
@@ -335,22 +354,26 @@ inline void running_sum_rows(
     const sum_offsets offsets{lag_in, lag_out, lead_in, lead_out};
     const std::array<double, 4> constants{f.factor, f.offset, reciprocal_band, floor};
     const bool wide = avx512 && simd::cpu_has_avx512f();
+    const auto body = [&](auto make, std::size_t i, std::uint64_t& unsure) {
+      constexpr bool Make = decltype(make)::value;
+      return wide ? running_sum_rows_avx512<Combine, Skip, Make>(
+                        q, levels, i, m, offsets, constants.data(), lag.data(), lead.data(),
+                        detected, skipped, unsure)
+                  : running_sum_rows_avx2<Combine, Skip, Make>(
+                        q, levels, i, m, offsets, constants.data(), lag.data(), lead.data(),
+                        detected, skipped, unsure);
+    };
     for (std::size_t i = 0; i < m;) {
       std::uint64_t unsure = 0;
-      i = wide ? running_sum_rows_avx512<Combine, Skip>(q, i, m, offsets, constants.data(),
-                                                        lag.data(), lead.data(), detected, skipped,
-                                                        unsure, pending)
-               : running_sum_rows_avx2<Combine, Skip>(q, i, m, offsets, constants.data(),
-                                                      lag.data(), lead.data(), detected, skipped,
-                                                      unsure, pending);
+      i = levels.table != nullptr ? body(std::true_type{}, i, unsure)
+                                  : body(std::false_type{}, i, unsure);
       for (; unsure != 0; unsure &= unsure - 1)
         record(i - 1, static_cast<std::size_t>(std::countr_zero(unsure)));
     }
-    make_pending(pending);  // (count > m)
     return;
   }
 #endif
-  make_pending(pending);
+  make_all();
   // One row per lane: batches of 2 doubles on SSE2, 4 on AVX, 8 on AVX-512.
   using batch = std::conditional_t<(simd::lanes<double> <= sum_rows), simd::batch<double>,
                                    simd::batch128<double>>;
@@ -425,12 +448,12 @@ inline void interleave_rows(const std::array<const double*, sum_rows>& p, std::s
     for (std::size_t r = 0; r < sum_rows; ++r) q[sum_rows * (j - b0) + r] = p[r][j];
 }
 
-/// The interleaved power q[sum_rows * (j - b0) + r] = table[in[r][j]] of bins [b0, b1),
-/// straight from the 8-bit samples.
-inline void interleave_levels(const double* table,
-                              const std::array<const std::uint8_t*, sum_rows>& in, std::size_t b0,
-                              std::size_t b1, double* q) noexcept {
-  for (std::size_t j = b0; j < b1; ++j) make_level_bin(table, in, j, q + sum_rows * (j - b0));
+/// s[r] += q[sum_rows * k + r] for k in [from, to), in that order: the rows' sums over bins of
+/// the interleaved power, side by side.
+inline void add_bins(const double* q, std::size_t from, std::size_t to,
+                     std::array<double, sum_rows>& s) noexcept {
+  for (std::size_t k = from; k < to; ++k)
+    for (std::size_t r = 0; r < sum_rows; ++r) s[r] += q[sum_rows * k + r];
 }
 
 /// Asks the cache for bytes [b0, b1) of each non-null row: a hint only, no effect on any

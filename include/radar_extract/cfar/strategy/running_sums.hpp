@@ -124,34 +124,18 @@ struct running_sums {
       for (std::size_t r = 0; r < rows; ++r)
         next_in[r] =
             a0 + rows + r < job.scan.azimuth_count ? job.scan.row(a0 + rows + r).data() : nullptr;
-    // Bins [from, to) into the buffer, which starts at bin `base`: from the bytes, those up to
-    // `ready` at once and the rest by the kernel, one per step (returned as pending), `ahead`
-    // bins before a step reads them.
-    constexpr std::size_t ahead = 16;
-    const auto make = [&](std::size_t from, std::size_t to, std::size_t base, std::size_t ready) {
-      detail::pending_levels pending;
+    // Bins [from, to) into the buffer, which starts at bin `base`: on 8-bit rows their samples,
+    // interleaved (the kernel makes their power: level_source), else their power.
+    std::uint8_t* bytes = nullptr;
+    if constexpr (detected_power_only) bytes = byte_buffer();
+    const auto make = [&](std::size_t from, std::size_t to, std::size_t base) {
       if constexpr (detected_power_only) {
         detail::prefetch_rows(next_in, from, to);
-        const std::size_t now = std::clamp(ready, from, to);
-        detail::interleave_levels(table, in, from, now, q + rows * (from - base));
-        pending.table = table;
-        for (std::size_t r = 0; r < rows; ++r) pending.src[r] = in[r] + now;
-        pending.dst = q + rows * (now - base);
-        pending.count = to - now;
+        detail::interleave_bytes(in, from, to, bytes + rows * (from - base));
       } else {
         detail::interleave_rows(rows_power, from, to, q + rows * (from - base));
       }
-      return pending;
     };
-    // the half sums of CUT first-1, in the definition's order
-    const std::size_t j0 = cuts.first - 1;
-    std::array<double, rows> lag{};
-    std::array<double, rows> lead{};
-    // (the rows side by side: sixteen independent chains, each in the definition's order)
-    for (std::size_t i = j0 - g - n; i < j0 - g; ++i)
-      for (std::size_t r = 0; r < rows; ++r) lag[r] += power(r, i);
-    for (std::size_t i = j0 + g + 1; i <= j0 + g + n; ++i)
-      for (std::size_t r = 0; r < rows; ++r) lead[r] += power(r, i);
     const auto& estimator = job.estimator;
     const auto& rule = job.rule;
     const linear_form f = rule.linear();
@@ -163,10 +147,20 @@ struct running_sums {
     // end - 1 + span; then the buffer slides to start at bin b0 + end.
     std::size_t base = b0;
     std::size_t made = std::min(b1, base + capacity);
-    detail::pending_levels pending = make(b0, made, base, b0 + span + ahead);
+    make(b0, made, base);
+    // (the power of the bins before the first CUT's entering lead bin; the kernel makes the rest)
+    if constexpr (detected_power_only) detail::byte_power(table, bytes, 0, rows * (span - 1), q);
+    // the half sums of CUT first-1 (bins b0 + [0, n) and b0 + [n + 2g + 1, span - 1)), in the
+    // definition's order, from the buffer
+    std::array<double, rows> lag{};
+    std::array<double, rows> lead{};
+    detail::add_bins(q, 0, n, lag);
+    detail::add_bins(q, n + 2 * g + 1, span - 1, lead);
     for (std::size_t i = 0; i < cuts.size();) {
       const std::size_t end = std::min(cuts.size(), made + 1 - span - b0);
-      const double* q0 = q + rows * (cuts.first + i - base);
+      double* q0 = q + rows * (cuts.first + i - base);
+      detail::level_source levels;
+      if constexpr (detected_power_only) levels = {table, bytes + rows * (cuts.first + i - base)};
       const auto exact = [&](std::size_t k, std::size_t r, double lag_sum, double lead_sum) {
         const double cut = power(r, cuts.first + i + k);
         const window_sums s{lag_sum, lead_sum, 0.0, 0.0, n, cut, job.mode};
@@ -175,11 +169,11 @@ struct running_sums {
       if (f.skip_below_offset) {
         detail::running_sum_rows<estimator_type::combined, true>(q0, end - i, form, lag, lead,
                                                                  detected + i, skipped + i, exact,
-                                                                 simd_path, true, pending);
+                                                                 simd_path, true, levels);
       } else {
         detail::running_sum_rows<estimator_type::combined, false>(q0, end - i, form, lag, lead,
                                                                   detected + i, skipped + i, exact,
-                                                                  simd_path, true, pending);
+                                                                  simd_path, true, levels);
       }
       i = end;
       if (i == cuts.size()) break;
@@ -187,7 +181,7 @@ struct running_sums {
       std::memmove(q, q + rows * (next - base), rows * (made - next) * sizeof(double));
       base = next;
       const std::size_t more = std::min(b1, base + capacity);
-      pending = make(made, more, base, b0 + i + span + ahead);
+      make(made, more, base);
       made = more;
     }
     if (!f.skip_below_offset) skipped = nullptr;
@@ -219,6 +213,13 @@ struct running_sums {
     const auto misaligned = reinterpret_cast<std::uintptr_t>(z.data()) % 64;
     const std::size_t skip = misaligned == 0 ? 0 : (64 - misaligned) / sizeof(double);
     return skip + count <= z.size() ? z.data() + skip : z.data();
+  }
+
+  /// Scratch for the block's interleaved samples (rows x the bins of a block, as bytes): the
+  /// block's states, which are written only after the kernel has read them.
+  [[nodiscard]] std::uint8_t* byte_buffer() const noexcept {
+    static_assert(sizeof(cell_state) == 1);
+    return reinterpret_cast<std::uint8_t*>(job.ws.states.data());
   }
 
   /// The running sums of NB rows at once (block rows first_row ..).
