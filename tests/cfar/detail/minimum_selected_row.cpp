@@ -43,6 +43,32 @@ TEST_CASE("the two-window screen flags exactly the CUTs above the scaled sum (Na
   }
 }
 
+TEST_CASE("MSCA's row decision settles exact ties as the per-cell definition does") {
+  // Flat rows of byte x with isolated CUTs at x + 20: with T = 100 on the square law every
+  // CUT ties its threshold in exact arithmetic, and rounding decides it either way; the
+  // screen must leave all of them to the per-cell decision.
+  const std::size_t rows = 236;
+  radar_extract::polar_scan<std::uint8_t> scan(rows, 200, 0.0438, 0.0);
+  for (std::size_t a = 0; a < rows; ++a) {
+    scan.timestamps_us()[a] = static_cast<std::int64_t>(a);
+    for (std::size_t j = 0; j < 200; ++j)
+      scan.at(a, j) = static_cast<std::uint8_t>(a + (j % 40 == 20 ? 20 : 0));
+  }
+  const cfar::minimum_selected e{.m = 4};
+  const cfar::reference_window w{1, 12};
+  const cfar::range_gate gate{0.0, 100.0};
+  const cfar::detector<cfar::minimum_selected> fast{
+      .estimator = e, .threshold = {100.0}, .window = w, .gate = gate};
+  const cfar::detector<test::switching::per_cell<cfar::minimum_selected>> slow{
+      .estimator = {e}, .threshold = {100.0}, .window = w, .gate = gate};
+  const radar_extract::point_cloud a = radar_extract::extract(fast, scan.view());
+  const radar_extract::point_cloud b = radar_extract::extract(slow, scan.view());
+  INFO("fast " << a.size() << " points, per cell " << b.size() << " of " << 5 * rows << " ties");
+  CHECK(b.size() > 0);  // some ties are detected, some not
+  CHECK(b.size() < 5 * rows);
+  CHECK(test::cloud_mismatches(a, b) == 0);
+}
+
 TEST_CASE("MSCA row fast path equals the per-cell estimate for every CUT") {
 #ifdef NDEBUG
   const std::size_t rows = 12;
