@@ -22,12 +22,13 @@ namespace radar_extract::cfar::strategy {
 /// DetectedPowerGrouping a row whose early decisions are never `detected` is not even
 /// converted to power (each exactly decided CUT stores its own).
 ///
-/// The histogram covers the whole span [j-g-n, j+g+n] (window, guard cells and CUT): two
-/// updates per step instead of four. Counting the span over-counts the window, so the cursor
-/// kept on the span's rank `first` is a *lower bound* of the window's level there, which is
-/// all the pre-screen needs to clear most CUTs. Only the remaining CUTs take the guard cells
-/// out, settle the cursor exactly on the window and compute Z exactly (a trimmed mean sums
-/// its ranks in rank order).
+/// With guard cells the histogram counts the window alone (four updates per step); without,
+/// the window and the CUT (two updates per step, the CUT leaving only for an exact CUT). The
+/// cursor kept on the screened rank is a *lower bound* of the level there (it only moves down
+/// in the loop; the CUT's count can only lower it), which is all the pre-screen needs to clear
+/// most CUTs. The remaining CUTs settle the cursor exactly and compute Z exactly (a trimmed
+/// mean sums its ranks in rank order). (Counting the guard cells too and moving them out and
+/// back in per exact CUT cost a third more instructions: docs/performance.md.)
 template <class Job, class Grouping>
 class ranked_histogram {
   using Law = typename Job::law_type;
@@ -98,6 +99,17 @@ class ranked_histogram {
 
   /// Decides the CUTs of scan azimuth a (block row r) into the block's states.
   void row(std::size_t a, std::size_t r) const {
+    if (job_.window.guard == 0) {
+      row<true>(a, r);
+    } else {
+      row<false>(a, r);
+    }
+  }
+
+  /// row() for a histogram that holds the CUT with the window (HoldsCut: no guard cells) or
+  /// the window alone.
+  template <bool HoldsCut>
+  void row(std::size_t a, std::size_t r) const {
     const detail::order_prescreen& screen = screen_;
     const bin_span cuts = job_.cuts;
     const std::size_t g = job_.window.guard;
@@ -111,34 +123,48 @@ class ranked_histogram {
     cell_state* st = job_.block_states(r).data();
     auto& c = job_.ws.counts[0];
     c.fill(0);
+    const std::size_t reach =
+        g + n;  // the window of CUT j: [j - reach, j + reach] less [j - g, j + g]
+    const std::size_t lag_end =
+        HoldsCut ? 1 : 0;  // the histogram's lag side ends at j - g + lag_end
+    const auto fill = [&](std::size_t j) {
+      for (std::size_t i = j - reach; i < j - g + lag_end; ++i) ++c[b[i]];
+      for (std::size_t i = j + g + 1; i <= j + reach; ++i) ++c[b[i]];
+    };
     const std::size_t j0 = cuts.first - 1;
-    for (std::size_t i = j0 - g - n; i <= j0 + g + n; ++i) ++c[b[i]];
+    fill(j0);
     detail::rank_cursor<false> lo;
     lo.reset(screened);
     lo.settle_down(c, v);
-    const std::size_t reach = g + n;  // the span of CUT j is [j - reach, j + reach]
-    const std::size_t span = 2 * reach + 1;
-    std::size_t at = j0;  // the histogram holds the span of CUT `at`
-    // One CUT: the span slides from j - 1 to j, the bound follows, and the CUT is
+    std::size_t at = j0;  // the histogram holds the window of CUT `at`
+    // One CUT: the window slides from j - 1 to j, the bound follows, and the CUT is
     // decided early or exactly. (Forced inline: g++ 12 otherwise calls it per CUT for OS,
     // 15 % slower, measured.)
     const auto step = [&](std::size_t j, auto uniform_tag) __attribute__((always_inline)) {
       constexpr bool uniform = decltype(uniform_tag)::value;
-      const std::uint8_t out = b[j - reach - 1];
-      const std::uint8_t in = b[j + reach];
-      --c[out];
-      ++c[in];
-      lo.on_remove(out, v);
-      lo.on_add(in, v);
+      const std::uint8_t lag_out = b[j - reach - 1];
+      const std::uint8_t lead_in = b[j + reach];
+      --c[lag_out];
+      ++c[lead_in];
+      lo.on_remove(lag_out, v);
+      lo.on_add(lead_in, v);
+      if constexpr (!HoldsCut) {
+        const std::uint8_t lag_in = b[j - g - 1];
+        const std::uint8_t lead_out = b[j + g];
+        ++c[lag_in];
+        --c[lead_out];
+        lo.on_add(lag_in, v);
+        lo.on_remove(lead_out, v);
+      }
       lo.settle_down_with_room(c, v);
       const std::uint8_t cut_level = b[j];
       if (lo.level >= screen.from[cut_level]) {
         if constexpr (!uniform) st[j - cuts.first] = screen.state[cut_level];
         return;
       }
-      for (std::size_t i = j - g; i <= j + g; ++i) {  // the window alone
-        --c[b[i]];
-        lo.on_remove(b[i], v);
+      if constexpr (HoldsCut) {
+        --c[cut_level];
+        lo.on_remove(cut_level, v);
       }
       lo.settle(c, v);
       const double cut = v[b[j]];
@@ -158,11 +184,11 @@ class ranked_histogram {
         decision = trimmed_decision(c, v, lo, rr, cut);
       }
       st[j - cuts.first] = decision;
-      for (std::size_t i = j - g; i <= j + g; ++i) {
-        ++c[b[i]];
-        lo.on_add(b[i], v);
+      if constexpr (HoldsCut) {
+        ++c[cut_level];
+        lo.on_add(cut_level, v);
+        lo.settle_down(c, v);
       }
-      lo.settle_down(c, v);
     };
     if (!screen.uniform) {
       for (std::size_t j = cuts.first; j < cuts.last; ++j) step(j, std::false_type{});
@@ -177,19 +203,25 @@ class ranked_histogram {
     // level and recounts the cells below it from the bytes.
     std::memset(st, static_cast<int>(screen.uniform_state), cuts.size());
     constexpr std::size_t block = detail::prescreen_block;
-    const auto catch_up = [&](std::size_t to) {  // the histogram to the span of CUT `to`
+    const auto catch_up = [&](std::size_t to) {  // the histogram to the window of CUT `to`
       if (to == at) return;
-      if (2 * (to - at) > span + 64) {
+      constexpr std::size_t per_slide = HoldsCut ? 2 : 4;  // updates per slide step
+      if (per_slide * (to - at) > 2 * n + 64) {
         c.fill(0);
-        for (std::size_t i = to - reach; i <= to + reach; ++i) ++c[b[i]];
+        fill(to);
       } else {
         for (std::size_t k = at + 1; k <= to; ++k) {
           --c[b[k - reach - 1]];
           ++c[b[k + reach]];
+          if constexpr (!HoldsCut) {
+            ++c[b[k - g - 1]];
+            --c[b[k + g]];
+          }
         }
       }
       at = to;
-      lo.below = detail::count_below(b + to - reach, span, lo.level);
+      lo.below = detail::count_below(b + to - reach, n + lag_end, lo.level) +
+                 detail::count_below(b + to + g + 1, n, lo.level);
       lo.settle_down(c, v);
     };
     std::size_t j = cuts.first;
