@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -59,14 +60,13 @@ class ranked_histogram {
 
  private:
   /// The pre-screen; a rule not known to be monotone in Z gets none.
-  [[nodiscard]] static detail::order_prescreen make_prescreen(const Job& job,
-                                                              std::size_t screened) {
+  [[nodiscard]] static detail::order_prescreen make_prescreen(
+      const Job& job, [[maybe_unused]] std::size_t screened) {
     if constexpr (MonotoneRule<Rule>) {
       const rank_range rr = job.estimator.ranks(2 * job.window.cells, job.mode);
       return detail::make_order_prescreen(job.rule, Law::table(), rr.last - rr.first,
                                           rr.last - screened);
     } else {
-      static_cast<void>(screened);
       detail::order_prescreen p;
       p.from.fill(256);
       p.block_from.fill(256);
@@ -269,16 +269,15 @@ class ranked_histogram {
                                             const detail::rank_cursor<false>& at, rank_range rr,
                                             double cut) const {
     const double denom = static_cast<double>(rr.last - rr.first);
-    const auto upto = [](std::size_t x, std::size_t y) { return x < y ? x : y; };
     std::size_t l = at.level;
     double up = 0.0;
     if (bracket_ > 0.0) {
       std::size_t top = at.below + c[l];  // ranks [.., top) lie at levels <= l
-      std::size_t done = upto(top, rr.last);
+      std::size_t done = std::min(top, rr.last);
       up = static_cast<double>(done - at.rank) * v[l];
       while (done < rr.last) {
         top += c[++l];
-        const std::size_t e = upto(top, rr.last);
+        const std::size_t e = std::min(top, rr.last);
         up += static_cast<double>(e - done) * v[l];
         done = e;
       }
