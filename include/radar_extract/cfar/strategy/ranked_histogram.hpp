@@ -29,7 +29,7 @@ namespace radar_extract::cfar::strategy {
 /// in the loop; the CUT's count can only lower it), which is all the pre-screen needs to clear
 /// most CUTs. The remaining CUTs settle the cursor exactly and compute Z exactly (a trimmed
 /// mean sums its ranks in rank order). (Counting the guard cells too and moving them out and
-/// back in per exact CUT cost a third more instructions: docs/performance.md.)
+/// back in per exact CUT cost the paper rows 1.3-1.5x the instructions: docs/performance.md.)
 template <class Job, class Grouping>
 class ranked_histogram {
   using Law = typename Job::law_type;
