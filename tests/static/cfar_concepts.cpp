@@ -64,7 +64,7 @@ static_assert(hooks_of<cfar::trimmed_mean>() ==
 static_assert(hooks_of<cfar::minimum_selected>() ==
               estimator_hooks{.row = true, .decides_rows = true, .validates = true});
 static_assert(hooks_of<cfar::interference_switching>() ==
-              estimator_hooks{.row = true, .validates = true});
+              estimator_hooks{.row = true, .decides_rows = true, .validates = true});
 static_assert(hooks_of<cfar::variability_index>() == estimator_hooks{.running_sums = true,
                                                                      .square_sums = true,
                                                                      .row = true,

@@ -2,8 +2,10 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <string>
 
+#include <radar_extract/cfar/cell_state.hpp>
 #include <radar_extract/cfar/detail/sum.hpp>
 #include <radar_extract/cfar/reference_cells.hpp>
 #include <radar_extract/cfar/reference_window.hpp>
@@ -109,13 +111,35 @@ struct interference_switching {
     return (ia > interferers ? detail::sum(c.lag) : detail::sum(c.lead)) / w;
   }
 
-  /// Fast path for 8-bit rows in as-coded fidelity: every CUT first gets the level of the
-  /// common case (neither half over n_ti) from cancellation-free block sums; a byte-domain
-  /// pre-screen (a lower bound of each half's (w - n_ti)-th largest byte against the CUT's
+  /// Fast path for 8-bit rows (both fidelities): every CUT first gets the level of the
+  /// common case (neither half switched) from cancellation-free block sums; a byte-domain
+  /// pre-screen (a lower bound of each half's k-th largest byte against the CUT's
   /// "below alpha*CUT" byte level, detail/is_comb_bound.hpp) proves that case for almost
-  /// every CUT, and only the rest count their cells exactly. Other cases (paper fidelity,
-  /// float scans) use `estimate` per cell.
+  /// every CUT, and only the rest count their cells exactly. Float scans use `estimate` per
+  /// cell.
   void estimate_row(const row_context& r, std::span<double> z) const;
+
+  static constexpr bool decides_rows = true;  ///< the detector may call decide_row
+  /// The row's states for a LinearRule S = T*Z (offset 0, no skipping, T >= 0) on 8-bit
+  /// rows directly: a CUT at or below T times a power its Z cannot be below (from the
+  /// largest byte of a half proven common, detail/is_screen.hpp) is clear without any sum;
+  /// every other CUT i gets its Z from exact counts and direct window sums and is decided by
+  /// `decide(i, Z)` (the detector's per-cell decision, near ties re-decided on the cells).
+  /// Returns false (nothing written that counts) otherwise: the detector takes estimate_row.
+  template <class Rule, class Decide>
+  bool decide_row(const row_context& r, const Rule& rule, std::span<cell_state> states,
+                  Decide&& decide) const;
+
+ private:
+  /// k: a half is in the common case when at least k of its cells reach the CUT's level.
+  [[nodiscard]] std::size_t common_count(const row_context& r) const noexcept;
+  /// Z of CUT j (8-bit row, 0 < k <= w) whose halves the bound may not have proven common:
+  /// exact counts of the unproven halves, then the case's estimate from the window sums it
+  /// needs, `half_sum(a)` for the window starting at bin a (or the cells below / clean cells
+  /// when both halves switch).
+  template <class HalfSum>
+  [[nodiscard]] double switched_z(const row_context& r, std::size_t j, std::size_t level,
+                                  bool lag_common, bool lead_common, HalfSum&& half_sum) const;
 };
 
 }  // namespace radar_extract::cfar

@@ -6,12 +6,17 @@
 
 #include <radar_extract/cfar/cell_state.hpp>
 #include <radar_extract/cfar/detail/sum.hpp>
+#include <radar_extract/cfar/linear_form.hpp>
 #include <radar_extract/cfar/reference_cells.hpp>
 #include <radar_extract/cfar/reference_window.hpp>
 #include <radar_extract/cfar/row_context.hpp>
 #include <radar_extract/error.hpp>
 
 namespace radar_extract::cfar {
+
+namespace detail {
+struct vi_switch;
+}  // namespace detail
 
 /// @brief VI-CFAR (Smith & Varshney 2000): switches between CA, GO and SO from each half's
 /// variability index VI = n Σx²/(Σx)² and the mean ratio MR = ΣL/ΣR.
@@ -93,6 +98,18 @@ struct variability_index {
   /// StoreBound the screened CUTs get the bound in z. False if the screen does not apply.
   template <bool StoreBound, class Rule, class Out>
   bool screen_row(const row_context& r, const Rule& rule, std::span<double> z, Out&& out) const;
+  /// On 8-bit rows, for S = T*Z (T >= 0), before the sums: a CUT at or below T v[m] / w, m the
+  /// smaller of its halves' largest bytes, is clear (Z is never below that); the others take
+  /// direct window sums, the sum screen and the switch, each decided by `decide(i, Z)`. False
+  /// if the bytes cannot be screened (float rows, a table not non-decreasing non-negative).
+  template <class Decide>
+  bool byte_screen_row(const row_context& r, const linear_form& f, Decide&& decide) const;
+  /// Z of CUT j from its window sums (sums of squares from `squares(a)` for the window at
+  /// a): the switch with its near-tie checks, `estimate` on the cells for a near tie or a sum
+  /// not > 0 or not finite.
+  template <class Squares>
+  [[nodiscard]] double switched_z(const row_context& r, const detail::vi_switch& sw, std::size_t j,
+                                  double sl, double sr, Squares&& squares) const;
 };
 
 }  // namespace radar_extract::cfar

@@ -25,4 +25,16 @@ inline void is_comb_bound(const std::uint8_t* b, std::size_t starts, std::size_t
   strided_extreme<false>(t2, starts, 1, k, out, t1, t2);
 }
 
+/// The same lower bound into `low`, and into `high` the largest of the k comb maxima: the
+/// largest byte of the window's first k*s cells, a lower bound of the window's largest (IS's
+/// byte screen, detail/is_screen.hpp). `t3` is scratch like `t1` and `t2`.
+inline void is_comb_bounds(const std::uint8_t* b, std::size_t starts, std::size_t w, std::size_t k,
+                           std::uint8_t* low, std::uint8_t* high, std::uint8_t* t1,
+                           std::uint8_t* t2, std::uint8_t* t3) noexcept {
+  const std::size_t s = w / k;
+  strided_extreme<true>(b, starts + (k - 1), k, s, t2, t1, low);
+  strided_extreme<true>(t2, starts, 1, k, high, t1, t3);
+  strided_extreme<false>(t2, starts, 1, k, low, t1, t2);
+}
+
 }  // namespace radar_extract::cfar::detail

@@ -363,7 +363,9 @@ inline bool both_at_least(const std::uint8_t* lb1, const std::uint8_t* lb2, cons
   return all;
 }
 
-/// Sum of the x[i] < limit, i in [0, n) (IS's L0 and R0: the cells below alpha*CUT).
+/// Sum of the x[i] < limit (`Inclusive`: the x[i] not above limit, `!(x > limit)`), i in
+/// [0, n): IS's L0 and R0 (the cells below alpha*CUT) and the paper's clean cells.
+template <bool Inclusive = false>
 [[nodiscard]] inline double sum_below(const double* x, std::size_t n, double limit) noexcept {
   using batch = simd::batch<double>;
   constexpr std::size_t bw = batch::size;
@@ -373,10 +375,48 @@ inline bool both_at_least(const std::uint8_t* lb1, const std::uint8_t* lb2, cons
   std::size_t i = 0;
   for (; i + bw <= n; i += bw) {
     const batch v = batch::load_unaligned(x + i);
-    acc += xsimd::select(v < l, v, zero);
+    if constexpr (Inclusive) {
+      acc += xsimd::select(v > l, zero, v);
+    } else {
+      acc += xsimd::select(v < l, v, zero);
+    }
   }
   double s = xsimd::hadd(acc);
-  for (; i < n; ++i) s += x[i] < limit ? x[i] : 0.0;
+  for (; i < n; ++i) {
+    if constexpr (Inclusive) {
+      s += x[i] > limit ? 0.0 : x[i];
+    } else {
+      s += x[i] < limit ? x[i] : 0.0;
+    }
+  }
+  return s;
+}
+
+/// Sum of x[0, n) (`Squares`: of x*x), two batches per step (two independent add chains).
+template <bool Squares = false>
+[[nodiscard]] inline double window_sum(const double* x, std::size_t n) noexcept {
+  using batch = simd::batch<double>;
+  constexpr std::size_t bw = batch::size;
+  const auto f = [](const auto& v) {
+    if constexpr (Squares) {
+      return v * v;
+    } else {
+      return v;
+    }
+  };
+  batch a(0.0);
+  batch b(0.0);
+  std::size_t i = 0;
+  for (; i + 2 * bw <= n; i += 2 * bw) {
+    a += f(batch::load_unaligned(x + i));
+    b += f(batch::load_unaligned(x + i + bw));
+  }
+  if (i + bw <= n) {
+    a += f(batch::load_unaligned(x + i));
+    i += bw;
+  }
+  double s = xsimd::hadd(a + b);
+  for (; i < n; ++i) s += f(x[i]);
   return s;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <radar_extract/cfar/concepts.hpp>
+#include <radar_extract/cfar/detail/is_screen.hpp>
 #include <radar_extract/cfar/detail/switching_simd.hpp>
 #include <radar_extract/cfar/detail/switching_split_sums.hpp>
 #include <radar_extract/cfar/detail/vi_screen.hpp>
@@ -141,23 +142,95 @@ inline bool variability_index::screen_row(const row_context& r, const Rule& rule
   for (std::size_t i0 = 0; i0 < count; i0 += 64) {
     for (std::uint64_t word = need[i0 / 64]; word != 0; word &= word - 1) {
       const std::size_t i = i0 + static_cast<std::size_t>(std::countr_zero(word));
-      const std::size_t j = first + i;
-      const double sl = suf[a1 + i] + pre[a1 + i + w];
-      const double sr = suf[a2 + i] + pre[a2 + i + w];
-      bool tie = !(sl > 0.0 && sr > 0.0 && sl <= std::numeric_limits<double>::max() &&
-                   sr <= std::numeric_limits<double>::max());
-      double zi = 0.0;
-      if (!tie) {
-        bool tie_lag = false;
-        bool tie_lead = false;
-        bool tie_mr = false;
-        const bool var_lag = sw.variable(sl, sq.window(a1 + i), tie_lag);
-        const bool var_lead = sw.variable(sr, sq.window(a2 + i), tie_lead);
-        zi = sw.level(sl, var_lag, sr, var_lead, tie_mr);
-        tie = tie_lag || tie_lead || tie_mr;
-      }
-      if (tie) zi = estimate_at(r, j);
-      out(i, zi);
+      out(i,
+          switched_z(r, sw, first + i, suf[a1 + i] + pre[a1 + i + w], suf[a2 + i] + pre[a2 + i + w],
+                     [&](std::size_t a) { return sq.window(a); }));
+    }
+  }
+  return true;
+}
+
+template <class Squares>
+inline double variability_index::switched_z(const row_context& r, const detail::vi_switch& sw,
+                                            std::size_t j, double sl, double sr,
+                                            Squares&& squares) const {
+  const std::size_t g = r.window.guard;
+  const std::size_t w = r.window.cells;
+  bool tie = !(sl > 0.0 && sr > 0.0 && sl <= std::numeric_limits<double>::max() &&
+               sr <= std::numeric_limits<double>::max());
+  double zi = 0.0;
+  if (!tie) {
+    bool tie_lag = false;
+    bool tie_lead = false;
+    bool tie_mr = false;
+    const bool var_lag = sw.variable(sl, squares(j - g - w), tie_lag);
+    const bool var_lead = sw.variable(sr, squares(j + g + 1), tie_lead);
+    zi = sw.level(sl, var_lag, sr, var_lead, tie_mr);
+    tie = tie_lag || tie_lead || tie_mr;
+  }
+  return tie ? estimate_at(r, j) : zi;
+}
+
+template <class Decide>
+inline bool variability_index::byte_screen_row(const row_context& r, const linear_form& f,
+                                               Decide&& decide) const {
+  const std::size_t g = r.window.guard;
+  const std::size_t w = r.window.cells;
+  const std::size_t first = r.cuts.first;
+  const std::size_t count = r.cuts.size();
+  if (r.levels.empty() || r.table == nullptr || count == 0) return false;
+  // Z >= min(lag, lead) / w >= v[m] / w for m the smaller of the halves' largest bytes (a
+  // sum of non-negative powers is never below one of them): IS's `lag` reach form is
+  // exactly T * fl(v[m] / w)
+  const detail::is_screen_table& screen = detail::is_screen(*r.table, f.scale, w, false);
+  if (!screen.usable) return false;
+  const std::size_t lo = first - g - w;  // first bin any window touches
+  const std::size_t hi = r.cuts.last + g + w;
+  const std::size_t starts = hi - w + 1 - lo;  // window starts lo .. hi-w
+  const std::uint8_t* const b = r.levels.data();
+  const double* const p = r.power.data();
+  const std::size_t size = r.power.size() + 1;
+  const detail::screen_scratch scratch = detail::screen_scratch_for(size, 3);
+  std::uint64_t* const need = scratch.need;
+  std::uint8_t* const high = scratch.bytes;
+  std::uint8_t* const t1 = high + size;
+  std::uint8_t* const t2 = t1 + size;
+  detail::strided_extreme<true>(b + lo, starts, 1, w, high + lo, t1 + lo, t2 + lo);
+  const std::size_t a1 = first - g - w;  // lag window start of the first CUT
+  const std::size_t a2 = first + g + 1;  // its lead window start
+  if (!detail::smaller_reach_flags(b + first, high + a1, high + a2, count, screen.lag, need))
+    return true;
+
+  // The CUTs the bytes leave: window sums, the sum screen (vi_screen's test), then the
+  // switch with the sums of squares of their windows. Direct sums for a few CUTs; when many
+  // are left (weak thresholds), the split block sums of the whole row are cheaper.
+  std::size_t left = 0;
+  for (std::size_t q = 0; q < (count + 63) / 64; ++q)
+    left += static_cast<std::size_t>(std::popcount(need[q]));
+  const bool direct = 16 * left < hi - lo;
+  thread_local std::vector<double> sums;
+  double* const suf =
+      direct ? nullptr : (sums.resize(std::max(sums.size(), 2 * size)), sums.data());
+  double* const pre = direct ? nullptr : suf + size;
+  if (!direct) detail::split_sums(p, lo, hi, w, suf, pre, [](double x) { return x; });
+  const auto window = [&](std::size_t a) {
+    return direct ? detail::window_sum(p + a, w) : suf[a] + pre[a + w];
+  };
+  const double wd = static_cast<double>(w);
+  const double bound_scale = (1.0 - detail::vi_screen_margin(w)) / wd;
+  const bool as_coded = r.mode == fidelity::as_coded;
+  const detail::vi_switch sw{as_coded ? 2.0 * wd : wd, k_vi,    k_mr, 1.0 / wd,
+                             1.0 / (2.0 * wd),         as_coded};
+  for (std::size_t i0 = 0; i0 < count; i0 += 64) {
+    for (std::uint64_t word = need[i0 / 64]; word != 0; word &= word - 1) {
+      const std::size_t i = i0 + static_cast<std::size_t>(std::countr_zero(word));
+      const double sl = window(a1 + i);
+      const double sr = window(a2 + i);
+      if (std::max(sl, sr) <= std::numeric_limits<double>::max() &&
+          p[first + i] <= f.scale * (std::min(sl, sr) * bound_scale))
+        continue;
+      decide(i, switched_z(r, sw, first + i, sl, sr,
+                           [&](std::size_t a) { return detail::window_sum<true>(p + a, w); }));
     }
   }
   return true;
@@ -180,6 +253,7 @@ inline bool variability_index::decide_row(const row_context& r, const Rule& rule
     const linear_form f = rule.linear();
     if (f.offset == 0.0 && !f.skip_below_offset) {
       std::fill(states.begin(), states.end(), cell_state::clear);
+      if (f.scale >= 0.0 && byte_screen_row(r, f, decide)) return true;
       if (screen_row<false>(r, rule, {}, decide)) return true;
     }
   }

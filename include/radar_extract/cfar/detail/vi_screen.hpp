@@ -12,8 +12,10 @@
 #include <limits>
 #include <type_traits>
 
+#include <radar_extract/cfar/detail/is_screen.hpp>
 #include <radar_extract/detail/simd/batch.hpp>
 #include <radar_extract/detail/simd/bits.hpp>
+#include <radar_extract/detail/simd/bytes.hpp>
 
 namespace radar_extract::cfar::detail {
 
@@ -150,6 +152,36 @@ inline bool vi_screen(const vi_screen_input& in, double* z, std::uint64_t* need)
   if (count % 64 != 0) {
     need[count / 64] = word;
     any |= word;
+  }
+  return any != 0;
+}
+
+/// VI's byte screen: bit i of `need` (words of 64 CUTs) is set for every CUT whose byte
+/// cut[i] is not reached (form r) by the smaller of its halves' largest bytes, min(high_lag[i],
+/// high_lead[i]); returns whether any is. Sixteen CUTs per SSE2 step, the same test per CUT
+/// in the tail.
+inline bool smaller_reach_flags(const std::uint8_t* cut, const std::uint8_t* high_lag,
+                                const std::uint8_t* high_lead, std::size_t count, const is_reach& r,
+                                std::uint64_t* need) noexcept {
+  namespace simd = radar_extract::detail::simd;
+  using bytes = simd::batch<std::uint8_t>;
+  constexpr std::size_t bw = bytes::size;
+  static_assert(64 % bw == 0);
+  std::fill(need, need + (count + 63) / 64, std::uint64_t{0});
+  std::uint64_t any = 0;
+  std::size_t i = 0;
+  const reach_batch reach(r);
+  for (; i + bw <= count; i += bw) {
+    const bytes m =
+        simd::min_u8(bytes::load_unaligned(high_lag + i), bytes::load_unaligned(high_lead + i));
+    const std::uint64_t open = simd::bits(!reach(m, bytes::load_unaligned(cut + i)));
+    need[i / 64] |= open << (i % 64);
+    any |= open;
+  }
+  for (; i < count; ++i) {
+    if (r.reaches(std::min(high_lag[i], high_lead[i]), cut[i])) continue;
+    need[i / 64] |= std::uint64_t{1} << (i % 64);
+    any = 1;
   }
   return any != 0;
 }
