@@ -22,3 +22,18 @@ target_compile_options(radar_extract_eigen_solvers PUBLIC
   "SHELL:-include ${PROJECT_SOURCE_DIR}/cmake/compiled/eigen_solvers.hpp")
 target_link_libraries(radar_extract_eigen_solvers PUBLIC radar_extract PRIVATE radar_extract_warnings)
 target_link_libraries(radar_extract_builtin_registry PRIVATE radar_extract_eigen_solvers)
+
+# ct_icp's registration bodies (odometry/ct_icp/registration.hpp: the Ceres problem, its cost
+# functions, the coarse search, the map update) cost about 20 s of g++ in every unit that
+# includes odometry/ct_icp.hpp or odometry/pipeline.hpp. The project's odometry targets compile
+# them once (cmake/compiled/ct_icp.cpp) and see only the class's declarations; users' builds
+# are unaffected (docs/design.md, "CI"). benchmarks/odometry does not link it, so the
+# header-only path is still compiled (with -Werror) in the project's g++ build.
+if(TARGET radar_extract::odometry)
+  add_library(radar_extract_ct_icp STATIC ${PROJECT_SOURCE_DIR}/cmake/compiled/ct_icp.cpp)
+  # Linked into the Python module too.
+  set_target_properties(radar_extract_ct_icp PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_definitions(radar_extract_ct_icp PUBLIC RADAR_EXTRACT_SEPARATE_CT_ICP)
+  target_link_libraries(radar_extract_ct_icp PUBLIC radar_extract::odometry
+                                             PRIVATE radar_extract_eigen_solvers radar_extract_warnings)
+endif()

@@ -43,7 +43,7 @@ if(TARGET radar_extract_warnings)
   target_link_libraries(radar_extract_python PRIVATE radar_extract_warnings)
 endif()
 if(TARGET radar_extract_eigen_solvers)  # the project's own build (cmake/radar_extract_compiled.cmake)
-  target_link_libraries(radar_extract_python PRIVATE radar_extract_eigen_solvers)
+  target_link_libraries(radar_extract_python PRIVATE radar_extract_eigen_solvers radar_extract_ct_icp)
 endif()
 
 if(RADAR_EXTRACT_INSTALL)

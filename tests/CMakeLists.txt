@@ -66,10 +66,12 @@ radar_extract_add_test_layer(sim ${_common_libs} radar_extract_builtin_registry)
 radar_extract_add_test_layer(eval ${_common_libs})
 if(TARGET radar_extract::odometry)
   radar_extract_add_test_layer(odometry ${_common_libs} radar_extract::odometry
-                               radar_extract_builtin_registry radar_extract_eigen_solvers)
+                               radar_extract_builtin_registry radar_extract_eigen_solvers
+                               radar_extract_ct_icp)
   # The same scans through every program path and file format (issue #12).
   radar_extract_add_test_layer(consistency ${_common_libs} radar_extract::odometry
-                               radar_extract_builtin_registry radar_extract_eigen_solvers)
+                               radar_extract_builtin_registry radar_extract_eigen_solvers
+                               radar_extract_ct_icp)
 endif()
 
 # The authors' code computes with OpenCV; tests/oracle checks the library's reimplementations

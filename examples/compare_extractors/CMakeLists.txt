@@ -5,7 +5,7 @@ endif()
 add_executable(compare_extractors compare_extractors.cpp)
 target_link_libraries(compare_extractors PRIVATE radar_extract::io radar_extract::odometry
                                                  CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
-                                                 radar_extract_builtin_registry radar_extract_eigen_solvers
+                                                 radar_extract_builtin_registry radar_extract_eigen_solvers radar_extract_ct_icp
                                                  radar_extract_warnings)
 # The stored units' key includes this build's code fingerprint (docs/study.md, "Resumable").
 radar_extract_code_fingerprint(compare_extractors study::code_fingerprint)

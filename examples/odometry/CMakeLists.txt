@@ -5,7 +5,7 @@ endif()
 # One extractor + the continuous-time ICP over Oxford, Boreas or a built-in simulated dataset.
 add_executable(odometry odometry.cpp)
 target_link_libraries(odometry PRIVATE radar_extract::io radar_extract::odometry CLI11::CLI11
-                                       fmt::fmt radar_extract_builtin_registry radar_extract_eigen_solvers
+                                       fmt::fmt radar_extract_builtin_registry radar_extract_eigen_solvers radar_extract_ct_icp
                                        radar_extract_warnings)
 
 # Short run: 40 scans (~100 m) of sim-F2 with K-strongest; must print the KITTI-style errors.
