@@ -199,6 +199,49 @@ TEST_CASE("ct_icp: inner knots follow a yaw rate that changes within the sweep")
   CHECK(err[1] < 0.25 * err[0]);
 }
 
+TEST_CASE("ct_icp: a turn the tight yaw-rate prior holds back is recovered by the flag retry") {
+  // The vehicle turns at 0.5 rad/s, the state says 0 and the yaw-rate prior's sigma is
+  // 0.005 rad/s: the solve stays at the guess (0.125 rad short at the scan's end), too few
+  // matches end within loss_scale_m and the scan is flagged. Retried from the same guess with
+  // the sigma x 200 (1 rad/s) it follows the turn; a scan that passes is solved once either way.
+  const auto world = jittered_grid(5.0, 70.0, 31);
+  const vec3<double> v(10.0, 0.0, 0.5);
+  auto truth = [&](std::int64_t t) {
+    return cv_extrapolate_pose<double>(vec3<double>::Zero(), v, 1e-6 * static_cast<double>(t));
+  };
+  const std::int64_t stamp = scan_us / 2;
+  const point_cloud cloud = observe(world, 0, stamp, truth);
+  REQUIRE(cloud.size() > 300);
+  auto run = [&](double retry_scale, const Eigen::Vector3d& start_twist) {
+    auto s = exact_settings();
+    s.termination.converge_translation_m = 1e-6;
+    s.termination.converge_rotation_rad = 1e-7;
+    s.prior.velocity_prior_sigma = {0.3, 0.3, 0.005};
+    s.fallback.flag_retry_yaw_sigma_scale = retry_scale;
+    ct_icp icp(s);
+    icp.start(0, to_se2(vec3<double>::Zero()), start_twist, world);
+    return icp.register_cloud(cloud);
+  };
+  const scan_result held = run(0.0, Eigen::Vector3d(10.0, 0.0, 0.0));
+  CHECK(is_flagged(held.status));
+  CHECK(has(held.status, scan_status::inconsistent));
+  const scan_result retried = run(200.0, Eigen::Vector3d(10.0, 0.0, 0.0));
+  CHECK(retried.status == scan_status::ok);
+  const vec3<double> d = se2_between<double>(truth(stamp), to_vec(retried.pose));
+  MESSAGE("retried: pose error " << d.head<2>().norm() << " m, " << d[2] << " rad, yaw rate "
+                                 << retried.velocity[2]);
+  CHECK(d.head<2>().norm() < 0.01);
+  CHECK(std::abs(d[2]) < 1e-3);
+  CHECK(std::abs(retried.velocity[2] - v[2]) < 0.02);
+  // Started at the true twist the scan passes: the retry setting changes nothing, to the bit.
+  const scan_result once = run(0.0, v), with_retry = run(200.0, v);
+  CHECK(once.status == scan_status::ok);
+  CHECK(once.pose.x == with_retry.pose.x);
+  CHECK(once.pose.y == with_retry.pose.y);
+  CHECK(once.pose.theta == with_retry.pose.theta);
+  CHECK(once.velocity == with_retry.velocity);
+}
+
 TEST_CASE("ct_icp: without compensation an Oxford-stamped scan still corrects the twist") {
   // The stamp is the first azimuth, where knot k sits locked: the rigid scan must be placed at
   // mid-scan, else it cannot observe anything and the wrong starting twist stays.

@@ -144,8 +144,12 @@ class ct_icp {
   /// Knot k's prior for a regular window.
   [[nodiscard]] start_prior next_start() const;
 
+  /// Solves a window; a flagged solve is re-solved once with the yaw-rate prior loosened
+  /// (`flag_retry_yaw_sigma_scale`) and that solve kept if it is not flagged.
   window solve_window(const prepared& prep, const knot& k0, std::int64_t t1, stage_times& times,
                       const start_prior& start);
+  window solve_window_once(const prepared& prep, const knot& k0, std::int64_t t1,
+                           stage_times& times, const start_prior& start, double yaw_sigma_scale);
 
   settings s_;
   voxel_submap map_;

@@ -48,6 +48,12 @@ struct fallback_settings {
   /// map point; fewer is flagged `inconsistent` (noise or a scan from elsewhere). 0: off.
   /// Real scans stay above 0.8 (Oxford K-strongest), noise and other places fall below.
   double min_inlier_ratio = 0.4;
+  /// A scan the solve flags is solved once more from the same guess with the yaw-rate prior's
+  /// sigma (`velocity_prior_sigma_yaw`) times this, and that solve is kept if it is not
+  /// flagged (a turn the tight prior holds back). 0 or 1: off. Scans that are not flagged are
+  /// solved once, as without it. Off by default: x 10 to x 1000 recovered none of the flagged
+  /// turn scans of IS on F1 with 0.45 m speckle (docs/odometry.md, session 15).
+  double flag_retry_yaw_sigma_scale = 0.0;
 
   static constexpr int max_reseed_after = 1000;
 
@@ -96,6 +102,10 @@ struct fallback_settings {
         real_parameter<s>("min_inlier_ratio",
                           "fewer matches within loss_scale_m: inconsistent; 0: off",
                           &s::min_inlier_ratio, fraction),
+        real_parameter<s>("flag_retry_yaw_sigma_scale",
+                          "a flagged solve is retried with the yaw-rate prior's sigma times this; "
+                          "0 or 1: off",
+                          &s::flag_retry_yaw_sigma_scale, {.min = 0.0, .max = 1e3}),
     };
   }
 };

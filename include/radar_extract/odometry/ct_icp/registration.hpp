@@ -186,6 +186,20 @@ RADAR_EXTRACT_CT_ICP_INLINE ct_icp::window ct_icp::solve_window(const prepared& 
                                                                 const knot& k0, std::int64_t t1,
                                                                 stage_times& times,
                                                                 const start_prior& start) {
+  window w = solve_window_once(prep, k0, t1, times, start, 1.0);
+  // A sharp turn the tight yaw-rate prior holds back ends flagged (too few inliers); the
+  // same guess with a looser prior can follow it (docs/odometry.md, sessions 14-15). Scans that
+  // pass take the single solve above, so their results do not change. Too few points: no
+  // solve ran, a retry could not differ.
+  const double scale = s_.fallback.flag_retry_yaw_sigma_scale;
+  if (!w.fallback || scale <= 1.0 || has(w.status, scan_status::too_few_points)) return w;
+  window retry = solve_window_once(prep, k0, t1, times, start, scale);
+  return retry.fallback ? w : retry;
+}
+
+RADAR_EXTRACT_CT_ICP_INLINE ct_icp::window ct_icp::solve_window_once(
+    const prepared& prep, const knot& k0, std::int64_t t1, stage_times& times,
+    const start_prior& start, double yaw_sigma_scale) {
   window w;
   w.t0 = k0.t_us;
   w.t1 = t1;
@@ -307,9 +321,10 @@ RADAR_EXTRACT_CT_ICP_INLINE ct_icp::window ct_icp::solve_window(const prepared& 
         problem.AddResidualBlock(pose_prior::make_cost(k0.pose, start.pose_sigma), nullptr, p0);
       else
         problem.SetParameterBlockConstant(p0);
-      problem.AddResidualBlock(velocity_prior::make_cost({k0.vel[0], k0.vel[1], k0.vel[2]},
-                                                         s_.prior.velocity_prior_sigma),
-                               nullptr, v0);
+      std::array<double, 3> vel_sigma = s_.prior.velocity_prior_sigma;
+      vel_sigma[2] *= yaw_sigma_scale;
+      problem.AddResidualBlock(
+          velocity_prior::make_cost({k0.vel[0], k0.vel[1], k0.vel[2]}, vel_sigma), nullptr, v0);
       for (std::size_t j = 0; j + 1 < knots; ++j)
         if (costs[j]->size() > 0)
           problem.AddResidualBlock(new normal_equations_cost<scan_points_cost>(std::move(costs[j])),
