@@ -52,7 +52,7 @@ struct fallback_settings {
   /// sigma (`velocity_prior_sigma_yaw`) times this, and that solve is kept if it is not
   /// flagged (a turn the tight prior holds back). 0 or 1: off. Scans that are not flagged are
   /// solved once, as without it. Off by default: x 10 to x 1000 recovered none of the flagged
-  /// turn scans of IS on F1 with 0.45 m speckle (docs/odometry.md, session 15).
+  /// turn scans of IS on F1 with 0.45 m speckle (docs/odometry.md, session 13).
   double flag_retry_yaw_sigma_scale = 0.0;
 
   static constexpr int max_reseed_after = 1000;
