@@ -19,6 +19,15 @@ add_test(NAME example_sim_statistics_strongest
          COMMAND sim_statistics --dataset sim-F2-short --scans 1 --strongest)
 set_tests_properties(example_sim_statistics_strongest PROPERTIES LABELS "sim"
                      PASS_REGULAR_EXPRESSION "k 20, byte >=  90: azimuths with k bins +[0-9.]+ %")
+# One sequence by name (where a statistic comes from), and a clear error for an unknown one.
+add_test(NAME example_sim_statistics_sequence
+         COMMAND sim_statistics --dataset sim-F2 --sequence sim-F2-test-2-autumn --scans 1)
+set_tests_properties(example_sim_statistics_sequence PROPERTIES LABELS "sim"
+                     PASS_REGULAR_EXPRESSION "sim-F2-test-2-autumn: scan 1/1.*\\(1 scans\\)")
+add_test(NAME example_sim_statistics_unknown_sequence
+         COMMAND sim_statistics --dataset sim-F2 --sequence sim-F2-test-9 --scans 1)
+set_tests_properties(example_sim_statistics_unknown_sequence PROPERTIES LABELS "sim"
+                     PASS_REGULAR_EXPRESSION "--sequence: no testing sequence 'sim-F2-test-9' in sim-F2")
 
 # Issue #12 item 3: a user scene reads back at its profile's resolution.
 if(TARGET extract)

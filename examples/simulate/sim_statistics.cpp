@@ -188,6 +188,8 @@ int main(int argc, char** argv) {
   std::string profile_json;
   app.add_option("--dataset", dataset_name, "built-in dataset (sim-F1, sim-F2, sim-oxford, ...)");
   app.add_option("--split", split, "sequences to sample: testing, training or all");
+  std::string only;
+  app.add_option("--sequence", only, "sample only the sequence of this name (within the split)");
   app.add_option("--scans", scans, "simulated scans per sequence (evenly spread)");
   app.add_option("--real", real, "real scan PNG or folder of them (repeatable)");
   app.add_flag("--points", points, "also count the 13 extractors' points (paper presets)");
@@ -203,11 +205,15 @@ int main(int argc, char** argv) {
     if (scans == 0) throw re::input_error("--scans", "must be at least 1");
     std::vector<sim::sequence_spec> specs;
     for (const auto& q : d.sequences)
-      if (split == "all" || (q.split == sim::split::testing) == (split == "testing"))
+      if ((split == "all" || (q.split == sim::split::testing) == (split == "testing")) &&
+          (only.empty() || q.spec.name == only))
         specs.push_back(q.spec);
     if (!profile_json.empty())
       for (auto& spec : specs) apply_profile_json(profile_json, spec.sensor);
-    if (specs.empty()) throw re::input_error("--split", "no " + split + " sequence in " + d.name);
+    if (specs.empty())
+      throw re::input_error(
+          only.empty() ? "--split" : "--sequence",
+          "no " + split + " sequence " + (only.empty() ? "" : "'" + only + "' ") + "in " + d.name);
     const auto firmware = specs.front().sensor.range_resolution_m > 0.05 ? re::cfar::dataset::f1
                                                                          : re::cfar::dataset::f2;
     const auto kstrong = re::extractors::presets::kstrong(firmware);
