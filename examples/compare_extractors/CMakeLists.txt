@@ -50,6 +50,13 @@ add_test(NAME compare_extractors_stale_units
                  $<TARGET_FILE:compare_extractors> "${CMAKE_CURRENT_BINARY_DIR}/check_stale_units")
 set_tests_properties(compare_extractors_stale_units PROPERTIES LABELS "eval" TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "PASS:")
+# --param icp.KEY=VALUE reaches the odometry and the unit key (tests/study/
+# check_odometry_settings.sh: one unit of 3 scans, defaults vs a changed setting, resumed).
+add_test(NAME compare_extractors_odometry_settings
+         COMMAND bash "${PROJECT_SOURCE_DIR}/tests/study/check_odometry_settings.sh"
+                 $<TARGET_FILE:compare_extractors> "${CMAKE_CURRENT_BINARY_DIR}/check_odometry_settings")
+set_tests_properties(compare_extractors_odometry_settings PROPERTIES LABELS "eval" TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "PASS:")
 add_test(NAME compare_extractors_code_fingerprint
          COMMAND ${CMAKE_COMMAND} -DWRITER=${PROJECT_SOURCE_DIR}/cmake/radar_extract_write_fingerprint.cmake
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/check_code_fingerprint

@@ -4,6 +4,7 @@
 //   compare_extractors [--dataset sim-F1,sim-F2|oxford:DIR|boreas:DIR|radiate:DIR,...]
 //                      [--extractors all|a,b,...]
 //                      [--preset auto|paper-F1|paper-F2|defaults] [--param NAME.KEY=VALUE ...]
+//                      [--param icp.KEY=VALUE ...]
 //                      [--split testing|training|all] [--max-frames N] [--threads N]
 //                      [--tune [--ranges FILE] [--train-dataset D,...]] [--out DIR]
 //   compare_extractors ... --slurm DIR [--partition P --time MIN --mem MB --cpus-per-task N
@@ -42,10 +43,12 @@
 #include <radar_extract/eval/result_store.hpp>
 #include <radar_extract/eval/tuning_sweep.hpp>
 #include <radar_extract/extractors/registry.hpp>
+#include <radar_extract/odometry/settings_parameters.hpp>
 
 #include "code_fingerprint.hpp"
 #include "io_parameters.hpp"
 #include "program.hpp"
+#include "study_odometry.hpp"
 #include "study_report.hpp"
 #include "study_run.hpp"
 #include "study_runner.hpp"
@@ -84,6 +87,7 @@ std::string join(const ex::parameter_map& kv) {
 struct options {
   std::string preset = "auto";
   std::map<std::string, ex::parameter_map> params;  ///< --param, per extractor
+  study::odometry_settings icp;                     ///< --param icp.*, every unit's odometry
   std::size_t max_frames = 0;
   bool extraction_only = false;
 };
@@ -99,6 +103,7 @@ study::unit_plan make_plan(const std::string& extractor, const study::sequence_s
   p.source = &source;
   p.frames = opt.max_frames ? std::min(opt.max_frames, source.size()) : source.size();
   p.extraction_only = opt.extraction_only;
+  p.icp = opt.icp;
   p.unit.extractor = extractor;
   p.unit.parameters = join(ex::registry::builtin().resolve(extractor, p.preset, p.parameters));
   p.unit.sequence = source.name();
@@ -106,7 +111,8 @@ study::unit_plan make_plan(const std::string& extractor, const study::sequence_s
   auto& fp = fingerprints[&source];
   if (fp.empty()) fp = source.fingerprint(p.frames);
   p.unit.dataset_version =
-      fp + (opt.extraction_only ? ";extraction-only" : ";odometry=ct_icp-defaults");
+      fp +
+      (opt.extraction_only ? ";extraction-only" : ";odometry=" + study::odometry_version(opt.icp));
   return p;
 }
 
@@ -199,8 +205,11 @@ int main(int argc, char** argv) {
   app.add_option("--preset", opt.preset,
                  "auto (paper-F1/F2 from each sequence's firmware), paper-F1, paper-F2, defaults");
   app.add_option("--param", params,
-                 "NAME.KEY=VALUE: a parameter of one extractor, or io.range_resolution / "
-                 "io.range_offset for recorded scans (repeatable)");
+                 "NAME.KEY=VALUE: a parameter of one extractor, icp.KEY=VALUE an odometry "
+                 "setting of every unit (the odometry program's keys, listed below), or "
+                 "io.range_resolution / io.range_offset for recorded scans (repeatable)");
+  app.footer("Odometry settings (--param icp.KEY=VALUE):\n" +
+             radar_extract::odometry::settings_help("icp."));
   app.add_option("--split", split, "simulated datasets: testing, training or all")
       ->check(CLI::IsMember({"testing", "training", "all"}));
   program::add_count(app, "--max-frames", opt.max_frames, radar_extract::any_count,
@@ -242,6 +251,7 @@ int main(int argc, char** argv) {
                                          "names '" + names[i] + "' twice");
     for (const auto& n : names) (void)reg.entry(n);
     radar_extract::io::recorded_options io_overrides;
+    std::string given_icp;  // the --param icp.* as given
     for (const auto& p : params) {
       const auto dot = p.find('.'), eq = p.find('=');
       if (dot == std::string::npos || eq == std::string::npos || dot > eq)
@@ -251,12 +261,28 @@ int main(int argc, char** argv) {
                                     p.substr(eq + 1));
         continue;
       }
+      if (p.substr(0, dot) == "icp") {  // every unit's odometry, as odometry's icp.*
+        study::apply_odometry_parameter(opt.icp, p.substr(dot + 1, eq - dot - 1), p.substr(eq + 1));
+        given_icp += (given_icp.empty() ? "" : " ") + p;
+        continue;
+      }
       opt.params[p.substr(0, dot)].emplace_back(p.substr(dot + 1, eq - dot - 1), p.substr(eq + 1));
     }
     for (const auto& [n, kv] : opt.params)
       if (std::find(names.begin(), names.end(), n) == names.end())
         throw radar_extract::input_error("--param " + n + ".*",
                                          "extractor '" + n + "' is not being run");
+    study::validate_odometry_settings(opt.icp);
+    if (!given_icp.empty() && opt.extraction_only)
+      throw radar_extract::input_error("--param " + given_icp,
+                                       "odometry settings need the odometry (drop --no-odometry)");
+    // What the report says of the odometry (the unit keys hold the same settings).
+    const std::string changed_icp = study::changed_odometry_text(opt.icp);
+    const std::string odometry_line =
+        opt.extraction_only ? "Odometry: none (extraction only)."
+        : changed_icp.empty()
+            ? "Odometry: CT-ICP with its default settings."
+            : "Odometry: CT-ICP, settings changed from the defaults: " + changed_icp + ".";
     if (tune && opt.extraction_only)
       throw radar_extract::input_error("--tune", "needs the odometry (drop --no-odometry)");
 
@@ -289,6 +315,7 @@ int main(int argc, char** argv) {
     std::map<const study::sequence_source*, std::string> fingerprints;
     fmt::print("compare_extractors: {} extractor(s), {} testing sequence(s) of {}{}\n",
                names.size(), sources.size(), datasets, tune ? ", tuning on the training ones" : "");
+    fmt::print("{}\n", odometry_line);
     std::fflush(stdout);  // before the progress bar on stderr
     fmt::print(stderr, "study: units stored in {} under code fingerprint {}\n",
                store.folder().string(), study::code_fingerprint());
@@ -422,11 +449,17 @@ int main(int argc, char** argv) {
         "step 4 scans), mean over the testing sequences; runtime: extraction only, ms "
         "per scan (measured while the units ran in parallel); points per scan as "
         "extracted (before the odometry's own gating). \"Paper\": Table I of The Finer "
-        "Points (Boreas).\n\n";
+        "Points (Boreas). " +
+        odometry_line + "\n\n";
     std::string csv;
     json report = json::object();
+    report["odometry"] = {{"method", opt.extraction_only ? "none" : "ct_icp"},
+                          {"changed_settings", json::object()}};
+    for (const auto& [k, v] : study::changed_odometry_settings(opt.icp))
+      report["odometry"]["changed_settings"][k] = v;
     report["datasets"] = json::array();
     eval::html_report html("Extractor study: " + datasets);
+    html.paragraph(odometry_line);
     std::size_t unit = 0;
     std::map<std::tuple<std::string, std::string, std::string>, double> test_ate;
     for (const auto& variant : variants) {
@@ -460,7 +493,9 @@ int main(int argc, char** argv) {
         const auto table = ft.table();
         for (const auto& row : table.rows())
           test_ate[{variant, ft.firmware, row.extractor}] = row.mean_t_percent();
-        const std::string title = ft.name + (variant == "tuned" ? " (tuned parameters)" : "");
+        // A table pasted elsewhere keeps the odometry settings it was computed with.
+        const std::string title = ft.name + (variant == "tuned" ? " (tuned parameters)" : "") +
+                                  (changed_icp.empty() ? "" : " (odometry " + changed_icp + ")");
         const std::string tmd = study::paper_markdown(ft, table);
         const std::string rho = study::spearman_line(ft, table);
         fmt::print("\n## {}\n\n{}\n{}", title, tmd, rho);

@@ -24,6 +24,7 @@
 #include <radar_extract/extractors/registry.hpp>
 #include <radar_extract/odometry/pipeline.hpp>
 
+#include "study_odometry.hpp"
 #include "study_sources.hpp"
 
 namespace study {
@@ -40,6 +41,7 @@ struct unit_plan {
   const sequence_source* source;  ///< the sequence
   std::size_t frames = 0;         ///< scans to run
   bool extraction_only = false;   ///< no odometry (runtime and points only)
+  odometry_settings icp;          ///< --param icp.* (in the unit key's dataset version)
 };
 
 /// One extractor over one sequence's scans, through the odometry (or extraction only).
@@ -51,7 +53,8 @@ struct unit_plan {
   ex::any_extractor x =
       ex::registry::builtin().make(plan.unit.extractor, plan.preset, plan.parameters);
   std::unique_ptr<odo::pipeline<ex::any_extractor>> odometry;
-  if (!plan.extraction_only) odometry = std::make_unique<odo::pipeline<ex::any_extractor>>(x);
+  if (!plan.extraction_only)
+    odometry = std::make_unique<odo::pipeline<ex::any_extractor>>(x, plan.icp);
   radar_extract::point_cloud cloud;
   std::size_t pending = 0;
   for (std::size_t k = 0; k < plan.frames && k < frames.size(); ++k) {
