@@ -14,6 +14,7 @@
 #include <radar_extract/concepts.hpp>
 #include <radar_extract/detail/simd/prefetch.hpp>
 #include <radar_extract/error.hpp>
+#include <radar_extract/extractors/detail/byte_top_k.hpp>
 #include <radar_extract/extractors/detail/columns.hpp>
 #include <radar_extract/extractors/detail/range_parameters.hpp>
 #include <radar_extract/extractors/detail/top_k.hpp>
@@ -87,33 +88,42 @@ struct k_strongest {
     out.reserve(out.size() +
                 std::min(std::min(k, cols.size()) * scan.azimuth_count, std::size_t{1} << 16));
     const auto key = [](Sample v) { return static_cast<float>(static_cast<double>(v) / 255.0); };
+    detail::byte_top_k_scratch scratch;
     for (std::size_t a = 0; a < scan.azimuth_count; ++a) {
       const Sample* row = scan.row(a).data();
       // the next row's gated bytes, fetched while this one is read (detail/simd/prefetch.hpp)
       if (a + 1 < scan.azimuth_count)
         radar_extract::detail::simd::prefetch(scan.row(a + 1).data() + cols.first,
                                               cols.size() * sizeof(Sample));
-      const bool tied = detail::top_k_row(
-          row, cols, k, byte_floor, [this](double v) { return passes(v); }, top);
-      // As coded the authors' sort decides a tied cut. A tied 8-bit row with at most 16
-      // passing bins keeps top_k_row's bins: libstdc++ sorts so few by its stable insertion
-      // sort alone, which keeps the nearer of equal bins. Float rows: distinct samples may share
-      // the authors' z, so they always take the authors' sort.
-      bool authors = mode == fidelity::as_coded;
-      if constexpr (std::is_same_v<Sample, std::uint8_t>)
-        authors = authors && tied &&
-                  detail::more_at_least_than(row + cols.first, cols.size(), byte_floor,
-                                             static_cast<std::size_t>(detail::introsort_block));
-      if (authors)
-        detail::authors_top_k_row(row, cols, k, byte_floor, key, static_cast<float>(z_min), all,
-                                  top, detail::kept_order::any);
-      std::sort(top.begin(), top.end(),
-                [](const entry& x, const entry& y) { return x.bin < y.bin; });
+      std::size_t kept = 0;
+      if constexpr (std::is_same_v<Sample, std::uint8_t>) {
+        top.resize(k + 1);  // byte_top_k_row's places (no-op after the first row)
+        const detail::byte_cut cut = detail::byte_top_k_row(row, cols, k, byte_floor, scratch, top);
+        kept = cut.kept;
+        // As coded the authors' sort decides a tied cut. A tied row with at most 16 passing
+        // bins keeps the nearer of equal bins: libstdc++ sorts so few by its stable insertion
+        // sort alone.
+        if (mode == fidelity::as_coded && cut.tied &&
+            detail::more_at_least_than(row + cols.first, cols.size(), byte_floor,
+                                       static_cast<std::size_t>(detail::introsort_block)))
+          detail::authors_byte_top_k_row(row, cols, k, byte_floor, cut, scratch, all, top);
+      } else {
+        // Float rows: distinct samples may share the authors' z, so as coded they always take
+        // the authors' sort.
+        (void)detail::top_k_row(
+            row, cols, k, byte_floor, [this](double v) { return passes(v); }, top);
+        if (mode == fidelity::as_coded)
+          detail::authors_top_k_row(row, cols, k, byte_floor, key, static_cast<float>(z_min), all,
+                                    top, detail::kept_order::any);
+        std::sort(top.begin(), top.end(),
+                  [](const entry& x, const entry& y) { return x.bin < y.bin; });
+        kept = top.size();
+      }
       const azimuth_points at_azimuth(scan.azimuths_rad[a], scan.timestamps_us[a],
                                       static_cast<std::uint32_t>(a));
-      for (const entry& e : top)
-        out.push_back(at_azimuth.at(scan.range_of_bin(static_cast<double>(e.bin)),
-                                    static_cast<float>(e.value)));
+      for (std::size_t i = 0; i < kept; ++i)
+        out.push_back(at_azimuth.at(scan.range_of_bin(static_cast<double>(top[i].bin)),
+                                    static_cast<float>(top[i].value)));
     }
   }
 };

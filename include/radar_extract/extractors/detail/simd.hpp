@@ -95,6 +95,24 @@ void for_each_at_least_rising(const std::uint8_t* p, std::size_t n, std::uint8_t
   }
 }
 
+/// The k-th largest lane of `m` (1 <= k <= lanes): the largest, with one lane of the largest
+/// set to 0 k - 1 times first (no data-dependent branch, where std::nth_element's partitions
+/// miss).
+[[nodiscard]] inline std::uint8_t kth_largest_lane(simd::batch<std::uint8_t> m,
+                                                   std::size_t k) noexcept {
+  using batch = simd::batch<std::uint8_t>;
+  constexpr std::size_t w = batch::size;
+  alignas(64) std::array<std::uint8_t, w> index{};
+  for (std::size_t l = 0; l < w; ++l) index[l] = static_cast<std::uint8_t>(l);
+  const batch lane = batch::load_aligned(index.data());
+  const batch zero(std::uint8_t{0});
+  for (std::size_t r = 1; r < k; ++r) {
+    const std::uint64_t at = simd::bits(m == batch(simd::reduce_max_u8(m)));
+    m = xsimd::select(lane == batch(static_cast<std::uint8_t>(std::countr_zero(at))), zero, m);
+  }
+  return simd::reduce_max_u8(m);
+}
+
 /// A lower bound of the k-th largest byte of p[0, n): the k-th largest of the per-lane
 /// maxima over the whole SIMD blocks, which are k distinct bytes of p (one pass, one max per
 /// block). 0 (no bound) when k is 0 or exceeds the lanes, without a whole block, or on the
@@ -112,17 +130,7 @@ void for_each_at_least_rising(const std::uint8_t* p, std::size_t n, std::uint8_t
                      simd::max_u8(batch::load_unaligned(p + i), batch::load_unaligned(p + i + w)));
   }
   if (i + w <= n) m = simd::max_u8(m, batch::load_unaligned(p + i));
-  // The k-th largest lane: the largest, with one lane of the largest set to 0 k - 1 times first
-  // (no data-dependent branch, where std::nth_element's partitions miss).
-  alignas(64) std::array<std::uint8_t, w> index{};
-  for (std::size_t l = 0; l < w; ++l) index[l] = static_cast<std::uint8_t>(l);
-  const batch lane = batch::load_aligned(index.data());
-  const batch zero(std::uint8_t{0});
-  for (std::size_t r = 1; r < k; ++r) {
-    const std::uint64_t at = simd::bits(m == batch(simd::reduce_max_u8(m)));
-    m = xsimd::select(lane == batch(static_cast<std::uint8_t>(std::countr_zero(at))), zero, m);
-  }
-  return simd::reduce_max_u8(m);
+  return kth_largest_lane(m, k);
 }
 
 /// Whether more than `limit` bytes of p[0, n) are >= t: a count of one saturating subtract

@@ -14,11 +14,9 @@ namespace radar_extract::extractors::detail {
 /// `_S_threshold`).
 inline constexpr std::ptrdiff_t introsort_block = 16;
 
-/// libstdc++'s pivot step: the median of (first + 1, middle, last - 1) is swapped to `first`,
-/// then [first + 1, last) is partitioned around it without bound checks (the median of three
-/// guards both scans); returns the cut.
+/// libstdc++'s pivot choice: the median of (first + 1, middle, last - 1) is swapped to `first`.
 template <class It, class Less>
-It introsort_partition(It first, It last, Less& less) {
+void introsort_median_to_first(It first, It last, Less& less) {
   const It a = first + 1;
   const It b = first + (last - first) / 2;
   const It c = last - 1;
@@ -39,6 +37,13 @@ It introsort_partition(It first, It last, Less& less) {
     median = b;
   }
   std::iter_swap(first, median);
+}
+
+/// libstdc++'s pivot step: introsort_median_to_first, then [first + 1, last) is partitioned
+/// around it without bound checks (the median of three guards both scans); returns the cut.
+template <class It, class Less>
+It introsort_partition(It first, It last, Less& less) {
+  introsort_median_to_first(first, last, less);
   It lo = first + 1;
   It hi = last;
   while (true) {
@@ -52,18 +57,20 @@ It introsort_partition(It first, It last, Less& less) {
 }
 
 /// The introsort loop over [first, last), skipping every right part that lies at or after
-/// `need`; `end` becomes the smallest part boundary at or after `need`.
-template <class It, class Less>
-void introsort_prefix_loop(It first, It last, int depth, It need, It& end, Less& less) {
+/// `need`; `end` becomes the smallest part boundary at or after `need`. `partition(f, l)` is
+/// introsort_partition's step (or one giving the same cut and order).
+template <class It, class Less, class Partition>
+void introsort_prefix_loop(It first, It last, int depth, It need, It& end, Less& less,
+                           Partition& partition) {
   while (last - first > introsort_block) {
     if (depth == 0) {
       std::partial_sort(first, last, last, less);  // libstdc++'s heap-sort fallback
       return;
     }
     --depth;
-    const It cut = introsort_partition(first, last, less);
+    const It cut = partition(first, last);
     if (cut < need) {
-      introsort_prefix_loop(cut, last, depth, need, end, less);
+      introsort_prefix_loop(cut, last, depth, need, end, less, partition);
     } else if (cut < end) {
       end = cut;
     }
@@ -86,14 +93,21 @@ void introsort_prefix_loop(It first, It last, int depth, It need, It& end, Less&
 /// The introsort of `sorted_prefix` up to its final insertion sort: returns the first part
 /// boundary at or after position min(k, n); [first, that boundary) then holds, in the order
 /// the final insertion sort starts from, every element std::sort puts in the first k places.
-template <class It, class Less>
-It introsort_prefix(It first, It last, std::size_t k, Less& less) {
+template <class It, class Less, class Partition>
+It introsort_prefix(It first, It last, std::size_t k, Less& less, Partition& partition) {
   const std::ptrdiff_t n = last - first;
   const It need = first + std::min(static_cast<std::ptrdiff_t>(k), n);
   It end = last;
   const int depth = 2 * (static_cast<int>(std::bit_width(static_cast<std::size_t>(n))) - 1);
-  introsort_prefix_loop(first, last, depth, need, end, less);
+  introsort_prefix_loop(first, last, depth, need, end, less, partition);
   return end;
+}
+
+/// introsort_prefix with libstdc++'s own partition step.
+template <class It, class Less>
+It introsort_prefix(It first, It last, std::size_t k, Less& less) {
+  auto partition = [&less](It f, It l) { return introsort_partition(f, l, less); };
+  return introsort_prefix(first, last, k, less, partition);
 }
 
 /// The stable insertion sort of [first, last) (libstdc++'s final insertion sort).

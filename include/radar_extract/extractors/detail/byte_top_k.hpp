@@ -1,0 +1,290 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <algorithm>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include <radar_extract/cfar/range_gate.hpp>
+#include <radar_extract/extractors/detail/simd.hpp>
+#include <radar_extract/extractors/detail/sorted_prefix.hpp>
+#include <radar_extract/extractors/detail/top_k.hpp>
+
+namespace radar_extract::extractors::detail {
+
+/// The cut of one 8-bit row's k strongest passing bins.
+struct byte_cut {
+  int value = -1;              ///< the k-th largest passing byte; -1 with fewer than k passing
+  std::size_t equal_kept = 0;  ///< of the kept bins, how many equal `value`
+  bool tied = false;           ///< a passing bin equal to `value` is left out
+  std::size_t kept = 0;        ///< bins written to the front of `top`
+};
+
+/// Reused buffers of byte_top_k_row.
+struct byte_top_k_scratch {
+  std::vector<ranked_bin<std::uint8_t>> candidates;  ///< the bytes at or above the bound
+  std::vector<std::uint8_t> group_max;               ///< lane maxima of each 64-byte group
+  std::vector<std::uint64_t> below;  ///< byte_partition's masks: at or below the pivot
+  std::vector<std::uint64_t> above;  ///< at or above it
+};
+
+/// @brief The k strongest bins of an 8-bit row in `cols` at or above `byte_floor`, into the
+/// first `kept` places of `top` (at least k + 1 long) in ascending bin order, the nearer bin
+/// winning a tie at the cut (what top_k_row selects), with few data-dependent branches: the time of
+/// the branchy selection was in mispredictions (docs/performance.md, "K-strongest").
+///
+/// One pass takes the lane maxima of each 64-byte group (stored) and of the whole row; the
+/// k-th largest of the row's lane maxima is k distinct bytes, so a lower bound of the cut.
+/// A second pass reads only the groups whose maxima reach the bound and gathers their bytes
+/// that do: on Oxford scans a handful per row. The cut and the kept bins then come from those
+/// few candidates by counting, the kept ones written branch-free in bin order.
+inline byte_cut byte_top_k_row(const std::uint8_t* row, cfar::bin_span cols, std::size_t k,
+                               std::uint8_t byte_floor, byte_top_k_scratch& s,
+                               std::vector<ranked_bin<std::uint8_t>>& top,
+                               simd::path path = simd::path::vector) {
+  using batch = simd::batch<std::uint8_t>;
+  constexpr std::size_t w = batch::size;
+  constexpr std::size_t group = w < 64 ? 64 : w;
+  constexpr std::size_t per = group / w;
+  const std::uint8_t* p = row + cols.first;
+  const std::size_t n = cols.size();
+  const std::size_t groups = path == simd::path::scalar ? 0 : n / group;
+  if (s.group_max.size() < groups * w) s.group_max.resize(groups * w);
+  if (s.candidates.size() < n) s.candidates.resize(n);
+  std::uint8_t* gmax = s.group_max.data();
+  batch m(std::uint8_t{0});
+  for (std::size_t g = 0; g < groups; ++g) {
+    const std::uint8_t* q = p + g * group;
+    batch gm = batch::load_unaligned(q);
+    for (std::size_t b = 1; b < per; ++b) gm = simd::max_u8(gm, batch::load_unaligned(q + b * w));
+    gm.store_unaligned(gmax + g * w);
+    m = simd::max_u8(m, gm);
+  }
+  const int bound = groups > 0 && k <= w ? kth_largest_lane(m, k) : 0;
+  const int t = std::max(bound, int{byte_floor});
+
+  // The candidates: every byte >= t, in bin order (bins below t can neither be kept nor tie).
+  ranked_bin<std::uint8_t>* c = s.candidates.data();
+  std::size_t count = 0;
+  const batch threshold(static_cast<std::uint8_t>(t));
+  const auto gather = [&](std::size_t base, std::uint64_t mask) {
+    for (; mask != 0; mask &= mask - 1) {
+      const std::size_t i = base + static_cast<std::size_t>(std::countr_zero(mask));
+      c[count++] = {p[i], static_cast<std::uint32_t>(cols.first + i)};
+    }
+  };
+  for (std::size_t g0 = 0; g0 < groups; g0 += 64) {
+    // a bit per group that reaches t, then only those groups' bytes
+    const std::size_t g1 = std::min(groups, g0 + 64);
+    std::uint64_t hits = 0;
+    for (std::size_t g = g0; g < g1; ++g) {
+      const bool hit =
+          xsimd::any(simd::at_least_u8(batch::load_unaligned(gmax + g * w), threshold));
+      hits |= std::uint64_t{hit} << (g - g0);
+    }
+    for (; hits != 0; hits &= hits - 1) {
+      const std::size_t base = (g0 + static_cast<std::size_t>(std::countr_zero(hits))) * group;
+      std::uint64_t mask = 0;
+      for (std::size_t b = 0; b < per; ++b)
+        mask |= simd::bits(simd::at_least_u8(batch::load_unaligned(p + base + b * w), threshold))
+                << (b * w);
+      gather(base, mask);
+    }
+  }
+  std::size_t i = groups * group;
+  for (; path != simd::path::scalar && i + w <= n; i += w)
+    gather(i, simd::bits(simd::at_least_u8(batch::load_unaligned(p + i), threshold)));
+  if (path != simd::path::scalar && i < n && n >= w) {
+    // the last bytes: the block ending at n, without the lanes already read
+    const std::uint64_t m_last =
+        simd::bits(simd::at_least_u8(batch::load_unaligned(p + n - w), threshold));
+    gather(i, m_last >> (w - (n - i)));
+    i = n;
+  }
+  for (; i < n; ++i) {
+    c[count] = {p[i], static_cast<std::uint32_t>(cols.first + i)};
+    count += p[i] >= t ? 1U : 0U;
+  }
+
+  byte_cut cut;
+  if (count < k) {  // fewer than k pass (then t is the floor): all kept
+    std::copy(c, c + count, top.begin());
+    cut.kept = count;
+    return cut;
+  }
+  // The cut: the smallest candidate value with fewer than k candidates above it (t at first).
+  int v = t;
+  std::size_t above = 0;
+  std::size_t equal = 0;
+  for (;;) {
+    above = 0;
+    equal = 0;
+    int next = 256;
+    for (std::size_t j = 0; j < count; ++j) {
+      const int x = c[j].value;
+      above += x > v ? 1U : 0U;
+      equal += x == v ? 1U : 0U;
+      next = std::min(next, x > v ? x : 256);
+    }
+    if (above < k) break;
+    v = next;
+  }
+  cut.value = v;
+  cut.equal_kept = k - above;
+  cut.tied = equal > cut.equal_kept;
+  ranked_bin<std::uint8_t>* out = top.data();
+  std::size_t kept = 0;
+  std::size_t equal_seen = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    const int x = c[j].value;
+    const bool keep = x > v || (x == v && equal_seen < cut.equal_kept);
+    equal_seen += x == v ? 1U : 0U;
+    out[kept] = c[j];  // top has k + 1 places: the write comes before the count
+    kept += keep ? 1U : 0U;
+  }
+  cut.kept = kept;
+  return cut;
+}
+
+/// Bit j of below / above: whether e[j].value <= / >= `pivot`, for j in [0, m). On x86 16
+/// values at a time (the value bytes packed out of the 8-byte bins, two compares).
+inline void pivot_masks(const ranked_bin<std::uint8_t>* e, std::size_t m, std::uint8_t pivot,
+                        std::uint64_t* below, std::uint64_t* above) noexcept {
+  std::size_t j = 0;
+#if defined(__SSE2__)
+  static_assert(sizeof(ranked_bin<std::uint8_t>) == 8, "two bins per 16 bytes, value first");
+  const __m128i value_byte = _mm_set1_epi64x(0xFF);
+  const __m128i p = _mm_set1_epi8(static_cast<char>(pivot));
+  for (; j + 64 <= m; j += 64) {
+    std::uint64_t b = 0;
+    std::uint64_t a = 0;
+    for (std::size_t q = 0; q < 64; q += 16) {
+      const auto* src = static_cast<const __m128i*>(static_cast<const void*>(e + j + q));
+      __m128i v32[8];  // 32-bit lanes: value, 0, value, 0
+      for (int i = 0; i < 8; ++i) v32[i] = _mm_and_si128(_mm_loadu_si128(src + i), value_byte);
+      const __m128i v16a =
+          _mm_packs_epi32(_mm_packs_epi32(v32[0], v32[1]), _mm_packs_epi32(v32[2], v32[3]));
+      const __m128i v16b =
+          _mm_packs_epi32(_mm_packs_epi32(v32[4], v32[5]), _mm_packs_epi32(v32[6], v32[7]));
+      const __m128i v = _mm_packus_epi16(v16a, v16b);  // the 16 value bytes in order
+      const auto le =
+          static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_min_epu8(v, p), v)));
+      const auto ge =
+          static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_max_epu8(v, p), v)));
+      b |= std::uint64_t{le} << q;
+      a |= std::uint64_t{ge} << q;
+    }
+    below[j / 64] = b;
+    above[j / 64] = a;
+  }
+#endif
+  if (j < m) {
+    std::uint64_t b = 0;
+    std::uint64_t a = 0;
+    for (std::size_t i = j; i < m; ++i) {
+      const int v = e[i].value;
+      b |= std::uint64_t{v <= pivot} << (i - j);
+      a |= std::uint64_t{v >= pivot} << (i - j);
+    }
+    below[j / 64] = b;
+    above[j / 64] = a;
+  }
+}
+
+/// libstdc++'s partition step (introsort_partition, the authors' order: value descending) on
+/// passing bins, from two bit masks instead of its two data-dependent scans: the scan up
+/// stops at the values at or below the pivot, the scan down at those at or above it, and
+/// the i-th stops of each are swapped while they have not crossed; where they cross, the cut
+/// is the first stop up or the last swapped stop down, whichever comes first. Every position
+/// between the scans is untouched, so the stops can be read off the values before any swap.
+template <class It>
+It byte_partition(It first, It last, std::vector<std::uint64_t>& below,
+                  std::vector<std::uint64_t>& above) {
+  auto less = [](const ranked_bin<std::uint8_t>& a, const ranked_bin<std::uint8_t>& b) {
+    return a.value > b.value;
+  };
+  introsort_median_to_first(first, last, less);
+  const auto m = static_cast<std::size_t>(last - first);
+  const std::size_t words = (m + 63) / 64;
+  if (below.size() < words) {
+    below.resize(words);
+    above.resize(words);
+  }
+  pivot_masks(&*first, m, first->value, below.data(), above.data());
+  below[0] &= ~std::uint64_t{1};  // the scan up starts after the pivot
+  constexpr auto none = static_cast<std::ptrdiff_t>(-1);
+  std::size_t wu = 0;
+  std::uint64_t up = below[0];
+  std::size_t wd = words - 1;
+  std::uint64_t down = above[wd];
+  const auto next_up = [&]() -> std::ptrdiff_t {
+    while (up == 0) {
+      if (++wu == words) return static_cast<std::ptrdiff_t>(m);  // guarded: not reached
+      up = below[wu];
+    }
+    const auto at =
+        static_cast<std::ptrdiff_t>(wu * 64 + static_cast<std::size_t>(std::countr_zero(up)));
+    up &= up - 1;
+    return at;
+  };
+  const auto next_down = [&]() -> std::ptrdiff_t {
+    while (down == 0) {
+      if (wd == 0) return none;
+      down = above[--wd];
+    }
+    const int top_bit = 63 - std::countl_zero(down);
+    down &= ~(std::uint64_t{1} << top_bit);
+    return static_cast<std::ptrdiff_t>(wd * 64 + static_cast<std::size_t>(top_bit));
+  };
+  auto last_down = static_cast<std::ptrdiff_t>(m);
+  for (;;) {
+    const std::ptrdiff_t lo = next_up();
+    const std::ptrdiff_t hi = next_down();
+    if (!(lo < hi)) return first + std::min(lo, last_down);
+    std::iter_swap(first + lo, first + hi);
+    last_down = hi;
+  }
+}
+
+/// The bins the authors' unstable `std::sort` keeps on a tied 8-bit row (authors_top_k_row's
+/// set), into the first `cut.kept` places of `top` (at least k + 1 long) in ascending bin
+/// order, given the row's `cut` from byte_top_k_row: libstdc++'s introsort is followed up to
+/// its final insertion sort (detail::introsort_prefix, with byte_partition); that sort is
+/// stable, so of the block it leaves it keeps every bin above the cut and the first
+/// `cut.equal_kept` equal to it, picked in one branch-free pass. `all` is scratch.
+inline void authors_byte_top_k_row(const std::uint8_t* row, cfar::bin_span cols, std::size_t k,
+                                   std::uint8_t byte_floor, const byte_cut& cut,
+                                   byte_top_k_scratch& s,
+                                   std::vector<ranked_bin<std::uint8_t>>& all,
+                                   std::vector<ranked_bin<std::uint8_t>>& top) {
+  const auto key = [](std::uint8_t b) { return static_cast<float>(b); };
+  const std::size_t n = passing_bins(row, cols, byte_floor, key, 0.0F, all);
+  auto less = authors_order<std::uint8_t>(key);
+  using it = std::vector<ranked_bin<std::uint8_t>>::iterator;
+  auto partition = [&s](it f, it l) { return byte_partition(f, l, s.below, s.above); };
+  const it first = all.begin();
+  const it end =
+      introsort_prefix(first, first + static_cast<std::ptrdiff_t>(n), k, less, partition);
+  ranked_bin<std::uint8_t>* out = top.data();
+  std::size_t kept = 0;
+  std::size_t equal_seen = 0;
+  for (auto i = first; i != end; ++i) {
+    const int x = i->value;
+    const bool keep = x > cut.value || (x == cut.value && equal_seen < cut.equal_kept);
+    equal_seen += x == cut.value ? 1U : 0U;
+    out[kept] = *i;  // top has k + 1 places: the write comes before the count
+    kept += keep ? 1U : 0U;
+  }
+  std::sort(out, out + kept,
+            [](const ranked_bin<std::uint8_t>& x, const ranked_bin<std::uint8_t>& y) {
+              return x.bin < y.bin;
+            });
+}
+
+}  // namespace radar_extract::extractors::detail
