@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <utility>
 #include <vector>
@@ -21,29 +22,37 @@ namespace {
 
 constexpr std::size_t rows = detail::sum_rows;
 
-// The byte law of the rows below.
-const std::array<double, 256>& law_table() {
-  static const std::array<double, 256> t = [] {
+// The byte law of the rows below: 10^(b/20), or with `square` 10^(b/10) (25 decades: a
+// byte of 255 leaves a rounding residue larger than a weak window's whole sum).
+const std::array<double, 256>& law_table(bool square = false) {
+  static const auto make = [](double decibels_per_decade) {
     std::array<double, 256> v{};
-    for (int b = 0; b < 256; ++b) v[static_cast<std::size_t>(b)] = std::pow(10.0, b / 20.0);
+    for (int b = 0; b < 256; ++b)
+      v[static_cast<std::size_t>(b)] = std::pow(10.0, b / decibels_per_decade);
     return v;
-  }();
-  return t;
+  };
+  static const std::array<double, 256> linear = make(20.0);
+  static const std::array<double, 256> squared = make(10.0);
+  return square ? squared : linear;
 }
 
-// Rows of bytes with long flat stretches (exact ties with integer T), steps and isolated peaks.
-std::array<std::vector<std::uint8_t>, rows> make_bytes(std::size_t bins, std::uint32_t seed) {
+// Rows of bytes with long flat stretches (exact ties with integer T), steps and isolated peaks;
+// with `spikes`, weak rows (bytes 0-20) with rare bytes of 255, whose rounding residue leaves
+// the running sums far from the exact ones (negative too) once they have left the window.
+std::array<std::vector<std::uint8_t>, rows> make_bytes(std::size_t bins, std::uint32_t seed,
+                                                       bool spikes = false) {
   std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> byte(0, 255);
-  std::uniform_int_distribution<int> kind(0, 9);
+  std::uniform_int_distribution<int> byte(0, spikes ? 20 : 255);
+  std::uniform_int_distribution<int> kind(0, spikes ? 40 : 9);
   std::array<std::vector<std::uint8_t>, rows> levels;
   for (auto& row : levels) {
     row.resize(bins);
     int level = byte(rng);
     for (std::size_t j = 0; j < bins; ++j) {
       const int k = kind(rng);
-      if (k == 0) level = byte(rng);                                        // a step
-      const int b = k == 1 ? std::min(255, level + byte(rng) / 4) : level;  // a peak
+      if (k == 0) level = byte(rng);                                  // a step
+      int b = k == 1 ? std::min(255, level + byte(rng) / 4) : level;  // a peak
+      if (spikes && k == 2) b = 255;
       row[j] = static_cast<std::uint8_t>(b);
     }
   }
@@ -52,10 +61,10 @@ std::array<std::vector<std::uint8_t>, rows> make_bytes(std::size_t bins, std::ui
 
 // Their power through the law.
 std::array<std::vector<double>, rows> power_of(
-    const std::array<std::vector<std::uint8_t>, rows>& levels) {
+    const std::array<std::vector<std::uint8_t>, rows>& levels, const std::array<double, 256>& law) {
   std::array<std::vector<double>, rows> p;
   for (std::size_t r = 0; r < rows; ++r)
-    for (const std::uint8_t b : levels[r]) p[r].push_back(law_table()[b]);
+    for (const std::uint8_t b : levels[r]) p[r].push_back(law[b]);
   return p;
 }
 
@@ -69,6 +78,7 @@ struct setup {
 struct row_masks {
   std::vector<detail::row_bits> detected;
   std::vector<detail::row_bits> skipped;
+  std::size_t negative_sums = 0;  ///< cells whose combined running sums are below 0
 };
 
 // The definition per row: the authors' running sums, Z = combine / divisor, rule.decide.
@@ -92,6 +102,7 @@ row_masks plain_masks(const std::array<std::vector<double>, rows>& p, std::size_
       const double c = Combine == cfar::half_sums::added     ? lag + lead
                        : Combine == cfar::half_sums::greater ? std::max(lag, lead)
                                                              : std::min(lag, lead);
+      if (c < 0.0) ++masks.negative_sums;
       const double z = c / divisor;
       const double cut = p[r][j];
       if (s.rule.skip_below_offset && cut < s.rule.offset) {
@@ -105,11 +116,12 @@ row_masks plain_masks(const std::array<std::vector<double>, rows>& p, std::size_
 }
 
 template <cfar::half_sums Combine>
-void check(const setup& s, std::size_t halves, std::uint32_t seed) {
+void check(const setup& s, std::size_t halves, std::uint32_t seed, bool spikes = false) {
   const auto divisor = static_cast<double>(halves * s.cells);  // 2N (CA) or N (GO, SO)
   const std::size_t bins = 700;
-  const auto levels = make_bytes(bins, seed);
-  const auto p = power_of(levels);
+  const auto levels = make_bytes(bins, seed, spikes);
+  const std::array<double, 256>& law = law_table(spikes);
+  const auto p = power_of(levels, law);
   const std::size_t reach = s.guard + s.cells;
   const std::size_t first = reach + 1 + 3;
   const std::size_t last = bins - reach - 5;
@@ -118,6 +130,7 @@ void check(const setup& s, std::size_t halves, std::uint32_t seed) {
   for (std::size_t j = 0; j < bins; ++j)
     for (std::size_t r = 0; r < rows; ++r) q[rows * j + r] = p[r][j];
   const auto expected = plain_masks<Combine>(p, first, last, s, divisor);
+  if (spikes) CHECK(expected.negative_sums > 0);
   // (path, AVX-512 allowed): best without AVX-512 is the AVX2 variant on an AVX-512 CPU
   const std::array<std::pair<simd::path, bool>, 4> variants{{{simd::path::scalar, true},
                                                              {simd::path::vector, true},
@@ -133,19 +146,27 @@ void check(const setup& s, std::size_t halves, std::uint32_t seed) {
   // With q made, and with the steps' entering lead bins (first + reach on) left to the call,
   // which makes them from the bytes.
   const std::size_t made = first + reach;
-  for (std::size_t run = 0; run < 2 * variants.size(); ++run) {
+  // The bracket (AVX-512 and AVX2 bodies; the others keep the band test) is proven for the
+  // law's table.
+  const detail::sum_rows_form plain_form{s.guard, s.cells, s.rule.scale / divisor, s.rule.offset};
+  const detail::sum_rows_form bracket_form =
+      detail::with_bracket(plain_form, law.data(), law.size(), bins, s.rule.scale, divisor);
+  REQUIRE(bracket_form.bracket);
+  for (std::size_t run = 0; run < 4 * variants.size(); ++run) {
     const simd::path path = variants[run % variants.size()].first;
     const bool avx512 = variants[run % variants.size()].second;
-    const bool from_bytes = run >= variants.size();  // (no structured binding: CAPTURE's lambda)
+    const bool from_bytes = (run / variants.size()) % 2 == 1;  // (no structured binding: CAPTURE)
+    const bool bracket = run >= 2 * variants.size();
     CAPTURE(static_cast<int>(path));
     CAPTURE(avx512);
     CAPTURE(from_bytes);
+    CAPTURE(bracket);
     std::vector<double> q_in = q;
     detail::level_source later;
     if (from_bytes) {
       std::fill(q_in.begin() + static_cast<std::ptrdiff_t>(rows * made),
                 q_in.begin() + static_cast<std::ptrdiff_t>(rows * (last + reach)), -1.0);
-      later = {law_table().data(), bytes.data() + rows * first};
+      later = {law.data(), bytes.data() + rows * first};
     }
     std::array<double, rows> lag{};
     std::array<double, rows> lead{};
@@ -153,7 +174,7 @@ void check(const setup& s, std::size_t halves, std::uint32_t seed) {
       for (std::size_t i = lo; i < lo + s.cells; ++i) lag[r] += p[r][i];
       for (std::size_t i = first + s.guard; i < first + s.guard + s.cells; ++i) lead[r] += p[r][i];
     }
-    const detail::sum_rows_form form{s.guard, s.cells, s.rule.scale / divisor, s.rule.offset};
+    const detail::sum_rows_form form = bracket ? bracket_form : plain_form;
     row_masks masks{
         std::vector<detail::row_bits>(last - first, 0xFF),
         std::vector<detail::row_bits>(last - first, s.rule.skip_below_offset ? 0xFF : 0)};
@@ -187,7 +208,7 @@ void check(const setup& s, std::size_t halves, std::uint32_t seed) {
       detected += static_cast<std::size_t>(std::popcount(static_cast<unsigned>(masks.detected[i])));
     }
     CHECK(detected > 0);
-    if (s.rule.scale == 1.0) CHECK(exact_calls > 0);  // flat stretches: CUT ~ Z
+    if (s.rule.scale == 1.0 && !spikes) CHECK(exact_calls > 0);  // flat stretches: CUT ~ Z
     std::vector<cfar::cell_state> st(masks.detected.size());
     const detail::row_bits* skipped = s.rule.skip_below_offset ? masks.skipped.data() : nullptr;
     for (std::size_t r = 0; r < rows; ++r) {
@@ -221,5 +242,39 @@ TEST_CASE(
     check<cfar::half_sums::smaller>(wide, 1, seed);
     check<cfar::half_sums::added>(bfar, 2, seed);
     check<cfar::half_sums::added>(bfar_paper, 2, seed);
+    constexpr bool spikes = true;
+    check<cfar::half_sums::added>(ca, 2, seed, spikes);
+    check<cfar::half_sums::smaller>(ca, 1, seed, spikes);
+    check<cfar::half_sums::greater>(wide, 1, seed, spikes);
+    check<cfar::half_sums::added>(bfar, 2, seed, spikes);
   }
+}
+
+TEST_CASE("with_bracket is set only where its proof holds") {
+  const detail::sum_rows_form plain{5, 50, 35.0 / 100.0, 0.0};
+  std::array<double, 256> table = law_table();
+  const auto form = [&](double scale, double offset) {
+    detail::sum_rows_form f = plain;
+    f.factor = scale / 100.0;
+    f.offset = offset;
+    return detail::with_bracket(f, table.data(), table.size(), 4000, scale, 100.0);
+  };
+  const detail::sum_rows_form ok = form(35.0, 0.0);
+  REQUIRE(ok.bracket);
+  CHECK(ok.low < ok.factor);
+  CHECK(ok.high > ok.factor);
+  CHECK(ok.high / ok.low - 1.0 == doctest::Approx(2.0 * detail::bracket_width).epsilon(1e-6));
+  CHECK(form(-2.0, 5.0).bracket);       // any sign of T and b
+  CHECK_FALSE(form(0.0, 0.0).bracket);  // T = 0
+  CHECK_FALSE(form(35.0, std::numeric_limits<double>::infinity()).bracket);
+  table[7] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(form(35.0, 0.0).bracket);
+  table = law_table();
+  table[0] = 1e-290;  // sums could leave the normal range once divided and scaled
+  CHECK_FALSE(form(1e-10, 0.0).bracket);
+  table = law_table();
+  table[255] = 1e300;  // sums could overflow
+  CHECK_FALSE(form(35.0, 0.0).bracket);
+  table.fill(0.0);  // every sum is exactly 0
+  CHECK(form(35.0, 0.0).bracket);
 }

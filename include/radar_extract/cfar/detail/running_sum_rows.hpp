@@ -47,12 +47,65 @@ static_assert(sum_rows == 8 * sizeof(row_bits));
 inline constexpr double reciprocal_band = 1e-12;
 
 /// What the kernel needs of the detector: the window, `T / divisor`, and the rule's offset.
+/// With `bracket` (set by with_bracket, which proves it exact for the values the rows hold),
+/// the AVX-512 and AVX2 bodies decide from two fused products instead of the band test:
+/// `A = num * low + b`, `B = num * high + b`, a cell is sure when the CUT is above both or
+/// neither, and then detected when it is above A.
 struct sum_rows_form {
   std::size_t guard = 0;
   std::size_t cells = 0;
   double factor = 1.0;  ///< T / divisor (rounded once)
   double offset = 0.0;  ///< b
+  bool bracket = false;
+  double low = 0.0;   ///< factor * (1 - bracket_width), rounded
+  double high = 0.0;  ///< factor * (1 + bracket_width), rounded
 };
+
+/// Relative width of the bracket's factors around T / divisor: far more than the three
+/// roundings (T / divisor, num / divisor, T * z) it must cover, and far less than any gap
+/// between a CUT and its threshold that the band test would have called sure.
+inline constexpr double bracket_width = 0x1p-40;
+
+/// `f` with the bracket set when it is exact for rows whose every power is one of `values`
+/// (the law's byte table), rows of at most `bins` bins, the rule `cut > T * (num / divisor)
+/// + b` (T = `scale`). The definition's threshold is `S = fl(fl(T * fl(num / divisor)) + b)`.
+/// Without underflow or overflow, `fl(T * fl(num / divisor))` lies within a relative 3u (u
+/// = 2^-53) of the real `num * T / divisor`, so between the real `num * low` and `num *
+/// high` (whichever is smaller, for either sign of num and T); rounding is monotone, so S
+/// lies between A and B (each one rounding of its real value), and a CUT above both, or
+/// above neither, is decided as S decides it. No underflow: every running sum is a sum of
+/// the values, so a multiple of the ulp of the smallest non-zero |value| (rounding keeps
+/// that), hence 0 or at least that ulp, and the check keeps num / divisor and T * z normal.
+/// No overflow: |num| is at most twice (4 bins + 4 cells + 8) times the largest |value|.
+/// Any value not finite, T = 0 or not finite, b not finite: no bracket (the band test).
+[[nodiscard]] inline sum_rows_form with_bracket(sum_rows_form f, const double* values,
+                                                std::size_t count, std::size_t bins, double scale,
+                                                double divisor) noexcept {
+  double smallest = 0.0;  // non-zero |value|
+  double largest = 0.0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double v = std::abs(values[k]);
+    if (!std::isfinite(v)) return f;
+    if (v != 0.0 && (smallest == 0.0 || v < smallest)) smallest = v;
+    largest = std::max(largest, v);
+  }
+  if (smallest == 0.0) smallest = 1.0;  // (all zero: every sum is 0, exactly)
+  const double t = std::abs(scale);
+  if (!(t > 0.0) || !std::isfinite(t) || !std::isfinite(f.offset) || !(divisor >= 1.0) ||
+      !std::isfinite(divisor))
+    return f;
+  const double sums =
+      largest * 2.0 * (4.0 * static_cast<double>(bins) + 4.0 * static_cast<double>(f.cells) + 8.0);
+  const double tiny = std::ldexp(1.0, -1000);
+  const double huge = std::ldexp(1.0, 1000);
+  if (std::ldexp(smallest, -54) * std::min(1.0, t) / divisor < tiny ||
+      sums * std::max(1.0, 2.0 * t) > huge || std::abs(f.offset) > huge)
+    return f;
+  f.bracket = true;
+  f.low = f.factor * (1.0 - bracket_width);
+  f.high = f.factor * (1.0 + bracket_width);
+  return f;
+}
 
 /// The bins a kernel call makes itself, from 8-bit samples: with `table` set, the bin each
 /// step's lead sum takes in (bin guard + cells past its CUT) is not read from q but made from
@@ -144,11 +197,15 @@ template <half_sums Combine, class V>
 // twice; two short bodies are the simpler of the three.
 
 /// AVX-512 body of running_sum_rows' batch loop: the eight rows in one register, the same
-/// operations per lane (no FMA: the products and sums round as the batch loop's). Runs from
-/// step i and returns after the first step with a lane outside the sure decisions (its bits in
-/// `unsure`, the sums stored after it) or at m. With `Make`, each step makes its entering lead
-/// bin from `levels` (level_source).
-template <half_sums Combine, bool Skip, bool Make>
+/// sums per lane. Runs from step i and returns after the first step with a lane outside the
+/// sure decisions (its bits in `unsure`, the sums stored after it) or at m. With `Make`, each
+/// step makes its entering lead bin from `levels` (level_source; its eight bytes in one load,
+/// split in registers: on Zen 4 the step is bound by its loads, not its arithmetic; the AVX2
+/// body keeps eight byte loads, fewer instructions). With `Bracket`, a lane is
+/// sure when its CUT is above both or neither of `num * low + b` and `num * high + b`
+/// (sum_rows_form::bracket: two fused products and two compares), else when it is farther
+/// than the band from `num * factor + b`.
+template <half_sums Combine, bool Skip, bool Make, bool Bracket>
 __attribute__((target("avx512f"))) inline std::size_t running_sum_rows_avx512(
     double* q, level_source levels, std::size_t i, std::size_t m, sum_offsets o,
     const double* constants, double* lag_sums, double* lead_sums, row_bits* detected,
@@ -159,6 +216,8 @@ __attribute__((target("avx512f"))) inline std::size_t running_sum_rows_avx512(
   const __m512d offset = _mm512_set1_pd(constants[1]);
   const __m512d band = _mm512_set1_pd(constants[2]);
   const __m512d floor = _mm512_set1_pd(constants[3]);
+  const __m512d low = _mm512_set1_pd(constants[4]);
+  const __m512d high = _mm512_set1_pd(constants[5]);
   const double* table = levels.table;
   __m512d lag = _mm512_loadu_pd(lag_sums);
   __m512d lead = _mm512_loadu_pd(lead_sums);
@@ -167,9 +226,11 @@ __attribute__((target("avx512f"))) inline std::size_t running_sum_rows_avx512(
     double* c = q + sum_rows * i;
     __m512d in;
     if constexpr (Make) {
-      const std::uint8_t* b = levels.bytes + sum_rows * i + o.lead_in;
-      in = _mm512_set_pd(table[b[7]], table[b[6]], table[b[5]], table[b[4]], table[b[3]],
-                         table[b[2]], table[b[1]], table[b[0]]);
+      std::uint64_t e = 0;  // the entering bin's eight bytes
+      std::memcpy(&e, levels.bytes + sum_rows * i + o.lead_in, 8);
+      in = _mm512_set_pd(table[e >> 56], table[(e >> 48) & 0xFFU], table[(e >> 40) & 0xFFU],
+                         table[(e >> 32) & 0xFFU], table[(e >> 24) & 0xFFU],
+                         table[(e >> 16) & 0xFFU], table[(e >> 8) & 0xFFU], table[e & 0xFFU]);
       _mm512_storeu_pd(c + o.lead_in, in);
     } else {
       in = _mm512_loadu_pd(c + o.lead_in);
@@ -186,13 +247,21 @@ __attribute__((target("avx512f"))) inline std::size_t running_sum_rows_avx512(
     } else {
       num = _mm512_mask_min_pd(lag, 0xFF, lead, lag);
     }
-    const __m512d t = _mm512_mul_pd(num, factor);
-    const __m512d s = _mm512_add_pd(t, offset);
     const __m512d cut = _mm512_loadu_pd(c);
-    __mmask8 det = _mm512_cmp_pd_mask(cut, s, _CMP_GT_OQ);
-    const __m512d w = _mm512_add_pd(_mm512_mul_pd(_mm512_abs_pd(t), band), floor);
-    // (not sure: |CUT - S'| not above the band, NaN included)
-    const __mmask8 open = _mm512_cmp_pd_mask(_mm512_abs_pd(_mm512_sub_pd(cut, s)), w, _CMP_NGT_UQ);
+    __mmask8 det = 0;
+    __mmask8 open = 0;
+    if constexpr (Bracket) {
+      det = _mm512_cmp_pd_mask(cut, _mm512_fmadd_pd(num, low, offset), _CMP_GT_OQ);
+      open = static_cast<__mmask8>(
+          det ^ _mm512_cmp_pd_mask(cut, _mm512_fmadd_pd(num, high, offset), _CMP_GT_OQ));
+    } else {
+      const __m512d t = _mm512_mul_pd(num, factor);
+      const __m512d s = _mm512_add_pd(t, offset);
+      det = _mm512_cmp_pd_mask(cut, s, _CMP_GT_OQ);
+      const __m512d w = _mm512_add_pd(_mm512_mul_pd(_mm512_abs_pd(t), band), floor);
+      // (not sure: |CUT - S'| not above the band, NaN included)
+      open = _mm512_cmp_pd_mask(_mm512_abs_pd(_mm512_sub_pd(cut, s)), w, _CMP_NGT_UQ);
+    }
     if constexpr (Skip) {
       const __mmask8 below = _mm512_cmp_pd_mask(cut, offset, _CMP_LT_OQ);
       det = static_cast<__mmask8>(det & ~below);
@@ -212,8 +281,8 @@ __attribute__((target("avx512f"))) inline std::size_t running_sum_rows_avx512(
 
 /// AVX2 body of running_sum_rows' batch loop: rows 0-3 and 4-7 in two registers, otherwise as
 /// the AVX-512 body.
-template <half_sums Combine, bool Skip, bool Make>
-__attribute__((target("avx2"))) inline std::size_t running_sum_rows_avx2(
+template <half_sums Combine, bool Skip, bool Make, bool Bracket>
+__attribute__((target("avx2,fma"))) inline std::size_t running_sum_rows_avx2(
     double* q, level_source levels, std::size_t i, std::size_t m, sum_offsets o,
     const double* constants, double* lag_sums, double* lead_sums, row_bits* detected,
     row_bits* skipped, std::uint64_t& unsure) noexcept {
@@ -222,6 +291,8 @@ __attribute__((target("avx2"))) inline std::size_t running_sum_rows_avx2(
   const __m256d offset = _mm256_set1_pd(constants[1]);
   const __m256d band = _mm256_set1_pd(constants[2]);
   const __m256d floor = _mm256_set1_pd(constants[3]);
+  const __m256d low = _mm256_set1_pd(constants[4]);
+  const __m256d high = _mm256_set1_pd(constants[5]);
   const __m256d sign = _mm256_set1_pd(-0.0);
   const double* table = levels.table;
   __m256d lag[2] = {_mm256_loadu_pd(lag_sums), _mm256_loadu_pd(lag_sums + 4)};
@@ -252,15 +323,25 @@ __attribute__((target("avx2"))) inline std::size_t running_sum_rows_avx2(
       } else {
         num = _mm256_min_pd(lead[h], lag[h]);
       }
-      const __m256d t = _mm256_mul_pd(num, factor);
-      const __m256d s = _mm256_add_pd(t, offset);
       const __m256d cut = _mm256_loadu_pd(c);
       const int shift = 4 * h;
-      det |= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(cut, s, _CMP_GT_OQ))) << shift;
-      const __m256d w = _mm256_add_pd(_mm256_mul_pd(_mm256_andnot_pd(sign, t), band), floor);
-      sure |= static_cast<unsigned>(_mm256_movemask_pd(
-                  _mm256_cmp_pd(_mm256_andnot_pd(sign, _mm256_sub_pd(cut, s)), w, _CMP_GT_OQ)))
-              << shift;
+      if constexpr (Bracket) {
+        const auto a = static_cast<unsigned>(
+            _mm256_movemask_pd(_mm256_cmp_pd(cut, _mm256_fmadd_pd(num, low, offset), _CMP_GT_OQ)));
+        const auto b = static_cast<unsigned>(
+            _mm256_movemask_pd(_mm256_cmp_pd(cut, _mm256_fmadd_pd(num, high, offset), _CMP_GT_OQ)));
+        det |= a << shift;
+        sure |= (~(a ^ b) & 0xFU) << shift;
+      } else {
+        const __m256d t = _mm256_mul_pd(num, factor);
+        const __m256d s = _mm256_add_pd(t, offset);
+        det |= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(cut, s, _CMP_GT_OQ)))
+               << shift;
+        const __m256d w = _mm256_add_pd(_mm256_mul_pd(_mm256_andnot_pd(sign, t), band), floor);
+        sure |= static_cast<unsigned>(_mm256_movemask_pd(
+                    _mm256_cmp_pd(_mm256_andnot_pd(sign, _mm256_sub_pd(cut, s)), w, _CMP_GT_OQ)))
+                << shift;
+      }
       if constexpr (Skip)
         below |= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(cut, offset, _CMP_LT_OQ)))
                  << shift;
@@ -352,21 +433,27 @@ inline void running_sum_rows(
 #if defined(__x86_64__) || defined(__i386__)
   if (path == simd::path::best && simd::cpu_has_avx2_fma()) {
     const sum_offsets offsets{lag_in, lag_out, lead_in, lead_out};
-    const std::array<double, 4> constants{f.factor, f.offset, reciprocal_band, floor};
+    const std::array<double, 6> constants{f.factor, f.offset, reciprocal_band,
+                                          floor,    f.low,    f.high};
     const bool wide = avx512 && simd::cpu_has_avx512f();
-    const auto body = [&](auto make, std::size_t i, std::uint64_t& unsure) {
+    const auto body = [&](auto make, auto bracket, std::size_t i, std::uint64_t& unsure) {
       constexpr bool Make = decltype(make)::value;
-      return wide ? running_sum_rows_avx512<Combine, Skip, Make>(
+      constexpr bool Bracket = decltype(bracket)::value;
+      return wide ? running_sum_rows_avx512<Combine, Skip, Make, Bracket>(
                         q, levels, i, m, offsets, constants.data(), lag.data(), lead.data(),
                         detected, skipped, unsure)
-                  : running_sum_rows_avx2<Combine, Skip, Make>(
+                  : running_sum_rows_avx2<Combine, Skip, Make, Bracket>(
                         q, levels, i, m, offsets, constants.data(), lag.data(), lead.data(),
                         detected, skipped, unsure);
     };
+    const auto bodies = [&](auto make, std::size_t i, std::uint64_t& unsure) {
+      return f.bracket ? body(make, std::true_type{}, i, unsure)
+                       : body(make, std::false_type{}, i, unsure);
+    };
     for (std::size_t i = 0; i < m;) {
       std::uint64_t unsure = 0;
-      i = levels.table != nullptr ? body(std::true_type{}, i, unsure)
-                                  : body(std::false_type{}, i, unsure);
+      i = levels.table != nullptr ? bodies(std::true_type{}, i, unsure)
+                                  : bodies(std::false_type{}, i, unsure);
       for (; unsure != 0; unsure &= unsure - 1)
         record(i - 1, static_cast<std::size_t>(std::countr_zero(unsure)));
     }

@@ -52,6 +52,10 @@ struct running_sums {
 
   [[nodiscard]] static constexpr bool reads_power() noexcept { return !converts_power; }
 
+  /// The kernel's view of the rule, made once per scan: on 8-bit rows with the bracket where
+  /// `with_bracket` proves it exact for the law's table.
+  detail::sum_rows_form form = kernel_form();
+
   template <class Group>
   void decide(std::size_t a0, std::size_t nb, Group&& group) const {
     if constexpr (interleaved) {
@@ -75,6 +79,24 @@ struct running_sums {
   /// Bins whose power the block reads: [cuts.first-1-reach, cuts.last+reach).
   [[nodiscard]] std::size_t lo() const noexcept { return job.cuts.first - 1 - job.window.reach(); }
   [[nodiscard]] std::size_t hi() const noexcept { return job.cuts.last + job.window.reach(); }
+
+  [[nodiscard]] detail::sum_rows_form kernel_form() const noexcept {
+    if constexpr (interleaved) {
+      const linear_form f = job.rule.linear();
+      const double divisor = job.estimator.divisor(job.window.cells);
+      const detail::sum_rows_form plain{job.window.guard, job.window.cells, f.scale / divisor,
+                                        f.offset};
+      if constexpr (converts_power) {
+        const auto& table = Job::law_type::table();
+        return detail::with_bracket(plain, table.data(), table.size(), job.bins(), f.scale,
+                                    divisor);
+      } else {
+        return plain;
+      }
+    } else {
+      return {};
+    }
+  }
 
   /// Power of scan row a (8-bit samples) into `p` (absolute bins).
   void convert_row(std::size_t a, double* p) const {
@@ -139,7 +161,6 @@ struct running_sums {
     const auto& estimator = job.estimator;
     const auto& rule = job.rule;
     const linear_form f = rule.linear();
-    const detail::sum_rows_form form{g, n, f.scale / estimator.divisor(n), f.offset};
     detail::row_bits* detected = job.ws.masks.data();
     detail::row_bits* skipped = job.ws.skip_masks.data();
     constexpr auto simd_path = radar_extract::detail::simd::path::best;
