@@ -16,6 +16,12 @@ add_test(NAME odometry_sim_short
 set_tests_properties(odometry_sim_short PROPERTIES LABELS "odometry" TIMEOUT 600
                      PASS_REGULAR_EXPRESSION "frame-to-frame error")
 
+# A bad odometry setting is refused before any scan, naming the option as typed.
+add_test(NAME odometry_bad_icp_parameter
+         COMMAND odometry --dataset sim-F2-short --extractor kstrong
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/bad_icp.tum" --param icp.no_such_key=1)
+set_tests_properties(odometry_bad_icp_parameter PROPERTIES LABELS "odometry" TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "--param icp[.]no_such_key: unknown; valid: ")
 
 # The azimuth-smear heading bias (docs/odometry.md, "The Oxford heading bias"): the whole
 # sim-F2-short drive (77 scans, one 90 deg left turn) must end within 1 deg of the ground

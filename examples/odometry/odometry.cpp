@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
     for (const auto& kv : re::extractors::parse_key_values(params)) {
       const auto& [key, value] = kv;
       if (key.rfind("icp.", 0) == 0) {
-        odo::apply_parameter(icp, key.substr(4), value);
+        odo::apply_parameter(icp, key.substr(4), value, "--param " + key);
       } else if (key.rfind("sim.", 0) == 0) {
         const std::string k = key.substr(4);
         re::set_parameter(sim_parameters, so, k, value, "--param " + key);

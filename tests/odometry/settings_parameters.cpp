@@ -197,6 +197,11 @@ TEST_CASE("odometry settings: one range per field, named by key (text) or field 
             "odometry parameter 'loss': valid: l2, cauchy, huber (not 'l3')"));
   CHECK(has(message_of([&] { odo::apply_parameter(s, "voxel", "1"); }),
             "odometry parameter 'voxel': unknown; valid: voxel_size_m, map_lifetime_scans"));
+  // A program names the option as its user typed it.
+  CHECK(has(message_of([&] { odo::apply_parameter(s, "voxel", "1", "--param icp.voxel"); }),
+            "--param icp.voxel: unknown; valid: voxel_size_m, map_lifetime_scans"));
+  CHECK(has(message_of([&] { odo::apply_parameter(s, "loss", "l3", "--param icp.loss"); }),
+            "--param icp.loss: valid: l2, cauchy, huber (not 'l3')"));
   // Code: the same ranges, by validate(), naming the field.
   s = {};
   s.termination.max_iterations = 1001;

@@ -17,10 +17,16 @@ namespace radar_extract::odometry {
 
 /// @brief Sets one `ct_icp_settings` field from text with the grammar and range its group
 /// declares (ct_icp/*_settings.hpp; booleans true|false|1|0|on|off|yes|no). Throws
-/// input_error naming the key.
+/// input_error naming `where`: a program passes the option as its user typed it (e.g.
+/// "--param icp.KEY").
+inline void apply_parameter(ct_icp_settings& s, std::string_view key, std::string_view value,
+                            const std::string& where) {
+  set_parameter(ct_icp_settings::parameters(), s, key, value, where);
+}
+
+/// The same, for library callers (Python): the error names "odometry parameter 'KEY'".
 inline void apply_parameter(ct_icp_settings& s, std::string_view key, std::string_view value) {
-  set_parameter(ct_icp_settings::parameters(), s, key, value,
-                "odometry parameter '" + std::string(key) + "'");
+  apply_parameter(s, key, value, "odometry parameter '" + std::string(key) + "'");
 }
 
 /// One line per key: name, help, allowed values and default (`prefix` before each name).
