@@ -19,6 +19,7 @@
 #include <fmt/core.h>
 
 #include <radar_extract/error.hpp>
+#include <radar_extract/io/interrupt_cleanup.hpp>
 #include <radar_extract/io/staged_file.hpp>
 #include <radar_extract/parse_value.hpp>
 
@@ -107,9 +108,12 @@ class text_output {
 
 /// @brief Parses the command line and runs `body`; any exception (bad option value, bad input,
 /// write error, out of memory) becomes `name: message` on stderr and exit code `error_code`.
-/// Usage errors keep CLI11's own message and code.
+/// Usage errors keep CLI11's own message and code. SIGINT and SIGTERM (Ctrl-C, a scheduler's
+/// time limit) remove the staged outputs before the program ends by the signal
+/// (radar_extract/io/interrupt_cleanup.hpp).
 template <class Body>
 int run(const char* name, CLI::App& app, int argc, char** argv, int error_code, Body&& body) {
+  radar_extract::io::interrupt_cleanup::remove_on_interrupt();
   try {
     try {
       app.parse(argc, argv);

@@ -18,6 +18,7 @@
 #include <radar_extract/eval/dataset_source.hpp>
 #include <radar_extract/io/boreas_poses.hpp>
 #include <radar_extract/io/boreas_sequence.hpp>
+#include <radar_extract/io/interrupt_cleanup.hpp>
 #include <radar_extract/io/navtech_png.hpp>
 #include <radar_extract/parse_value.hpp>
 #include <radar_extract/sim/dataset.hpp>
@@ -54,8 +55,10 @@ void check_replaceable(const std::filesystem::path& root) {
 /// sequence is written under its own name inside it, so the Boreas writer sees the name its
 /// readers will see (a dated folder name decides the range resolution).
 struct staging_folder {
-  explicit staging_folder(std::filesystem::path p) : path(std::move(p)) {}
+  explicit staging_folder(std::filesystem::path p)
+      : path(std::move(p)), on_interrupt(path, re::io::interrupt_cleanup::kind::folder) {}
   std::filesystem::path path;
+  re::io::interrupt_cleanup on_interrupt;  ///< removed on SIGINT/SIGTERM too
   bool placed = false;
   staging_folder(const staging_folder&) = delete;
   staging_folder& operator=(const staging_folder&) = delete;

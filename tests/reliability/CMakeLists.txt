@@ -21,3 +21,15 @@ foreach(_program IN LISTS _programs)
                    --program ${_program})
   set_tests_properties(reliability_${_program} PROPERTIES LABELS "reliability;long" TIMEOUT 300)
 endforeach()
+
+# SIGTERM / SIGINT while a program writes: no staged output is left and the exit status says
+# the signal (io/interrupt_cleanup.hpp). A few seconds; the sanitizer build has no programs
+# (its own check of the handler is tests/io/interrupt_cleanup.cpp, forked children).
+if(TARGET extract AND TARGET simulate)
+  add_test(NAME reliability_interrupt_cleanup
+           COMMAND ${RADAR_EXTRACT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt_cleanup.py
+                   --extract $<TARGET_FILE:extract> --simulate $<TARGET_FILE:simulate>
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/interrupt_cleanup)
+  set_tests_properties(reliability_interrupt_cleanup PROPERTIES LABELS "reliability" TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "PASS:")
+endif()

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -14,6 +15,7 @@
 #include <unistd.h>
 
 #include <radar_extract/error.hpp>
+#include <radar_extract/io/interrupt_cleanup.hpp>
 
 namespace radar_extract::io {
 
@@ -26,6 +28,8 @@ namespace radar_extract::io {
 /// work. A target that exists and is not a regular file (`/dev/null`, `/dev/full`, a FIFO)
 /// cannot be renamed over: it is staged in the system's temporary folder and copied to the
 /// target on commit, with every write checked (`/dev/full` reports "No space left on device").
+/// A program that called `interrupt_cleanup::remove_on_interrupt()` also loses the temporary
+/// file when SIGINT or SIGTERM stops it (io/interrupt_cleanup.hpp).
 class staged_file {
  public:
   explicit staged_file(std::filesystem::path target) : target_(std::move(target)) {
@@ -44,6 +48,7 @@ class staged_file {
                              std::to_string(::getpid()) + "-" + std::to_string(counter++) +
                              target_.extension().string();
     temp_ = folder / name;
+    on_interrupt_.emplace(temp_);  // before the file exists: no moment it could be left behind
     std::FILE* f = std::fopen(temp_.c_str(), "wb");
     if (f == nullptr)
       throw input_error(target_.string(),
@@ -108,6 +113,8 @@ class staged_file {
   std::filesystem::path temp_;
   bool copy_on_commit_ = false;
   bool committed_ = false;
+  // Declared last: released after the destructor removed the file (or commit moved it).
+  std::optional<interrupt_cleanup> on_interrupt_;
 };
 
 }  // namespace radar_extract::io
