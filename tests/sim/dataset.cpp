@@ -33,6 +33,14 @@ TEST_CASE("sim dataset: built-in datasets with a split") {
   CHECK(winter.snow_banks);
   CHECK_FALSE(summer.snow_banks);
   CHECK(winter.foliage_db < summer.foliage_db);
+  // sim-F2's suburbs have the houses close to the street and more parked cars; sim-F1's keep
+  // the deep front yards (the F1 study lost IS on the close-set streets), the same season.
+  const auto f1_summer = f1.of(sim::split::testing).at(1).city;
+  CHECK(summer.setback_max_m < f1_summer.setback_min_m);
+  CHECK(summer.parked_car_probability > f1_summer.parked_car_probability);
+  CHECK(summer.facade_reflectivity_db < f1_summer.facade_reflectivity_db);
+  CHECK(f1_summer.setback_min_m == sim::suburban_parameters(sim::season::summer).setback_min_m);
+  CHECK(summer.foliage_db == f1_summer.foliage_db);
   CHECK(f1.sequences[0].spec.sensor.range_resolution_m == 0.0596);
   CHECK(f2.sequences[0].spec.sensor.range_resolution_m == 0.04381);
   CHECK(f1.sequences[0].spec.drive.length_m == 1000.0);

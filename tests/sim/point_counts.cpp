@@ -161,13 +161,15 @@ TEST_CASE(
 // sim-F1 has no real scan to calibrate against and is calibrated to Table I through the
 // sensor statistics (floor level, target strength and spread, range lobe and range law, the
 // noise's range correlation for F2); K-strongest, CFEAR and MSCA stay 18-29 % high and Cen 2018
-// 39 % low. The bounds hold today's state (F2 10 of 13 within 15 %, none beyond 65 %; F1 9 of
-// 13, none beyond 45 %) so that a regression fails; tighten them as the model improves.
+// 39 % low. The bounds hold today's state (F2 11 of 13 within 15 %, BFAR in since sim-F2's
+// close-set suburbs, none beyond 65 %; F1 9 of 13, none beyond 45 %) so that a regression
+// fails; tighten them as the model improves.
 #ifdef NDEBUG  // Release only: 13 extractors on 8 full scans per firmware
 TEST_CASE("sim point counts: sim-F2 paper presets against Table I") {
   const auto s = survey("sim-F2", cfar::dataset::f2, 2);
   check_against_table_i(
-      s, 0.65, {"ca", "cago", "caso", "is", "vi", "os", "tm", "msca", "cen2018", "cen2019"});
+      s, 0.65,
+      {"ca", "cago", "caso", "is", "vi", "os", "tm", "msca", "bfar", "cen2018", "cen2019"});
 }
 TEST_CASE("sim point counts: sim-F1 paper presets against Table I") {
   const auto s = survey("sim-F1", cfar::dataset::f1, 2);

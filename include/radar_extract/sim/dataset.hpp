@@ -47,7 +47,8 @@ struct dataset_info {
 ///   each a different drive: the dense city (training 0, testing 0, 1 km each: the historical
 ///   sequences, kept for the odometry targets) and Boreas-like suburbs in four seasons
 ///   (training 1: 1 km, spring; testing 1-3: 500 m each, summer, autumn, winter with snow
-///   banks). Testing sequences 1-3 are shorter so that the 13-extractor study over all testing
+///   banks; sim-F2's with houses closer to the street, `close_set_suburban_parameters`).
+///   Testing sequences 1-3 are shorter so that the 13-extractor study over all testing
 ///   sequences of both firmwares stays within its time budget (docs/simulator.md). F1
 ///   timestamps fall before the Boreas firmware upgrade (2021-09-21), F2 after, so readers
 ///   infer the right resolution from the time as for real Boreas data.
@@ -62,13 +63,14 @@ struct dataset_info {
     bool full;  ///< the 2 + 4 sequence layout (else 1 training + 1 testing, or 1 testing)
     double length_m;
     int train, test;
+    bool close_set_suburbs;  ///< suburbs of `close_set_suburban_parameters` (sim-F2)
   };
   static constexpr variant variants[] = {
-      {"sim-F1", "F1", 1620000000000000LL, 0xF1000, true, 1000.0, 2, 4},
-      {"sim-F2", "F2", 1640000000000000LL, 0xF2000, true, 1000.0, 2, 4},
-      {"sim-F1-short", "F1", 1620000000000000LL, 0xF1500, false, 150.0, 1, 1},
-      {"sim-F2-short", "F2", 1640000000000000LL, 0xF2500, false, 150.0, 1, 1},
-      {"sim-oxford", "oxford", 1547131046000000LL, 0x0F000, false, 1000.0, 0, 1},
+      {"sim-F1", "F1", 1620000000000000LL, 0xF1000, true, 1000.0, 2, 4, false},
+      {"sim-F2", "F2", 1640000000000000LL, 0xF2000, true, 1000.0, 2, 4, true},
+      {"sim-F1-short", "F1", 1620000000000000LL, 0xF1500, false, 150.0, 1, 1, false},
+      {"sim-F2-short", "F2", 1640000000000000LL, 0xF2500, false, 150.0, 1, 1, false},
+      {"sim-oxford", "oxford", 1547131046000000LL, 0x0F000, false, 1000.0, 0, 1, false},
   };
   // The full layout: (split, index in split, seed offset, length, suburban season or city).
   struct layout {
@@ -108,7 +110,8 @@ struct dataset_info {
       for (const auto& l : full_layout) {
         auto s = make(l.split, l.index, l.seed_offset, l.length_m);
         if (l.suburban) {
-          s.spec.city = suburban_parameters(l.when);
+          s.spec.city = v.close_set_suburbs ? close_set_suburban_parameters(l.when)
+                                            : suburban_parameters(l.when);
           s.spec.name += "-" + std::string(season_names[static_cast<int>(l.when)]);
         }
         d.sequences.push_back(std::move(s));

@@ -80,6 +80,21 @@ enum class season { summer, autumn, winter, spring };
   return p;
 }
 
+/// The suburbs of the sim-F2 drives: `suburban_parameters` with the house fronts 0.5-3 m
+/// behind the sidewalk (from 5-10 m), of wood and siding (-6 dB against the centre's masonry)
+/// and parked cars on 0.8 of the kerb slots (from 0.2), so that more of each azimuth's
+/// strongest returns lie within 20 m, as in the real newer-firmware frame (BFAR's F2 count
+/// within 15 % of Table I). sim-F1 keeps `suburban_parameters`: on F1 the same streets lost IS
+/// in the study (docs/simulator.md, "Close-set houses in the sim-F2 suburbs (session 16)").
+[[nodiscard]] inline urban_parameters close_set_suburban_parameters(season s) {
+  urban_parameters p = suburban_parameters(s);
+  p.setback_min_m = 0.5;
+  p.setback_max_m = 3.0;
+  p.facade_reflectivity_db = -6.0;
+  p.parked_car_probability = 0.8;
+  return p;
+}
+
 /// A generated city: the scene and the streets a drive may follow.
 struct urban_scene {
   sim::scene scene;
