@@ -91,14 +91,13 @@ struct k_strongest {
     detail::byte_top_k_scratch scratch;
     for (std::size_t a = 0; a < scan.azimuth_count; ++a) {
       const Sample* row = scan.row(a).data();
-      // the next row's gated bytes, fetched while this one is read (detail/simd/prefetch.hpp)
-      if (a + 1 < scan.azimuth_count)
-        radar_extract::detail::simd::prefetch(scan.row(a + 1).data() + cols.first,
-                                              cols.size() * sizeof(Sample));
+      const Sample* next = a + 1 < scan.azimuth_count ? scan.row(a + 1).data() : nullptr;
       std::size_t kept = 0;
       if constexpr (std::is_same_v<Sample, std::uint8_t>) {
         top.resize(k + 1);  // byte_top_k_row's places (no-op after the first row)
-        const detail::byte_cut cut = detail::byte_top_k_row(row, cols, k, byte_floor, scratch, top);
+        // the next row's gated bytes are asked for while this one is read
+        const detail::byte_cut cut = detail::byte_top_k_row(row, cols, k, byte_floor, scratch, top,
+                                                            detail::simd::path::vector, next);
         kept = cut.kept;
         // As coded the authors' sort decides a tied cut. A tied row with at most 16 passing
         // bins keeps the nearer of equal bins: libstdc++ sorts so few by its stable insertion
@@ -109,7 +108,9 @@ struct k_strongest {
           detail::authors_byte_top_k_row(row, cols, k, byte_floor, cut, scratch, all, top);
       } else {
         // Float rows: distinct samples may share the authors' z, so as coded they always take
-        // the authors' sort.
+        // the authors' sort. The next row's gated samples are fetched while this one is read.
+        if (next != nullptr)
+          radar_extract::detail::simd::prefetch(next + cols.first, cols.size() * sizeof(Sample));
         (void)detail::top_k_row(
             row, cols, k, byte_floor, [this](double v) { return passes(v); }, top);
         if (mode == fidelity::as_coded)
@@ -121,9 +122,13 @@ struct k_strongest {
       }
       const azimuth_points at_azimuth(scan.azimuths_rad[a], scan.timestamps_us[a],
                                       static_cast<std::uint32_t>(a));
+      // one resize a row, then plain writes (push_back's capacity check a point cost more)
+      const std::size_t first_point = out.size();
+      out.points.resize(first_point + kept);
+      radar_point* written = out.points.data() + first_point;
       for (std::size_t i = 0; i < kept; ++i)
-        out.push_back(at_azimuth.at(scan.range_of_bin(static_cast<double>(top[i].bin)),
-                                    static_cast<float>(top[i].value)));
+        written[i] = at_azimuth.at(scan.range_of_bin(static_cast<double>(top[i].bin)),
+                                   static_cast<float>(top[i].value));
     }
   }
 };

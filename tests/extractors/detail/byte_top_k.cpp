@@ -151,13 +151,47 @@ TEST_CASE("byte_partition gives introsort_partition's cut and order") {
         if (rep == 5) std::sort(v.begin(), v.end(), less);
         std::vector<bin> theirs = v;
         const auto cut_theirs = ex::detail::introsort_partition(theirs.begin(), theirs.end(), less);
-        const auto cut_ours = ex::detail::byte_partition(v.begin(), v.end(), below, above);
+        // the bytes beside the bins, with the padding byte_partition reads (odd bytes in it)
+        std::vector<std::uint8_t> values(n + 64, 0xA5);
+        for (std::size_t i = 0; i < n; ++i) values[i] = v[i].value;
+        const auto cut_ours =
+            ex::detail::byte_partition(v.begin(), v.end(), values.data(), below, above);
         CHECK_MESSAGE(cut_ours - v.begin() == cut_theirs - theirs.begin(),
                       "n = " << n << ", levels = " << levels << ", rep = " << rep);
         CHECK(same(v, n, theirs));
+        bool in_step = true;  // the bytes follow their bins
+        for (std::size_t i = 0; i < n; ++i) in_step = in_step && values[i] == v[i].value;
+        CHECK(in_step);
         ++cases;
       }
     }
   }
   CHECK(cases == 9 * 5 * 6);
+}
+
+TEST_CASE("passing_bytes gathers every byte at or above the threshold, in bin order") {
+  std::mt19937 rng(7U);
+  std::size_t cases = 0;
+  for (const std::size_t n : {0U, 1U, 15U, 16U, 17U, 63U, 64U, 65U, 130U, 1806U}) {
+    for (const int levels : {1, 3, 60, 256}) {
+      for (const int t : {0, 64, 200, 255}) {
+        const auto v = row_of(n, levels, rng);
+        const radar_extract::cfar::bin_span cols{n > 7 ? 3U : 0U, n > 7 ? n - 2 : n};
+        std::vector<bin> want;
+        for (std::size_t j = cols.first; j < cols.last; ++j)
+          if (v[j] >= t) want.push_back({v[j], static_cast<std::uint32_t>(j)});
+        std::vector<bin> bins(cols.size() + 1);
+        std::vector<std::uint8_t> values(cols.size() + 1);
+        const std::size_t got = ex::detail::passing_bytes(
+            v.data(), cols, static_cast<std::uint8_t>(t), bins.data(), values.data());
+        CHECK_MESSAGE(same(bins, got, want),
+                      "n = " << n << ", levels = " << levels << ", t = " << t);
+        bool in_step = true;
+        for (std::size_t i = 0; i < got; ++i) in_step = in_step && values[i] == bins[i].value;
+        CHECK(in_step);
+        ++cases;
+      }
+    }
+  }
+  CHECK(cases == 10 * 4 * 4);
 }

@@ -12,6 +12,7 @@
 #endif
 
 #include <radar_extract/cfar/range_gate.hpp>
+#include <radar_extract/detail/simd/prefetch.hpp>
 #include <radar_extract/extractors/detail/simd.hpp>
 #include <radar_extract/extractors/detail/sorted_prefix.hpp>
 #include <radar_extract/extractors/detail/top_k.hpp>
@@ -32,6 +33,7 @@ struct byte_top_k_scratch {
   std::vector<std::uint8_t> group_max;               ///< lane maxima of each 64-byte group
   std::vector<std::uint64_t> below;  ///< byte_partition's masks: at or below the pivot
   std::vector<std::uint64_t> above;  ///< at or above it
+  std::vector<std::uint8_t> values;  ///< authors_byte_top_k_row: the passing bytes, in step
 };
 
 /// @brief The k strongest bins of an 8-bit row in `cols` at or above `byte_floor`, into the
@@ -39,28 +41,45 @@ struct byte_top_k_scratch {
 /// winning a tie at the cut (what top_k_row selects), with few data-dependent branches: the time of
 /// the branchy selection was in mispredictions (docs/performance.md, "K-strongest").
 ///
-/// One pass takes the lane maxima of each 64-byte group (stored) and of the whole row; the
+/// One pass takes the lane maxima of each 128-byte group (stored) and of the whole row; the
 /// k-th largest of the row's lane maxima is k distinct bytes, so a lower bound of the cut.
 /// A second pass reads only the groups whose maxima reach the bound and gathers their bytes
 /// that do: on Oxford scans a handful per row. The cut and the kept bins then come from those
 /// few candidates by counting, the kept ones written branch-free in bin order.
+///
+/// `next_row` (nullptr: none) is the row read after this one: the first pass asks the cache
+/// for its bytes of `cols`, one request per cache line, so they arrive while this row is read
+/// (a hint only; one instruction a line instead of a loop of its own).
+///
+/// 128-byte groups rather than 64: the first pass's stores, pointer steps and hints and the
+/// second pass's tests come half as often (docs/performance.md, issue 18 session 16).
 inline byte_cut byte_top_k_row(const std::uint8_t* row, cfar::bin_span cols, std::size_t k,
                                std::uint8_t byte_floor, byte_top_k_scratch& s,
                                std::vector<ranked_bin<std::uint8_t>>& top,
-                               simd::path path = simd::path::vector) {
+                               simd::path path = simd::path::vector,
+                               const std::uint8_t* next_row = nullptr) {
   using batch = simd::batch<std::uint8_t>;
   constexpr std::size_t w = batch::size;
-  constexpr std::size_t group = w < 64 ? 64 : w;
+  static_assert(w <= 64 && 64 % w == 0, "whole blocks per 64-bit mask");
+  constexpr std::size_t group = 128;
   constexpr std::size_t per = group / w;
+  constexpr std::size_t line = simd::cache_line;
   const std::uint8_t* p = row + cols.first;
   const std::size_t n = cols.size();
   const std::size_t groups = path == simd::path::scalar ? 0 : n / group;
   if (s.group_max.size() < groups * w) s.group_max.resize(groups * w);
   if (s.candidates.size() < n) s.candidates.resize(n);
   std::uint8_t* gmax = s.group_max.data();
+  const std::uint8_t* ahead = next_row != nullptr ? next_row + cols.first : p;
+  const auto hint = [](const std::uint8_t* at) { simd::prefetch(at, 1); };
+  if (groups > 0) {  // the tail's lines, which no group's hints are on
+    for (std::size_t at = groups * group; at < n; at += line) hint(ahead + at);
+    hint(ahead + n - 1);
+  }
   batch m(std::uint8_t{0});
   for (std::size_t g = 0; g < groups; ++g) {
     const std::uint8_t* q = p + g * group;
+    for (std::size_t l = 0; l < group; l += line) hint(ahead + g * group + l);
     batch gm = batch::load_unaligned(q);
     for (std::size_t b = 1; b < per; ++b) gm = simd::max_u8(gm, batch::load_unaligned(q + b * w));
     gm.store_unaligned(gmax + g * w);
@@ -90,11 +109,13 @@ inline byte_cut byte_top_k_row(const std::uint8_t* row, cfar::bin_span cols, std
     }
     for (; hits != 0; hits &= hits - 1) {
       const std::size_t base = (g0 + static_cast<std::size_t>(std::countr_zero(hits))) * group;
-      std::uint64_t mask = 0;
-      for (std::size_t b = 0; b < per; ++b)
-        mask |= simd::bits(simd::at_least_u8(batch::load_unaligned(p + base + b * w), threshold))
-                << (b * w);
-      gather(base, mask);
+      for (std::size_t h = 0; h < group; h += 64) {  // a 64-bit mask per 64 bytes
+        std::uint64_t mask = 0;
+        for (std::size_t b = 0; b < 64; b += w)
+          mask |= simd::bits(simd::at_least_u8(batch::load_unaligned(p + base + h + b), threshold))
+                  << b;
+        gather(base + h, mask);
+      }
     }
   }
   std::size_t i = groups * group;
@@ -152,48 +173,30 @@ inline byte_cut byte_top_k_row(const std::uint8_t* row, cfar::bin_span cols, std
   return cut;
 }
 
-/// Bit j of below / above: whether e[j].value <= / >= `pivot`, for j in [0, m). On x86 16
-/// values at a time (the value bytes packed out of the 8-byte bins, two compares).
-inline void pivot_masks(const ranked_bin<std::uint8_t>* e, std::size_t m, std::uint8_t pivot,
+/// Bit j of below / above: whether v[j] <= / >= `pivot`, for j in [0, m), a SIMD compare of
+/// the bytes each (the bits past m are cleared). Reads v up to m rounded up to 64.
+inline void pivot_masks(const std::uint8_t* v, std::size_t m, std::uint8_t pivot,
                         std::uint64_t* below, std::uint64_t* above) noexcept {
-  std::size_t j = 0;
-#if defined(__SSE2__)
-  static_assert(sizeof(ranked_bin<std::uint8_t>) == 8, "two bins per 16 bytes, value first");
-  const __m128i value_byte = _mm_set1_epi64x(0xFF);
-  const __m128i p = _mm_set1_epi8(static_cast<char>(pivot));
-  for (; j + 64 <= m; j += 64) {
+  using batch = simd::batch<std::uint8_t>;
+  constexpr std::size_t w = batch::size;
+  static_assert(w <= 64 && 64 % w == 0, "whole blocks per 64-bit word");
+  const batch p(pivot);
+  const std::size_t words = (m + 63) / 64;
+  for (std::size_t j = 0; j < words; ++j) {
     std::uint64_t b = 0;
     std::uint64_t a = 0;
-    for (std::size_t q = 0; q < 64; q += 16) {
-      const auto* src = static_cast<const __m128i*>(static_cast<const void*>(e + j + q));
-      __m128i v32[8];  // 32-bit lanes: value, 0, value, 0
-      for (int i = 0; i < 8; ++i) v32[i] = _mm_and_si128(_mm_loadu_si128(src + i), value_byte);
-      const __m128i v16a =
-          _mm_packs_epi32(_mm_packs_epi32(v32[0], v32[1]), _mm_packs_epi32(v32[2], v32[3]));
-      const __m128i v16b =
-          _mm_packs_epi32(_mm_packs_epi32(v32[4], v32[5]), _mm_packs_epi32(v32[6], v32[7]));
-      const __m128i v = _mm_packus_epi16(v16a, v16b);  // the 16 value bytes in order
-      const auto le =
-          static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_min_epu8(v, p), v)));
-      const auto ge =
-          static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_max_epu8(v, p), v)));
-      b |= std::uint64_t{le} << q;
-      a |= std::uint64_t{ge} << q;
+    for (std::size_t q = 0; q < 64; q += w) {
+      const batch x = batch::load_unaligned(v + j * 64 + q);
+      b |= simd::bits(simd::at_least_u8(p, x)) << q;
+      a |= simd::bits(simd::at_least_u8(x, p)) << q;
     }
-    below[j / 64] = b;
-    above[j / 64] = a;
+    below[j] = b;
+    above[j] = a;
   }
-#endif
-  if (j < m) {
-    std::uint64_t b = 0;
-    std::uint64_t a = 0;
-    for (std::size_t i = j; i < m; ++i) {
-      const int v = e[i].value;
-      b |= std::uint64_t{v <= pivot} << (i - j);
-      a |= std::uint64_t{v >= pivot} << (i - j);
-    }
-    below[j / 64] = b;
-    above[j / 64] = a;
+  if (m % 64 != 0) {
+    const std::uint64_t inside = (std::uint64_t{1} << (m % 64)) - 1;
+    below[words - 1] &= inside;
+    above[words - 1] &= inside;
   }
 }
 
@@ -203,30 +206,36 @@ inline void pivot_masks(const ranked_bin<std::uint8_t>* e, std::size_t m, std::u
 /// the i-th stops of each are swapped while they have not crossed; where they cross, the cut
 /// is the first stop up or the last swapped stop down, whichever comes first. Every position
 /// between the scans is untouched, so the stops can be read off the values before any swap.
+/// `values[i]` is `first[i].value`, kept so (swapped with the bins): the masks compare those
+/// bytes directly; it is read up to the part's length rounded up to 64.
 template <class It>
-It byte_partition(It first, It last, std::vector<std::uint64_t>& below,
+It byte_partition(It first, It last, std::uint8_t* values, std::vector<std::uint64_t>& below,
                   std::vector<std::uint64_t>& above) {
-  auto less = [](const ranked_bin<std::uint8_t>& a, const ranked_bin<std::uint8_t>& b) {
-    return a.value > b.value;
-  };
-  introsort_median_to_first(first, last, less);
+  auto greater = [](std::uint8_t a, std::uint8_t b) { return a > b; };
   const auto m = static_cast<std::size_t>(last - first);
+  const std::ptrdiff_t median = introsort_median(values, values + m, greater) - values;
+  std::iter_swap(first, first + median);
+  std::swap(values[0], values[median]);
   const std::size_t words = (m + 63) / 64;
   if (below.size() < words) {
     below.resize(words);
     above.resize(words);
   }
-  pivot_masks(&*first, m, first->value, below.data(), above.data());
-  below[0] &= ~std::uint64_t{1};  // the scan up starts after the pivot
+  // locals, so that the byte swaps below do not make the compiler reload them
+  std::uint64_t* const bw = below.data();
+  std::uint64_t* const aw = above.data();
+  ranked_bin<std::uint8_t>* const e = &*first;
+  pivot_masks(values, m, values[0], bw, aw);
+  bw[0] &= ~std::uint64_t{1};  // the scan up starts after the pivot
   constexpr auto none = static_cast<std::ptrdiff_t>(-1);
   std::size_t wu = 0;
-  std::uint64_t up = below[0];
+  std::uint64_t up = bw[0];
   std::size_t wd = words - 1;
-  std::uint64_t down = above[wd];
+  std::uint64_t down = aw[wd];
   const auto next_up = [&]() -> std::ptrdiff_t {
     while (up == 0) {
       if (++wu == words) return static_cast<std::ptrdiff_t>(m);  // guarded: not reached
-      up = below[wu];
+      up = bw[wu];
     }
     const auto at =
         static_cast<std::ptrdiff_t>(wu * 64 + static_cast<std::size_t>(std::countr_zero(up)));
@@ -236,7 +245,7 @@ It byte_partition(It first, It last, std::vector<std::uint64_t>& below,
   const auto next_down = [&]() -> std::ptrdiff_t {
     while (down == 0) {
       if (wd == 0) return none;
-      down = above[--wd];
+      down = aw[--wd];
     }
     const int top_bit = 63 - std::countl_zero(down);
     down &= ~(std::uint64_t{1} << top_bit);
@@ -247,9 +256,51 @@ It byte_partition(It first, It last, std::vector<std::uint64_t>& below,
     const std::ptrdiff_t lo = next_up();
     const std::ptrdiff_t hi = next_down();
     if (!(lo < hi)) return first + std::min(lo, last_down);
-    std::iter_swap(first + lo, first + hi);
+    std::swap(e[lo], e[hi]);
+    std::swap(values[lo], values[hi]);
     last_down = hi;
   }
+}
+
+/// Every bin of `cols` at or above `t` in bin order, into `bins` and its byte into `values`
+/// (each with room for cols.size());
+/// returns how many. One 64-bit mask per 64 bytes, then its bits, with every pointer and the
+/// count in registers (a callback's captures were reloaded after each byte store: 24
+/// instructions a bin instead of 8).
+inline std::size_t passing_bytes(const std::uint8_t* row, cfar::bin_span cols, std::uint8_t t,
+                                 ranked_bin<std::uint8_t>* bins, std::uint8_t* values) noexcept {
+  using batch = simd::batch<std::uint8_t>;
+  constexpr std::size_t w = batch::size;
+  const std::uint8_t* p = row + cols.first;
+  const std::size_t size = cols.size();
+  const auto first_bin = static_cast<std::uint32_t>(cols.first);
+  const batch threshold(t);
+  std::size_t n = 0;
+  const auto take = [&](std::size_t base, std::uint64_t mask) {
+    for (; mask != 0; mask &= mask - 1) {
+      const std::size_t i = base + static_cast<std::size_t>(std::countr_zero(mask));
+      const std::uint8_t x = p[i];
+      bins[n] = {x, first_bin + static_cast<std::uint32_t>(i)};
+      values[n] = x;
+      ++n;
+    }
+  };
+  std::size_t i = 0;
+  for (; i + 64 <= size; i += 64) {
+    std::uint64_t mask = 0;
+    for (std::size_t b = 0; b < 64; b += w)
+      mask |= simd::bits(simd::at_least_u8(batch::load_unaligned(p + i + b), threshold)) << b;
+    take(i, mask);
+  }
+  for (; i + w <= size; i += w)
+    take(i, simd::bits(simd::at_least_u8(batch::load_unaligned(p + i), threshold)));
+  for (; i < size; ++i) {
+    const std::uint8_t x = p[i];
+    bins[n] = {x, first_bin + static_cast<std::uint32_t>(i)};
+    values[n] = x;
+    n += x >= t ? 1U : 0U;
+  }
+  return n;
 }
 
 /// The bins the authors' unstable `std::sort` keeps on a tied 8-bit row (authors_top_k_row's
@@ -263,12 +314,19 @@ inline void authors_byte_top_k_row(const std::uint8_t* row, cfar::bin_span cols,
                                    byte_top_k_scratch& s,
                                    std::vector<ranked_bin<std::uint8_t>>& all,
                                    std::vector<ranked_bin<std::uint8_t>>& top) {
+  // the passing bins in bin order, their bytes beside them for byte_partition's masks
+  if (all.size() < cols.size()) all.resize(cols.size());
+  if (s.values.size() < cols.size() + 64) s.values.resize(cols.size() + 64);
+  std::uint8_t* values = s.values.data();
+  const std::size_t n = passing_bytes(row, cols, byte_floor, all.data(), values);
   const auto key = [](std::uint8_t b) { return static_cast<float>(b); };
-  const std::size_t n = passing_bins(row, cols, byte_floor, key, 0.0F, all);
   auto less = authors_order<std::uint8_t>(key);
   using it = std::vector<ranked_bin<std::uint8_t>>::iterator;
-  auto partition = [&s](it f, it l) { return byte_partition(f, l, s.below, s.above); };
   const it first = all.begin();
+  // a heap-sorted part desynchronises its bytes, but no later partition reads that part
+  auto partition = [&s, first, values](it f, it l) {
+    return byte_partition(f, l, values + (f - first), s.below, s.above);
+  };
   const it end =
       introsort_prefix(first, first + static_cast<std::ptrdiff_t>(n), k, less, partition);
   ranked_bin<std::uint8_t>* out = top.data();

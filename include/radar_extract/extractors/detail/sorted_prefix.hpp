@@ -14,29 +14,26 @@ namespace radar_extract::extractors::detail {
 /// `_S_threshold`).
 inline constexpr std::ptrdiff_t introsort_block = 16;
 
-/// libstdc++'s pivot choice: the median of (first + 1, middle, last - 1) is swapped to `first`.
+/// libstdc++'s pivot choice: the median of (first + 1, middle, last - 1).
 template <class It, class Less>
-void introsort_median_to_first(It first, It last, Less& less) {
+It introsort_median(It first, It last, Less& less) {
   const It a = first + 1;
   const It b = first + (last - first) / 2;
   const It c = last - 1;
-  It median = b;
   if (less(*a, *b)) {
-    if (less(*b, *c)) {
-      median = b;
-    } else if (less(*a, *c)) {
-      median = c;
-    } else {
-      median = a;
-    }
-  } else if (less(*a, *c)) {
-    median = a;
-  } else if (less(*b, *c)) {
-    median = c;
-  } else {
-    median = b;
+    if (less(*b, *c)) return b;
+    if (less(*a, *c)) return c;
+    return a;
   }
-  std::iter_swap(first, median);
+  if (less(*a, *c)) return a;
+  if (less(*b, *c)) return c;
+  return b;
+}
+
+/// libstdc++'s pivot choice swapped to `first`.
+template <class It, class Less>
+void introsort_median_to_first(It first, It last, Less& less) {
+  std::iter_swap(first, introsort_median(first, last, less));
 }
 
 /// libstdc++'s pivot step: introsort_median_to_first, then [first + 1, last) is partitioned
