@@ -10,6 +10,7 @@
 
 #include <radar_extract/cfar/affine_threshold.hpp>
 #include <radar_extract/cfar/concepts.hpp>
+#include <radar_extract/cfar/detail/open_blocks.hpp>
 #include <radar_extract/cfar/detail/order_prescreen.hpp>
 #include <radar_extract/cfar/detector_law.hpp>
 #include <radar_extract/cfar/identity_law.hpp>
@@ -355,7 +356,9 @@ TEST_CASE("block screen is conservative on edge rows, and a loosened one is caug
   }
 }
 
-TEST_CASE("the block screen carried along a row answers as block_decided, block for block") {
+TEST_CASE(
+    "the block screen carried along a row and the one-pass open_blocks answer as block_decided, "
+    "block for block") {
   const auto rule =
       cfar::scaled_threshold{1050.0}.bind(cfar::square_law{}, cfar::fidelity::as_coded);
   const auto& sq = cfar::square_law::table();
@@ -366,6 +369,7 @@ TEST_CASE("the block screen carried along a row answers as block_decided, block 
   for (const shape s : {shape{0, 50, 44, 12}, shape{5, 50, 49, 1}, shape{2, 8, 3, 10}}) {
     INFO("g=" << s.g << " n=" << s.n << " first=" << s.first);
     const d::order_prescreen p = d::make_order_prescreen(rule, sq, s.terms);
+    const d::block_levels levels = d::make_block_levels(p, s.first);
     const std::size_t reach = s.g + s.n;
     std::vector<std::vector<std::uint8_t>> rows = edge_rows(s.g, s.n, s.first, rng);
     // long rows whose level drifts slowly, so that the carried count is slid (the block's
@@ -387,11 +391,22 @@ TEST_CASE("the block screen carried along a row answers as block_decided, block 
     for (const auto& row : rows) {
       for (std::size_t start = reach; start < reach + d::prescreen_block; start += 5) {
         screen.restart();  // (the last row's count would be slid into this one)
+        std::uint64_t open = 0;
+        std::size_t count = 0;  // blocks from `start`, up to 64
         for (std::size_t j0 = start; j0 + d::prescreen_block + reach <= row.size();
              j0 += d::prescreen_block) {
           const bool expect = d::block_decided(p, row.data(), j0, reach, s.first);
           REQUIRE(screen.decided(p, row.data(), j0, reach, s.first) == expect);
           (expect ? yes : no) += 1;
+          if (count < 64) open |= static_cast<std::uint64_t>(expect ? 0U : 1U) << count++;
+        }
+        for (const auto path :
+             {radar_extract::detail::simd::path::best, radar_extract::detail::simd::path::scalar}) {
+          // (with AVX2, spans over 32 bytes take its body, the others block_screen)
+          REQUIRE(d::open_blocks(p, levels, row.data(), start, count, reach, path) == open);
+          if (count > 1)  // an odd count ends on a single block
+            REQUIRE(d::open_blocks(p, levels, row.data(), start, count - 1, reach, path) ==
+                    (open & ((std::uint64_t{1} << (count - 1)) - 1)));
         }
       }
     }

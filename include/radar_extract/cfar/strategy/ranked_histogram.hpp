@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include <radar_extract/cfar/concepts.hpp>
 #include <radar_extract/cfar/detail/count_below.hpp>
 #include <radar_extract/cfar/detail/level_histogram.hpp>
+#include <radar_extract/cfar/detail/open_blocks.hpp>
 #include <radar_extract/cfar/detail/order_prescreen.hpp>
 
 namespace radar_extract::cfar::strategy {
@@ -40,7 +42,8 @@ class ranked_histogram {
       : job_(job),
         screened_(screen_rank(job)),
         screen_(make_prescreen(job, screened_)),
-        bracket_(make_bracket(job)) {
+        bracket_(make_bracket(job)),
+        levels_(detail::make_block_levels(screen_, screened_)) {
     if constexpr (Job::authors_tie_policy) {
       if (job.authors_ties()) leave_authors_ties_to_exact_path();
     }
@@ -95,6 +98,7 @@ class ranked_histogram {
       while (screen_.from[b] <= 255 && job_.near_authors_tie(v[b], v[screen_.from[b]]))
         ++screen_.from[b];
     detail::set_block_from(screen_);
+    levels_ = detail::make_block_levels(screen_, screened_);
   }
 
   /// Decides the CUTs of scan azimuth a (block row r) into the block's states.
@@ -224,13 +228,19 @@ class ranked_histogram {
                  detail::count_below(b + to + g + 1, n, lo.level);
       lo.settle_down(c, v);
     };
+    // The blocks are screened 64 at a time before any step (detail::open_blocks: one pass,
+    // no data-dependent branch), then only the open ones are visited.
     std::size_t j = cuts.first;
-    detail::block_screen blocks;  // consecutive blocks slide the last one's count
-    for (; j + block <= cuts.last; j += block) {
-      if (blocks.decided(screen, b, j, reach, screened)) continue;
-      catch_up(j - 1);
-      for (std::size_t k = j; k < j + block; ++k) step(k, std::true_type{});
-      at = j + block - 1;
+    while (j + block <= cuts.last) {
+      const std::size_t count = std::min<std::size_t>(64, (cuts.last - j) / block);
+      for (std::uint64_t open = detail::open_blocks(screen, levels_, b, j, count, reach); open != 0;
+           open &= open - 1) {
+        const std::size_t k0 = j + block * static_cast<std::size_t>(std::countr_zero(open));
+        catch_up(k0 - 1);
+        for (std::size_t k = k0; k < k0 + block; ++k) step(k, std::true_type{});
+        at = k0 + block - 1;
+      }
+      j += count * block;
     }
     if (j < cuts.last) catch_up(j - 1);
     for (; j < cuts.last; ++j) step(j, std::true_type{});
@@ -316,6 +326,7 @@ class ranked_histogram {
   std::size_t screened_;
   detail::order_prescreen screen_;
   double bracket_ = 0.0;
+  detail::block_levels levels_;  ///< screen_'s entries for detail::open_blocks
   bool reads_power_ = true;
 };
 
