@@ -97,7 +97,7 @@ struct k_strongest {
         top.resize(k + 1);  // byte_top_k_row's places (no-op after the first row)
         // the next row's gated bytes are asked for while this one is read
         const detail::byte_cut cut = detail::byte_top_k_row(row, cols, k, byte_floor, scratch, top,
-                                                            detail::simd::path::vector, next);
+                                                            detail::simd::path::best, next);
         kept = cut.kept;
         // As coded the authors' sort decides a tied cut. A tied row with at most 16 passing
         // bins keeps the nearer of equal bins: libstdc++ sorts so few by its stable insertion

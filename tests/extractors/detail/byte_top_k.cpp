@@ -68,7 +68,7 @@ TEST_CASE("byte_top_k_row keeps the plain selection's bins, nearer bin first on 
           const radar_extract::cfar::bin_span cols{n > 7 ? 3U : 0U, n > 7 ? n - 2 : n};
           bool tied = false;
           const auto want = plain(v, cols, k, static_cast<std::uint8_t>(floor), tied);
-          for (const auto path : {simd::path::scalar, simd::path::vector}) {
+          for (const auto path : {simd::path::scalar, simd::path::vector, simd::path::best}) {
             top.assign(k + 1, bin{0, 0});
             const auto cut = ex::detail::byte_top_k_row(
                 v.data(), cols, k, static_cast<std::uint8_t>(floor), scratch, top, path);

@@ -13,6 +13,7 @@
 
 #include <radar_extract/cfar/range_gate.hpp>
 #include <radar_extract/detail/simd/prefetch.hpp>
+#include <radar_extract/extractors/detail/byte_group_maxima.hpp>
 #include <radar_extract/extractors/detail/simd.hpp>
 #include <radar_extract/extractors/detail/sorted_prefix.hpp>
 #include <radar_extract/extractors/detail/top_k.hpp>
@@ -52,17 +53,17 @@ struct byte_top_k_scratch {
 /// (a hint only; one instruction a line instead of a loop of its own).
 ///
 /// 128-byte groups rather than 64: the first pass's stores, pointer steps and hints and the
-/// second pass's tests come half as often (docs/performance.md, issue 18 session 16).
+/// second pass's tests come half as often (docs/performance.md, issue 18 session 16). The
+/// first pass is byte_group_maxima: AVX2 on a CPU with it (`path::best`).
 inline byte_cut byte_top_k_row(const std::uint8_t* row, cfar::bin_span cols, std::size_t k,
                                std::uint8_t byte_floor, byte_top_k_scratch& s,
                                std::vector<ranked_bin<std::uint8_t>>& top,
-                               simd::path path = simd::path::vector,
+                               simd::path path = simd::path::best,
                                const std::uint8_t* next_row = nullptr) {
   using batch = simd::batch<std::uint8_t>;
   constexpr std::size_t w = batch::size;
   static_assert(w <= 64 && 64 % w == 0, "whole blocks per 64-bit mask");
-  constexpr std::size_t group = 128;
-  constexpr std::size_t per = group / w;
+  constexpr std::size_t group = byte_group;
   constexpr std::size_t line = simd::cache_line;
   const std::uint8_t* p = row + cols.first;
   const std::size_t n = cols.size();
@@ -76,15 +77,7 @@ inline byte_cut byte_top_k_row(const std::uint8_t* row, cfar::bin_span cols, std
     for (std::size_t at = groups * group; at < n; at += line) hint(ahead + at);
     hint(ahead + n - 1);
   }
-  batch m(std::uint8_t{0});
-  for (std::size_t g = 0; g < groups; ++g) {
-    const std::uint8_t* q = p + g * group;
-    for (std::size_t l = 0; l < group; l += line) hint(ahead + g * group + l);
-    batch gm = batch::load_unaligned(q);
-    for (std::size_t b = 1; b < per; ++b) gm = simd::max_u8(gm, batch::load_unaligned(q + b * w));
-    gm.store_unaligned(gmax + g * w);
-    m = simd::max_u8(m, gm);
-  }
+  const batch m = byte_group_maxima(p, groups, gmax, ahead, path);
   const int bound = groups > 0 && k <= w ? kth_largest_lane(m, k) : 0;
   const int t = std::max(bound, int{byte_floor});
 
