@@ -285,7 +285,17 @@ class ranked_histogram {
     if (bracket_ > 0.0) {
       std::size_t top = at.below + c[l];  // ranks [.., top) lie at levels <= l
       std::size_t done = std::min(top, rr.last);
-      up = static_cast<double>(done - at.rank) * v[l];
+      up = static_cast<double>(static_cast<std::int64_t>(done - at.rank)) * v[l];
+      // Four levels a step with no branch inside (the walk's exit mispredicted ~0.7 times
+      // per exact CUT): past rank `last` a level adds 0 * v[l] = +0.0, so `up` keeps its bits.
+      while (done < rr.last && l + 4 <= 255) {
+        for (std::size_t k = 0; k < 4; ++k) {
+          top += c[++l];
+          const std::size_t e = std::min(top, rr.last);
+          up += static_cast<double>(static_cast<std::int64_t>(e - done)) * v[l];  // no sign test
+          done = e;
+        }
+      }
       while (done < rr.last) {
         top += c[++l];
         const std::size_t e = std::min(top, rr.last);
@@ -303,7 +313,7 @@ class ranked_histogram {
     for (std::size_t walked = 1; below > rr.first; ++walked) {
       --l;
       const std::size_t from = below - c[l] > rr.first ? below - c[l] : rr.first;
-      down += static_cast<double>(below - from) * v[l];
+      down += static_cast<double>(static_cast<std::int64_t>(below - from)) * v[l];
       below -= c[l];
       // every fourth level: the ranks [first, below) left lie in [0, v[l - 1]] (a
       // non-decreasing table); the power laws' geometric tables make that share small soon
