@@ -67,16 +67,27 @@ struct staging_folder {
     if (!placed) std::filesystem::remove_all(path, ec);
   }
   /// Moves `written` (inside the staging folder) to `target`, then removes the staging folder.
+  /// An earlier `target` is first moved into the staging folder and goes with it. SIGINT and
+  /// SIGTERM wait until both renames are done, so a signal ends the program with either the
+  /// earlier sequence in place (before) or the new one (after), never with none.
   void replace(const std::filesystem::path& written, const std::filesystem::path& target) {
     namespace fs = std::filesystem;
-    const fs::path old = target.parent_path() /
-                         ("." + target.filename().string() + ".old-" + std::to_string(::getpid()));
-    if (fs::exists(target)) fs::rename(target, old);
-    fs::rename(written, target);
+    {
+      const re::io::interrupt_cleanup::signals_deferred publishing;
+      const fs::path earlier = path / ("." + target.filename().string() + ".replaced");
+      const bool had_earlier = fs::exists(target);
+      if (had_earlier) fs::rename(target, earlier);
+      try {
+        fs::rename(written, target);
+      } catch (...) {
+        std::error_code ec;
+        if (had_earlier) fs::rename(earlier, target, ec);  // the earlier sequence stays
+        throw;
+      }
+      placed = true;
+    }
     std::error_code ec;
-    fs::remove_all(old, ec);
     fs::remove_all(path, ec);
-    placed = true;
   }
 };
 

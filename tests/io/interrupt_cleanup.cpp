@@ -33,6 +33,21 @@ struct ending {
   int code = -1;
 };
 
+/// Waits at most 10 s for the child `pid` to end.
+ending wait_for(pid_t pid) {
+  int status = 0;
+  pid_t done = 0;
+  for (int i = 0; i < 1000 && (done = ::waitpid(pid, &status, WNOHANG)) == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (done == 0) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    FAIL("the child did not end within 10 s");
+  }
+  if (WIFSIGNALED(status)) return {WTERMSIG(status), -1};
+  return {0, WEXITSTATUS(status)};
+}
+
 /// Forks a child that runs `setup` (which stages outputs), reports that it is ready through a
 /// pipe and then waits `child_wait_ms` before exiting with code 0; the parent sends `sig` and
 /// waits at most 10 s for it to end.
@@ -63,18 +78,76 @@ ending run_and_signal(int sig, Setup&& setup, int child_wait_ms = 10000) {
   const bool started = ::poll(&p, 1, 10000) == 1 && ::read(ready[0], &byte, 1) == 1;
   ::close(ready[0]);
   if (started) ::kill(pid, sig);
-  int status = 0;
-  pid_t done = 0;
-  for (int i = 0; i < 1000 && (done = ::waitpid(pid, &status, WNOHANG)) == 0; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  if (done == 0) {
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, &status, 0);
-    FAIL("the child did not end within 10 s of the signal");
-  }
+  const ending end = wait_for(pid);
   REQUIRE(started);
-  if (WIFSIGNALED(status)) return {WTERMSIG(status), -1};
-  return {0, WEXITSTATUS(status)};
+  return end;
+}
+
+/// Forks a child that runs `body` (which signals itself) and then exits with code 0.
+template <class Body>
+ending run_child(Body&& body) {
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    try {
+      body();
+    } catch (...) {
+      ::_exit(6);
+    }
+    ::_exit(0);
+  }
+  return wait_for(pid);
+}
+
+std::string first_line(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+/// A publish as simulate's: `dir/seq` (holding old.txt) is replaced by `staging/seq` (new.txt),
+/// the earlier one moved into the recorded staging folder first. `between` runs between the
+/// two renames, inside a signals_deferred.
+template <class Between>
+void publish(const fs::path& dir, Between&& between) {
+  io::interrupt_cleanup::remove_on_interrupt();
+  const fs::path staging = dir / ".simulate.partial-1";
+  static io::interrupt_cleanup entry(staging, io::interrupt_cleanup::kind::folder);
+  fs::create_directories(staging / "seq");
+  std::ofstream(staging / "seq" / "new.txt") << "new\n";
+  const io::interrupt_cleanup::signals_deferred publishing;
+  fs::rename(dir / "seq", staging / ".seq.replaced");
+  between();
+  std::ofstream(dir / "ran_on") << "after the signal\n";
+  fs::rename(staging / "seq", dir / "seq");
+}
+
+fs::path publish_scratch(const std::string& name) {
+  const fs::path dir = scratch(name);
+  fs::create_directories(dir / "seq");
+  std::ofstream(dir / "seq" / "old.txt") << "old\n";
+  return dir;
+}
+
+/// Both renames done, the earlier sequence gone with the staging folder, nothing else left.
+void check_published(const fs::path& dir) {
+  CHECK(fs::exists(dir / "ran_on"));  // the handler returned instead of ending the program
+  CHECK(first_line(dir / "seq" / "new.txt") == "new");
+  CHECK_FALSE(fs::exists(dir / "seq" / "old.txt"));
+  CHECK_FALSE(fs::exists(dir / ".simulate.partial-1"));
+}
+
+/// A child publishes with `between` run inside the deferral; it must end by `sig` after the
+/// publish completed.
+template <class Between>
+void check_signal_during_publish(const std::string& name, int sig, Between&& between) {
+  const fs::path dir = publish_scratch(name);
+  const auto end = run_child([&] { publish(dir, between); });
+  CHECK(end.signal == sig);
+  check_published(dir);
 }
 
 /// The names in `dir` that contain `part`.
@@ -151,4 +224,36 @@ TEST_CASE("interrupt_cleanup: a signal ignored before opting in stays ignored") 
       300);
   CHECK(end.signal == 0);
   CHECK(end.code == 0);
+}
+
+TEST_CASE(
+    "interrupt_cleanup: a signal during signals_deferred acts when it ends, after both renames") {
+  for (const int sig : {SIGTERM, SIGINT}) {
+    CAPTURE(sig);
+    check_signal_during_publish("deferred", sig, [&] { ::raise(sig); });
+  }
+}
+
+TEST_CASE("interrupt_cleanup: while deferred, the first signal wins and nested deferrals wait") {
+  check_signal_during_publish("deferred_twice", SIGINT, [] {
+    const io::interrupt_cleanup::signals_deferred inner;
+    ::raise(SIGINT);
+    ::raise(SIGTERM);  // dropped: SIGINT came first
+  });                  // the inner deferral ended first; the outer one acts
+}
+
+TEST_CASE("interrupt_cleanup: a signal taken by another thread waits for the deferring one") {
+  check_signal_during_publish("deferred_thread", SIGTERM, [] {
+    std::thread other([] { ::raise(SIGTERM); });  // the handler runs in `other`
+    other.join();
+  });
+}
+
+TEST_CASE("interrupt_cleanup: signals_deferred without a signal changes nothing") {
+  const fs::path dir = publish_scratch("deferred_quiet");
+  const auto end = run_child([&] { publish(dir, [] {}); });
+  CHECK(end.signal == 0);
+  CHECK(end.code == 0);
+  CHECK(first_line(dir / "seq" / "new.txt") == "new");
+  CHECK(fs::exists(dir / ".simulate.partial-1" / ".seq.replaced" / "old.txt"));  // not removed
 }

@@ -25,10 +25,15 @@ endforeach()
 # SIGTERM / SIGINT while a program writes: no staged output is left and the exit status says
 # the signal (io/interrupt_cleanup.hpp). A few seconds; the sanitizer build has no programs
 # (its own check of the handler is tests/io/interrupt_cleanup.cpp, forked children).
+# simulate is also stopped at its publish, between and after its two renames, through an
+# LD_PRELOAD shim that raises SIGTERM right after a given rename (raise_after_rename.cpp).
 if(TARGET extract AND TARGET simulate)
+  add_library(radar_extract_raise_after_rename MODULE raise_after_rename.cpp)
+  target_link_libraries(radar_extract_raise_after_rename PRIVATE radar_extract_warnings ${CMAKE_DL_LIBS})
   add_test(NAME reliability_interrupt_cleanup
            COMMAND ${RADAR_EXTRACT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt_cleanup.py
                    --extract $<TARGET_FILE:extract> --simulate $<TARGET_FILE:simulate>
+                   --raise-after-rename $<TARGET_FILE:radar_extract_raise_after_rename>
                    --work ${CMAKE_CURRENT_BINARY_DIR}/interrupt_cleanup)
   set_tests_properties(reliability_interrupt_cleanup PROPERTIES LABELS "reliability" TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "PASS:")

@@ -4,7 +4,12 @@ leaves no staged output behind and ends by that signal (io/interrupt_cleanup.hpp
 
 extract (a staged CSV) gets SIGTERM once its staged file holds bytes; simulate (a staging
 folder of scans) gets SIGINT once a scan is in the staging folder. Every wait is bounded.
-Usage: check_interrupt_cleanup.py --extract EXE --simulate EXE --work SCRATCH_DIR
+simulate replacing an earlier sequence gets SIGTERM right after the first rename of its publish
+(the earlier sequence moved aside) and right after the second (the new one in place), raised by
+the LD_PRELOAD shim raise_after_rename.cpp: either way the new sequence must be in place and
+nothing else left.
+Usage: check_interrupt_cleanup.py --extract EXE --simulate EXE --raise-after-rename SHIM.so
+       --work SCRATCH_DIR
 """
 import argparse
 import os
@@ -59,6 +64,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--extract", required=True)
     ap.add_argument("--simulate", required=True)
+    ap.add_argument("--raise-after-rename", required=True, type=Path)
     ap.add_argument("--work", required=True, type=Path)
     args = ap.parse_args()
     shutil.rmtree(args.work, ignore_errors=True)
@@ -80,7 +86,45 @@ def main():
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     wait_until(proc, lambda: any(p.suffix == ".png" for p in staged(work, "")))
     stop_and_check(proc, signal.SIGINT, work, "simulate")
+
+    for window, variable in (("between its renames", "RADAR_EXTRACT_RAISE_AFTER_RENAME_FROM"),
+                             ("after its renames", "RADAR_EXTRACT_RAISE_AFTER_RENAME_TO")):
+        check_publish(args, window, variable)
     print("PASS: interrupted programs leave no staged output")
+
+
+def simulate_short(args, work, frames, env=None):
+    return subprocess.run([args.simulate, "--dataset", "sim-F2-short", "--frames", str(frames),
+                           "--quiet", "--out", str(work)],
+                          env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                          timeout=60)
+
+
+def check_publish(args, window, variable):
+    """An earlier 3-scan sequence replaced by a 2-scan one; SIGTERM at `window`."""
+    what = f"simulate, SIGTERM {window}"
+    work = args.work / ("publish_" + variable.rsplit("_", 1)[1].lower())
+    work.mkdir(parents=True)
+    done = simulate_short(args, work, 3)
+    if done.returncode != 0:
+        fail(f"simulate: {done.stderr.decode()}")
+    (root,) = list(work.iterdir())
+    env = dict(os.environ, LD_PRELOAD=str(args.raise_after_rename), **{variable: str(root)})
+    done = simulate_short(args, work, 2, env)
+    if done.returncode != -signal.SIGTERM:
+        fail(f"{what}: exit status {done.returncode}, expected death by SIGTERM: "
+             f"{done.stderr.decode()}")
+    left = sorted(str(p.relative_to(work)) for p in work.rglob("*"))
+    scans = sorted(p.name for p in (root / "radar").glob("*.png"))
+    expected = sorted([root.name, f"{root.name}/radar", f"{root.name}/applanix",
+                       f"{root.name}/applanix/radar_poses.csv"] +
+                      [f"{root.name}/radar/{name}" for name in scans])
+    if len(scans) != 2 or left != expected:
+        fail(f"{what}: expected the new 2-scan sequence alone, found {left}")
+    poses = (root / "applanix" / "radar_poses.csv").read_text().splitlines()
+    if len(poses) != 3:
+        fail(f"{what}: radar_poses.csv has {len(poses)} lines, expected a header and 2 rows")
+    print(f"ok: {what}: the new sequence is in place, nothing else left")
 
 
 if __name__ == "__main__":

@@ -30,6 +30,11 @@ namespace radar_extract::io {
 /// ignored when the handlers were installed (SIGINT of a background job) stays ignored.
 /// Best effort by design: a path longer than `max_path` or beyond `slots` entries is not
 /// recorded (its destructor still removes it on a normal exit).
+///
+/// A publish of several renames (simulate: the earlier output aside, the new one in place)
+/// holds a `signals_deferred` across them: a SIGINT or SIGTERM arriving meanwhile, in any
+/// thread, is acted on when the last `signals_deferred` ends, so the handler never sees a
+/// half-done publish.
 class interrupt_cleanup {
  public:
   static constexpr std::size_t slots = 64;
@@ -80,9 +85,53 @@ class interrupt_cleanup {
     return table().enabled.load(std::memory_order_acquire);
   }
 
+  /// While one exists, a SIGINT or SIGTERM is recorded instead of acted on; when the last one
+  /// ends, the first such signal removes the recorded paths and ends the program as it would
+  /// have (the later ones are dropped). Nests and may live in several threads at once (at most
+  /// 65535). If a signal is already being acted on in another thread, the constructor waits
+  /// for the program to end. No effect before `remove_on_interrupt()`.
+  class signals_deferred {
+   public:
+    signals_deferred() noexcept {
+      auto& state = table().deferral;
+      int s = state.load(std::memory_order_acquire);
+      for (;;) {
+        if ((s & ending) != 0) {
+          for (;;) ::pause();  // the other thread's handler re-raises the signal
+        }
+        if (state.compare_exchange_weak(s, s + 1, std::memory_order_acq_rel)) return;
+      }
+    }
+    signals_deferred(const signals_deferred&) = delete;
+    signals_deferred& operator=(const signals_deferred&) = delete;
+    ~signals_deferred() {
+      auto& state = table().deferral;
+      int s = state.load(std::memory_order_acquire);
+      for (;;) {
+        const int pending = (s & ~ending) >> pending_shift;
+        if ((s & holders) == 1 && pending != 0) {
+          if (state.compare_exchange_weak(s, ending, std::memory_order_acq_rel)) {
+            remove_and_reraise(pending);
+            // Still here only if this thread blocks the signal: take it now.
+            sigset_t set;
+            ::sigemptyset(&set);
+            ::sigaddset(&set, pending);
+            ::pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
+            ::_exit(128 + pending);
+          }
+        } else if (state.compare_exchange_weak(s, s - 1, std::memory_order_acq_rel)) {
+          return;
+        }
+      }
+    }
+  };
+
  private:
   static constexpr int free_slot = 0, filling = 1, ready = 2;
   static_assert(std::atomic<int>::is_always_lock_free, "the handler reads the slots");
+  // The deferral state, one atomic word: holders count, the pending signal, or `ending` once
+  // a thread removes the paths (the program then ends by the signal).
+  static constexpr int holders = 0xffff, pending_shift = 16, ending = 1 << 30;
   struct entry {
     std::atomic<int> state{free_slot};
     bool is_folder = false;
@@ -90,6 +139,7 @@ class interrupt_cleanup {
   };
   struct registry {
     std::atomic<bool> enabled{false};
+    std::atomic<int> deferral{0};
     std::array<entry, slots> entries{};
   };
   static registry& table() noexcept {
@@ -98,7 +148,27 @@ class interrupt_cleanup {
   }
 
   static void on_signal(int sig) {
+    auto& state = table().deferral;
+    int s = state.load(std::memory_order_acquire);
+    for (;;) {
+      if ((s & ending) != 0) return;  // another thread removes the paths and ends the program
+      if ((s & holders) != 0) {
+        if ((s >> pending_shift) != 0) return;  // the first signal is the one acted on
+        if (state.compare_exchange_weak(s, s | (sig << pending_shift), std::memory_order_acq_rel))
+          return;
+      } else if (state.compare_exchange_weak(s, ending, std::memory_order_acq_rel)) {
+        break;
+      }
+    }
     const int saved = errno;
+    remove_and_reraise(sig);
+    errno = saved;
+  }
+
+  /// Removes the recorded paths, restores the default action of `sig` and raises it: in the
+  /// handler it is delivered when the handler returns, elsewhere at once; either way the
+  /// program ends by `sig`.
+  static void remove_and_reraise(int sig) {
     for (entry& e : table().entries) {
       if (e.state.load(std::memory_order_acquire) != ready) continue;
       if (e.is_folder)
@@ -106,9 +176,8 @@ class interrupt_cleanup {
       else
         ::unlink(e.path.data());
     }
-    errno = saved;
     ::signal(sig, SIG_DFL);
-    ::raise(sig);  // delivered when the handler returns: the process ends by `sig`
+    ::raise(sig);
   }
 
   /// Removes `name` (relative to `dir_fd`) and, for a folder, everything below it, with system

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// LD_PRELOAD shim for check_interrupt_cleanup.py: right after the rename() whose source is
+// RADAR_EXTRACT_RAISE_AFTER_RENAME_FROM, or whose target is RADAR_EXTRACT_RAISE_AFTER_RENAME_TO
+// (exact paths), the program raises SIGTERM. A signal then arrives at that exact point of a
+// publish, with no timing involved.
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+
+#include <dlfcn.h>
+
+namespace {
+
+bool names(const char* variable, const char* path) {
+  const char* wanted = std::getenv(variable);
+  return wanted != nullptr && std::strcmp(wanted, path) == 0;
+}
+
+}  // namespace
+
+extern "C" int rename(const char* from, const char* to) noexcept {
+  using rename_function = int (*)(const char*, const char*) noexcept;
+  static const auto real = reinterpret_cast<rename_function>(::dlsym(RTLD_NEXT, "rename"));
+  const int result = real(from, to);
+  if (result == 0 && (names("RADAR_EXTRACT_RAISE_AFTER_RENAME_FROM", from) ||
+                      names("RADAR_EXTRACT_RAISE_AFTER_RENAME_TO", to)))
+    std::raise(SIGTERM);
+  return result;
+}
