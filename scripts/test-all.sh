@@ -28,10 +28,13 @@ ctest --test-dir build/gcc -j "$jobs" --output-on-failure
 
 # The sanitizer build covers the library through its tests; the examples ran in the g++ build.
 # No Python module there: an ASan extension does not load in a plain interpreter.
+# -gline-tables-only instead of Debug's -g: reports keep their file:line frames, the build
+# takes 5-15 % less CPU (no variable and type debug info; docs/design.md, "CI").
 step "clang ASan+UBSan build (Debug)"
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_EXE_LINKER_FLAGS="$sanitize" \
+  -DCMAKE_CXX_FLAGS_DEBUG="-gline-tables-only" \
   -DRADAR_EXTRACT_WERROR=ON -DRADAR_EXTRACT_BUILD_BENCHMARKS=OFF -DRADAR_EXTRACT_BUILD_EXAMPLES=OFF \
   -DRADAR_EXTRACT_BUILD_PYTHON=OFF -DRADAR_EXTRACT_BUILD_FUZZERS=ON > build/asan-configure.log || { cat build/asan-configure.log; exit 1; }
 cmake --build build/asan -j "$jobs"
@@ -45,8 +48,8 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build/asan -j "$jobs" --output-on-failure -LE "package|long" -E "$asan_skip"
 
 if [ -x tests/fuzz/run_smoke.sh ] || [ -f tests/fuzz/run_smoke.sh ]; then
-  step "fuzz smoke runs (${fuzz_seconds}s each)"
-  bash tests/fuzz/run_smoke.sh build/asan "$fuzz_seconds"
+  step "fuzz smoke runs (${fuzz_seconds}s each, $jobs at a time)"
+  bash tests/fuzz/run_smoke.sh build/asan "$fuzz_seconds" "$jobs"
 fi
 
 step "all checks passed"

@@ -1,30 +1,50 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of a fuzz build for a bounded time and fails on any crash.
-#   tests/fuzz/run_smoke.sh BUILD_DIR SECONDS
+#   tests/fuzz/run_smoke.sh BUILD_DIR SECONDS [PARALLEL]
 # BUILD_DIR is a build configured with -DCMAKE_CXX_COMPILER=clang++
-# -DRADAR_EXTRACT_BUILD_FUZZERS=ON (this script builds the fuzz targets in it).
+# -DRADAR_EXTRACT_BUILD_FUZZERS=ON (this script builds the fuzz targets in it). PARALLEL
+# fuzzers run at once (default: the number of cores), each for its full SECONDS on one core;
+# the reports follow in a fixed order.
 set -euo pipefail
-if [[ $# -ne 2 ]]; then
-  echo "usage: $0 BUILD_DIR SECONDS" >&2
+if [[ $# -lt 2 || $# -gt 3 ]]; then
+  echo "usage: $0 BUILD_DIR SECONDS [PARALLEL]" >&2
   exit 2
 fi
 build=$1
 seconds=$2
+parallel=${3:-$(nproc)}
 cmake --build "$build" --target radar_extract_fuzzers -j2
 fuzz_dir="$build/tests/fuzz"
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-status=0
-for name in navtech_png pose_text parameters scene_json; do
-  exe="$fuzz_dir/fuzz_$name"
-  seeds="$fuzz_dir/seeds/$name"
-  [[ -x "$exe" ]] || { echo "missing fuzzer $exe" >&2; exit 1; }
-  mkdir -p "$work/$name/corpus" "$work/$name/artifacts"
-  echo "== fuzz_$name for ${seconds}s (seeds: $(ls "$seeds" | wc -l) files)"
+trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT  # no fuzzer outlives the script
+names=(navtech_png pose_text parameters scene_json)
+# One fuzzer; its exit code in $work/NAME/rc.
+fuzz() {
+  local name=$1 exe="$fuzz_dir/fuzz_$1" seeds="$fuzz_dir/seeds/$1" rc=0
   # New inputs go to a scratch corpus so the seed folder stays as generated.
-  if ! "$exe" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
-      -print_final_stats=1 -artifact_prefix="$work/$name/artifacts/" \
-      "$work/$name/corpus" "$seeds" >"$work/$name/log" 2>&1; then
+  "$exe" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
+    -print_final_stats=1 -artifact_prefix="$work/$name/artifacts/" \
+    "$work/$name/corpus" "$seeds" >"$work/$name/log" 2>&1 || rc=$?
+  echo "$rc" >"$work/$name/rc"
+}
+for name in "${names[@]}"; do
+  [[ -x "$fuzz_dir/fuzz_$name" ]] || { echo "missing fuzzer $fuzz_dir/fuzz_$name" >&2; exit 1; }
+  mkdir -p "$work/$name/corpus" "$work/$name/artifacts"
+done
+running=0
+for name in "${names[@]}"; do
+  if ((running >= parallel)); then
+    wait -n || true
+    running=$((running - 1))
+  fi
+  fuzz "$name" &
+  running=$((running + 1))
+done
+wait
+status=0
+for name in "${names[@]}"; do
+  echo "== fuzz_$name for ${seconds}s (seeds: $(ls "$fuzz_dir/seeds/$name" | wc -l) files)"
+  if [[ "$(cat "$work/$name/rc" 2>/dev/null)" != 0 ]]; then
     echo "fuzz_$name FAILED:" >&2
     tail -n 60 "$work/$name/log" >&2
     for f in "$work/$name/artifacts"/*; do
