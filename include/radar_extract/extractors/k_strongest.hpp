@@ -99,12 +99,10 @@ struct k_strongest {
         const detail::byte_cut cut = detail::byte_top_k_row(row, cols, k, byte_floor, scratch, top,
                                                             detail::simd::path::best, next);
         kept = cut.kept;
-        // As coded the authors' sort decides a tied cut. A tied row with at most 16 passing
-        // bins keeps the nearer of equal bins: libstdc++ sorts so few by its stable insertion
-        // sort alone.
-        if (mode == fidelity::as_coded && cut.tied &&
-            detail::more_at_least_than(row + cols.first, cols.size(), byte_floor,
-                                       static_cast<std::size_t>(detail::introsort_block)))
+        // As coded the authors' sort decides a tied cut (a tied row with at most 16 passing
+        // bins keeps byte_top_k_row's bins: libstdc++ sorts so few by its stable insertion
+        // sort alone, and authors_byte_top_k_row returns once it has counted them).
+        if (mode == fidelity::as_coded && cut.tied)
           detail::authors_byte_top_k_row(row, cols, k, byte_floor, cut, scratch, all, top);
       } else {
         // Float rows: distinct samples may share the authors' z, so as coded they always take

@@ -11,8 +11,9 @@
 // compiles with -mavx2 / -march=native. xsimd 8.1 declares its AVX2 batch types only when the
 // TU is compiled with __AVX2__, so a `target("avx2")` function cannot hold one: the few AVX2
 // variants that measurably pay (Cen 2018's blur, bound, band screen and extrema ladder,
-// extractors/detail/simd.hpp; the CA family's four-row running sums,
-// cfar/detail/running_sum_rows.hpp) are written in intrinsics and chosen at run time
+// extractors/detail/simd.hpp; K-strongest's group maxima and byte masks,
+// extractors/detail/byte_group_maxima.hpp and byte_masks.hpp; the CA family's four-row
+// running sums, cfar/detail/running_sum_rows.hpp) are written in intrinsics and chosen at run time
 // (cpu_has_avx2_fma, path::best); every other kernel has its batch loop only
 // (docs/performance.md, "SIMD").
 #include <cstddef>

@@ -5,6 +5,8 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 #include <vector>
 
 #if defined(__SSE2__)
@@ -14,6 +16,7 @@
 #include <radar_extract/cfar/range_gate.hpp>
 #include <radar_extract/detail/simd/prefetch.hpp>
 #include <radar_extract/extractors/detail/byte_group_maxima.hpp>
+#include <radar_extract/extractors/detail/byte_masks.hpp>
 #include <radar_extract/extractors/detail/simd.hpp>
 #include <radar_extract/extractors/detail/sorted_prefix.hpp>
 #include <radar_extract/extractors/detail/top_k.hpp>
@@ -166,33 +169,6 @@ inline byte_cut byte_top_k_row(const std::uint8_t* row, cfar::bin_span cols, std
   return cut;
 }
 
-/// Bit j of below / above: whether v[j] <= / >= `pivot`, for j in [0, m), a SIMD compare of
-/// the bytes each (the bits past m are cleared). Reads v up to m rounded up to 64.
-inline void pivot_masks(const std::uint8_t* v, std::size_t m, std::uint8_t pivot,
-                        std::uint64_t* below, std::uint64_t* above) noexcept {
-  using batch = simd::batch<std::uint8_t>;
-  constexpr std::size_t w = batch::size;
-  static_assert(w <= 64 && 64 % w == 0, "whole blocks per 64-bit word");
-  const batch p(pivot);
-  const std::size_t words = (m + 63) / 64;
-  for (std::size_t j = 0; j < words; ++j) {
-    std::uint64_t b = 0;
-    std::uint64_t a = 0;
-    for (std::size_t q = 0; q < 64; q += w) {
-      const batch x = batch::load_unaligned(v + j * 64 + q);
-      b |= simd::bits(simd::at_least_u8(p, x)) << q;
-      a |= simd::bits(simd::at_least_u8(x, p)) << q;
-    }
-    below[j] = b;
-    above[j] = a;
-  }
-  if (m % 64 != 0) {
-    const std::uint64_t inside = (std::uint64_t{1} << (m % 64)) - 1;
-    below[words - 1] &= inside;
-    above[words - 1] &= inside;
-  }
-}
-
 /// libstdc++'s partition step (introsort_partition, the authors' order: value descending) on
 /// passing bins, from two bit masks instead of its two data-dependent scans: the scan up
 /// stops at the values at or below the pivot, the scan down at those at or above it, and
@@ -201,73 +177,87 @@ inline void pivot_masks(const std::uint8_t* v, std::size_t m, std::uint8_t pivot
 /// between the scans is untouched, so the stops can be read off the values before any swap.
 /// `values[i]` is `first[i].value`, kept so (swapped with the bins): the masks compare those
 /// bytes directly; it is read up to the part's length rounded up to 64.
+///
+/// Both scans run without a bound check, as libstdc++'s do: the scan down stops at the pivot
+/// itself (bit 0 of `above`, never swapped), the scan up at a sentinel word after the last
+/// (its stop lies past every stop down, so it only ends the loop). The bins are swapped as
+/// one 64-bit word: with the masks' words, pointers and both stops in registers the loop is
+/// ~35 instructions a swap (the bound checks and the bin's two fields took ~45). `path`:
+/// pivot_masks' (AVX2 on a CPU with it).
 template <class It>
 It byte_partition(It first, It last, std::uint8_t* values, std::vector<std::uint64_t>& below,
-                  std::vector<std::uint64_t>& above) {
+                  std::vector<std::uint64_t>& above, simd::path path = simd::path::best) {
+  using entry = ranked_bin<std::uint8_t>;
+  static_assert(sizeof(entry) == sizeof(std::uint64_t) && std::is_trivially_copyable_v<entry>,
+                "a bin is swapped as one 64-bit word");
   auto greater = [](std::uint8_t a, std::uint8_t b) { return a > b; };
   const auto m = static_cast<std::size_t>(last - first);
   const std::ptrdiff_t median = introsort_median(values, values + m, greater) - values;
   std::iter_swap(first, first + median);
   std::swap(values[0], values[median]);
   const std::size_t words = (m + 63) / 64;
-  if (below.size() < words) {
-    below.resize(words);
-    above.resize(words);
+  if (below.size() < words + 1) {
+    below.resize(words + 1);
+    above.resize(words + 1);
   }
   // locals, so that the byte swaps below do not make the compiler reload them
   std::uint64_t* const bw = below.data();
   std::uint64_t* const aw = above.data();
-  ranked_bin<std::uint8_t>* const e = &*first;
-  pivot_masks(values, m, values[0], bw, aw);
+  entry* const e = &*first;
+  pivot_masks(values, m, values[0], bw, aw, path);
   bw[0] &= ~std::uint64_t{1};  // the scan up starts after the pivot
-  constexpr auto none = static_cast<std::ptrdiff_t>(-1);
+  bw[words] = 1;               // its sentinel: position 64 * words >= m
+  // each scan's word and the position of its bit 0, so that a stop is one bit scan and add
   std::size_t wu = 0;
+  std::size_t up_base = 0;
   std::uint64_t up = bw[0];
   std::size_t wd = words - 1;
+  std::size_t down_base = wd * 64;
   std::uint64_t down = aw[wd];
-  const auto next_up = [&]() -> std::ptrdiff_t {
-    while (up == 0) {
-      if (++wu == words) return static_cast<std::ptrdiff_t>(m);  // guarded: not reached
-      up = bw[wu];
-    }
-    const auto at =
-        static_cast<std::ptrdiff_t>(wu * 64 + static_cast<std::size_t>(std::countr_zero(up)));
-    up &= up - 1;
-    return at;
-  };
-  const auto next_down = [&]() -> std::ptrdiff_t {
-    while (down == 0) {
-      if (wd == 0) return none;
-      down = aw[--wd];
-    }
-    const int top_bit = 63 - std::countl_zero(down);
-    down &= ~(std::uint64_t{1} << top_bit);
-    return static_cast<std::ptrdiff_t>(wd * 64 + static_cast<std::size_t>(top_bit));
-  };
-  auto last_down = static_cast<std::ptrdiff_t>(m);
+  std::size_t last_down = m;
   for (;;) {
-    const std::ptrdiff_t lo = next_up();
-    const std::ptrdiff_t hi = next_down();
-    if (!(lo < hi)) return first + std::min(lo, last_down);
-    std::swap(e[lo], e[hi]);
-    std::swap(values[lo], values[hi]);
+    while (up == 0) {
+      up = bw[++wu];
+      up_base += 64;
+    }
+    while (down == 0) {  // bit 0 of aw[0], the pivot, is never cleared
+      down = aw[--wd];
+      down_base -= 64;
+    }
+    const auto top_bit = static_cast<unsigned>(63 - std::countl_zero(down));
+    const std::size_t lo = up_base + static_cast<unsigned>(std::countr_zero(up));
+    const std::size_t hi = down_base + top_bit;
+    if (lo >= hi) return first + static_cast<std::ptrdiff_t>(std::min(lo, last_down));
+    up &= up - 1;
+    down ^= std::uint64_t{1} << top_bit;
+    std::uint64_t a;
+    std::uint64_t b;
+    std::memcpy(&a, e + lo, sizeof a);
+    std::memcpy(&b, e + hi, sizeof b);
+    std::memcpy(e + lo, &b, sizeof b);
+    std::memcpy(e + hi, &a, sizeof a);
+    const std::uint8_t x = values[lo];
+    values[lo] = values[hi];
+    values[hi] = x;
     last_down = hi;
   }
 }
 
 /// Every bin of `cols` at or above `t` in bin order, into `bins` and its byte into `values`
 /// (each with room for cols.size());
-/// returns how many. One 64-bit mask per 64 bytes, then its bits, with every pointer and the
+/// returns how many. One 64-bit mask per 64 bytes (at_least_masks: AVX2 on a CPU with it,
+/// `path::best`, for up to 32 words at a time), then its bits, with every pointer and the
 /// count in registers (a callback's captures were reloaded after each byte store: 24
 /// instructions a bin instead of 8).
 inline std::size_t passing_bytes(const std::uint8_t* row, cfar::bin_span cols, std::uint8_t t,
-                                 ranked_bin<std::uint8_t>* bins, std::uint8_t* values) noexcept {
+                                 ranked_bin<std::uint8_t>* bins, std::uint8_t* values,
+                                 simd::path path = simd::path::best) noexcept {
   using batch = simd::batch<std::uint8_t>;
   constexpr std::size_t w = batch::size;
+  constexpr std::size_t chunk = 32;  // words of masks a step
   const std::uint8_t* p = row + cols.first;
   const std::size_t size = cols.size();
   const auto first_bin = static_cast<std::uint32_t>(cols.first);
-  const batch threshold(t);
   std::size_t n = 0;
   const auto take = [&](std::size_t base, std::uint64_t mask) {
     for (; mask != 0; mask &= mask - 1) {
@@ -279,14 +269,26 @@ inline std::size_t passing_bytes(const std::uint8_t* row, cfar::bin_span cols, s
     }
   };
   std::size_t i = 0;
-  for (; i + 64 <= size; i += 64) {
-    std::uint64_t mask = 0;
-    for (std::size_t b = 0; b < 64; b += w)
-      mask |= simd::bits(simd::at_least_u8(batch::load_unaligned(p + i + b), threshold)) << b;
-    take(i, mask);
+  if (path != simd::path::scalar) {
+    std::uint64_t masks[chunk];
+    for (std::size_t words = size / 64; words > 0;) {
+      const std::size_t step = words < chunk ? words : chunk;
+      at_least_masks(p + i, step, t, masks, path);
+      for (std::size_t j = 0; j < step; ++j) take(i + j * 64, masks[j]);
+      i += step * 64;
+      words -= step;
+    }
+    const batch threshold(t);
+    for (; i + w <= size; i += w)
+      take(i, simd::bits(simd::at_least_u8(batch::load_unaligned(p + i), threshold)));
+    if (i < size && size >= w) {
+      // the last bytes: the block ending at size, without the lanes already read
+      const std::uint64_t last =
+          simd::bits(simd::at_least_u8(batch::load_unaligned(p + size - w), threshold));
+      take(i, last >> (w - (size - i)));
+      i = size;
+    }
   }
-  for (; i + w <= size; i += w)
-    take(i, simd::bits(simd::at_least_u8(batch::load_unaligned(p + i), threshold)));
   for (; i < size; ++i) {
     const std::uint8_t x = p[i];
     bins[n] = {x, first_bin + static_cast<std::uint32_t>(i)};
@@ -302,6 +304,11 @@ inline std::size_t passing_bytes(const std::uint8_t* row, cfar::bin_span cols, s
 /// its final insertion sort (detail::introsort_prefix, with byte_partition); that sort is
 /// stable, so of the block it leaves it keeps every bin above the cut and the first
 /// `cut.equal_kept` equal to it, picked in one branch-free pass. `all` is scratch.
+///
+/// `top` holds byte_top_k_row's bins of this row on entry: with at most 16 passing bins
+/// libstdc++ sorts by its stable insertion sort alone, which keeps what byte_top_k_row keeps,
+/// so `top` is left as it is. The count comes from the collection itself (a separate count of
+/// the passing bytes first scanned most of the row once more on the rows that replay).
 inline void authors_byte_top_k_row(const std::uint8_t* row, cfar::bin_span cols, std::size_t k,
                                    std::uint8_t byte_floor, const byte_cut& cut,
                                    byte_top_k_scratch& s,
@@ -312,6 +319,7 @@ inline void authors_byte_top_k_row(const std::uint8_t* row, cfar::bin_span cols,
   if (s.values.size() < cols.size() + 64) s.values.resize(cols.size() + 64);
   std::uint8_t* values = s.values.data();
   const std::size_t n = passing_bytes(row, cols, byte_floor, all.data(), values);
+  if (n <= static_cast<std::size_t>(introsort_block)) return;
   const auto key = [](std::uint8_t b) { return static_cast<float>(b); };
   auto less = authors_order<std::uint8_t>(key);
   using it = std::vector<ranked_bin<std::uint8_t>>::iterator;
