@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <vector>
 
@@ -82,5 +84,31 @@ TEST_CASE("settle_down keeps a lower bound of the rank's level, with or without 
       }
     }
     CHECK(moved_up > 0);  // the bound really lags behind a rising floor
+  }
+}
+
+TEST_CASE("add_levels and remove_levels count each byte of a run, as a plain loop does") {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::vector<std::uint8_t> x(300);
+  for (auto& b : x) b = static_cast<std::uint8_t>(byte(rng) % 3 == 0 ? 77 : byte(rng));  // repeats
+  for (std::size_t from = 0; from < 9; ++from) {
+    for (const std::size_t n : std::array<std::size_t, 11>{0, 1, 2, 3, 4, 5, 7, 8, 101, 116, 255}) {
+      INFO("from=" << from << " n=" << n);
+      d::level_counts c{};
+      d::level_counts plain{};
+      for (std::size_t i = 0; i < 40; ++i) {  // something already counted
+        ++c[x[299 - i]];
+        ++plain[x[299 - i]];
+      }
+      d::add_levels(c, x.data() + from, n);
+      for (std::size_t i = from; i < from + n; ++i) ++plain[x[i]];
+      REQUIRE(c == plain);
+      const std::size_t part = n / 3;  // take back a sub-run
+      d::remove_levels(c, x.data() + from + part, n - part);
+      for (std::size_t i = from + part; i < from + n; ++i) --plain[x[i]];
+      REQUIRE(c == plain);
+      CHECK(std::accumulate(c.begin(), c.end(), std::size_t{0}) == 40 + part);
+    }
   }
 }

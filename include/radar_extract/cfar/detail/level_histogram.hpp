@@ -12,6 +12,31 @@ namespace radar_extract::cfar::detail {
 /// Counts of the 8-bit levels in a sliding window.
 using level_counts = std::array<std::uint32_t, 256>;
 
+/// Adds the bytes [p, p + n) to the counts, four a step (a fill or slide of the histogram
+/// is a stream of these increments; the loop's own instructions were a third of them).
+inline void add_levels(level_counts& count, const std::uint8_t* p, std::size_t n) noexcept {
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    ++count[p[i]];
+    ++count[p[i + 1]];
+    ++count[p[i + 2]];
+    ++count[p[i + 3]];
+  }
+  for (; i < n; ++i) ++count[p[i]];
+}
+
+/// Removes the bytes [p, p + n) from the counts (each counted there), four a step.
+inline void remove_levels(level_counts& count, const std::uint8_t* p, std::size_t n) noexcept {
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    --count[p[i]];
+    --count[p[i + 1]];
+    --count[p[i + 2]];
+    --count[p[i + 3]];
+  }
+  for (; i < n; ++i) --count[p[i]];
+}
+
 /// @brief Cursor on the level holding one rank of a level_counts window; exact and O(1)
 /// amortised per window step. Invariant: below <= rank < below + count[level].
 /// With `Sums`, also tracks the sum of the values below `level`, so S(r), the sum of the r

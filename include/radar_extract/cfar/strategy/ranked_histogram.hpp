@@ -43,6 +43,8 @@ class ranked_histogram {
         screened_(screen_rank(job)),
         screen_(make_prescreen(job, screened_)),
         bracket_(make_bracket(job)),
+        low_scale_((1.0 - bracket_) / terms(job)),
+        high_scale_((1.0 + bracket_) / terms(job)),
         levels_(detail::make_block_levels(screen_, screened_)) {
     if constexpr (Job::authors_tie_policy) {
       if (job.authors_ties()) leave_authors_ties_to_exact_path();
@@ -132,8 +134,12 @@ class ranked_histogram {
     const std::size_t lag_end =
         HoldsCut ? 1 : 0;  // the histogram's lag side ends at j - g + lag_end
     const auto fill = [&](std::size_t j) {
-      for (std::size_t i = j - reach; i < j - g + lag_end; ++i) ++c[b[i]];
-      for (std::size_t i = j + g + 1; i <= j + reach; ++i) ++c[b[i]];
+      if constexpr (HoldsCut) {
+        detail::add_levels(c, b + j - reach, 2 * reach + 1);  // one run: the CUT with the window
+      } else {
+        detail::add_levels(c, b + j - reach, n);
+        detail::add_levels(c, b + j + g + 1, n);
+      }
     };
     const std::size_t j0 = cuts.first - 1;
     fill(j0);
@@ -214,13 +220,14 @@ class ranked_histogram {
         c.fill(0);
         fill(to);
       } else {
-        for (std::size_t k = at + 1; k <= to; ++k) {
-          --c[b[k - reach - 1]];
-          ++c[b[k + reach]];
-          if constexpr (!HoldsCut) {
-            ++c[b[k - g - 1]];
-            --c[b[k + g]];
-          }
+        // the CUTs at + 1 .. to: each one's b[k - reach - 1] out, b[k + reach] in (and
+        // b[k - g - 1] in, b[k + g] out); in any order, as the counts end the same
+        const std::size_t d = to - at;
+        detail::remove_levels(c, b + at - reach, d);
+        detail::add_levels(c, b + at + reach + 1, d);
+        if constexpr (!HoldsCut) {
+          detail::add_levels(c, b + at - g, d);
+          detail::remove_levels(c, b + at + g + 1, d);
         }
       }
       at = to;
@@ -244,6 +251,12 @@ class ranked_histogram {
     }
     if (j < cuts.last) catch_up(j - 1);
     for (; j < cuts.last; ++j) step(j, std::true_type{});
+  }
+
+  /// The number of ranks the estimate averages.
+  [[nodiscard]] static double terms(const Job& job) {
+    const rank_range rr = job.estimator.ranks(2 * job.window.cells, job.mode);
+    return static_cast<double>(rr.last - rr.first);
   }
 
   /// Relative half-width of a bracket around the per-level mean that holds the rank-order
@@ -279,63 +292,71 @@ class ranked_histogram {
                                             const std::array<double, 256>& v,
                                             const detail::rank_cursor<false>& at, rank_range rr,
                                             double cut) const {
-    const double denom = static_cast<double>(rr.last - rr.first);
     std::size_t l = at.level;
     double up = 0.0;
     if (bracket_ > 0.0) {
-      std::size_t top = at.below + c[l];  // ranks [.., top) lie at levels <= l
-      std::size_t done = std::min(top, rr.last);
-      up = static_cast<double>(static_cast<std::int64_t>(done - at.rank)) * v[l];
+      // the ranks [r, last) left, taken level by level: min(count, left) of each (the same
+      // products as min(top, last) - min(top before, last), in fewer instructions)
+      std::size_t left = rr.last - at.rank;
+      std::size_t take = std::min<std::size_t>(at.below + c[l] - at.rank, left);
+      up = static_cast<double>(static_cast<std::int64_t>(take)) * v[l];
+      left -= take;
       // Four levels a step with no branch inside (the walk's exit mispredicted ~0.7 times
       // per exact CUT): past rank `last` a level adds 0 * v[l] = +0.0, so `up` keeps its bits.
-      while (done < rr.last && l + 4 <= 255) {
+      while (left > 0 && l + 4 <= 255) {
         for (std::size_t k = 0; k < 4; ++k) {
-          top += c[++l];
-          const std::size_t e = std::min(top, rr.last);
-          up += static_cast<double>(static_cast<std::int64_t>(e - done)) * v[l];  // no sign test
-          done = e;
+          take = std::min<std::size_t>(c[++l], left);
+          up += static_cast<double>(static_cast<std::int64_t>(take)) * v[l];  // no sign test
+          left -= take;
         }
       }
-      while (done < rr.last) {
-        top += c[++l];
-        const std::size_t e = std::min(top, rr.last);
-        up += static_cast<double>(e - done) * v[l];
-        done = e;
+      while (left > 0) {
+        take = std::min<std::size_t>(c[++l], left);
+        up += static_cast<double>(static_cast<std::int64_t>(take)) * v[l];
+        left -= take;
       }
       const double rest = static_cast<double>(at.rank - rr.first) * v[at.level];
-      const cell_state high = job_.rule.decide(cut, (up + rest) / denom * (1.0 + bracket_));
-      if (job_.rule.decide(cut, up / denom * (1.0 - bracket_)) == high) return high;
+      const cell_state high = job_.rule.decide(cut, (up + rest) * high_scale_);
+      if (job_.rule.decide(cut, up * low_scale_) == high) return high;
     }
-    // down from rank r to the level holding rank first (below <= first < below + c[l])
+    // down from rank r to the level holding rank first (below <= first < below + c[l]),
+    // the ranks [first, below) left taken level by level
     l = at.level;
     std::size_t below = at.below;
+    std::size_t left = below > rr.first ? below - rr.first : 0;
     double down = static_cast<double>(at.rank - (below > rr.first ? below : rr.first)) * v[l];
-    for (std::size_t walked = 1; below > rr.first; ++walked) {
-      --l;
-      const std::size_t from = below - c[l] > rr.first ? below - c[l] : rr.first;
-      down += static_cast<double>(static_cast<std::int64_t>(below - from)) * v[l];
+    for (std::size_t walked = 1; left > 0; ++walked) {
+      const std::size_t take = std::min<std::size_t>(c[--l], left);
+      down += static_cast<double>(static_cast<std::int64_t>(take)) * v[l];
       below -= c[l];
+      left -= take;
       // every fourth level: the ranks [first, below) left lie in [0, v[l - 1]] (a
       // non-decreasing table); the power laws' geometric tables make that share small soon
-      if (bracket_ > 0.0 && walked % 4 == 0 && below > rr.first) {
-        const double part = (down + up) / denom;
-        const double left = static_cast<double>(below - rr.first) * v[l - 1] / denom;
-        const cell_state low = job_.rule.decide(cut, part * (1.0 - bracket_));
-        if (job_.rule.decide(cut, (part + left) * (1.0 + bracket_)) == low) return low;
+      if (bracket_ > 0.0 && walked % 4 == 0 && left > 0) {
+        const double part = down + up;
+        const double rest = static_cast<double>(static_cast<std::int64_t>(left)) * v[l - 1];
+        const cell_state low = job_.rule.decide(cut, part * low_scale_);
+        if (job_.rule.decide(cut, (part + rest) * high_scale_) == low) return low;
       }
     }
     if (bracket_ > 0.0) {
-      const double z = (down + up) / denom;
-      const cell_state low = job_.rule.decide(cut, z * (1.0 - bracket_));
-      if (job_.rule.decide(cut, z * (1.0 + bracket_)) == low) return low;
+      const double sum = down + up;
+      const cell_state low = job_.rule.decide(cut, sum * low_scale_);
+      if (job_.rule.decide(cut, sum * high_scale_) == low) return low;
     }
-    return job_.rule.decide(cut, detail::ranked_sum(c, v, l, below, rr.first, rr.last) / denom);
+    const double terms = static_cast<double>(rr.last - rr.first);
+    return job_.rule.decide(cut, detail::ranked_sum(c, v, l, below, rr.first, rr.last) / terms);
   }
 
   Job job_;
   std::size_t screened_;
   detail::order_prescreen screen_;
   double bracket_ = 0.0;
+  /// (1 -+ bracket_) / terms: a per-level sum times these is the bracket's low / high end,
+  /// with as many roundings as `sum / terms * (1 -+ bracket_)` (1 -+ bracket_ is exact), so
+  /// the same bound; a product instead of a division on the path to each decision.
+  double low_scale_ = 0.0;
+  double high_scale_ = 0.0;
   detail::block_levels levels_;  ///< screen_'s entries for detail::open_blocks
   bool reads_power_ = true;
 };
