@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -56,9 +58,10 @@ void check_replaceable(const std::filesystem::path& root) {
 /// readers will see (a dated folder name decides the range resolution).
 struct staging_folder {
   explicit staging_folder(std::filesystem::path p)
-      : path(std::move(p)), on_interrupt(path, re::io::interrupt_cleanup::kind::folder) {}
+      : path(std::move(p)),
+        on_interrupt(std::in_place, path, re::io::interrupt_cleanup::kind::folder) {}
   std::filesystem::path path;
-  re::io::interrupt_cleanup on_interrupt;  ///< removed on SIGINT/SIGTERM too
+  std::optional<re::io::interrupt_cleanup> on_interrupt;  ///< removed on SIGINT/SIGTERM too
   bool placed = false;
   staging_folder(const staging_folder&) = delete;
   staging_folder& operator=(const staging_folder&) = delete;
@@ -79,10 +82,17 @@ struct staging_folder {
       if (had_earlier) fs::rename(target, earlier);
       try {
         fs::rename(written, target);
-      } catch (...) {
+      } catch (const std::exception& failed) {
+        if (!had_earlier) throw;
         std::error_code ec;
-        if (had_earlier) fs::rename(earlier, target, ec);  // the earlier sequence stays
-        throw;
+        fs::rename(earlier, target, ec);  // the earlier sequence goes back in place
+        if (!ec) throw;
+        // The staging folder now holds the only earlier copy: keep it, even on a signal.
+        placed = true;
+        on_interrupt.reset();
+        throw std::runtime_error(std::string(failed.what()) + "; the earlier sequence could not " +
+                                 "be put back (" + ec.message() + ") and is kept at " +
+                                 earlier.string());
       }
       placed = true;
     }

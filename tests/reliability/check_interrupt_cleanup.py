@@ -7,7 +7,8 @@ folder of scans) gets SIGINT once a scan is in the staging folder. Every wait is
 simulate replacing an earlier sequence gets SIGTERM right after the first rename of its publish
 (the earlier sequence moved aside) and right after the second (the new one in place), raised by
 the LD_PRELOAD shim raise_after_rename.cpp: either way the new sequence must be in place and
-nothing else left.
+nothing else left. If both the second rename and its undo fail (the shim fails every rename onto
+the sequence's name), simulate must report where the earlier sequence is kept, and keep it whole.
 Usage: check_interrupt_cleanup.py --extract EXE --simulate EXE --raise-after-rename SHIM.so
        --work SCRATCH_DIR
 """
@@ -90,6 +91,7 @@ def main():
     for window, variable in (("between its renames", "RADAR_EXTRACT_RAISE_AFTER_RENAME_FROM"),
                              ("after its renames", "RADAR_EXTRACT_RAISE_AFTER_RENAME_TO")):
         check_publish(args, window, variable)
+    check_failed_undo(args)
     print("PASS: interrupted programs leave no staged output")
 
 
@@ -125,6 +127,34 @@ def check_publish(args, window, variable):
     if len(poses) != 3:
         fail(f"{what}: radar_poses.csv has {len(poses)} lines, expected a header and 2 rows")
     print(f"ok: {what}: the new sequence is in place, nothing else left")
+
+
+def check_failed_undo(args):
+    """An earlier 3-scan sequence; its replacement and the rename back onto its name both fail."""
+    what = "simulate, publish and undo both failing"
+    work = args.work / "publish_failed_undo"
+    work.mkdir(parents=True)
+    done = simulate_short(args, work, 3)
+    if done.returncode != 0:
+        fail(f"simulate: {done.stderr.decode()}")
+    (root,) = list(work.iterdir())
+    env = dict(os.environ, LD_PRELOAD=str(args.raise_after_rename),
+               RADAR_EXTRACT_FAIL_RENAME_TO=str(root))
+    done = simulate_short(args, work, 2, env)
+    message = done.stderr.decode()
+    if done.returncode <= 0 or "is kept at" not in message:
+        fail(f"{what}: exit status {done.returncode}, expected an error saying where the earlier "
+             f"sequence is kept: {message}")
+    kept = [p for p in work.glob(".simulate.partial-*/." + root.name + ".replaced")]
+    if root.exists() or len(kept) != 1 or str(kept[0]) not in message:
+        fail(f"{what}: expected the earlier sequence at the path named in {message!r}, found "
+             f"{sorted(str(p.relative_to(work)) for p in work.rglob('*'))[:8]}")
+    scans = list((kept[0] / "radar").glob("*.png"))
+    poses = (kept[0] / "applanix" / "radar_poses.csv").read_text().splitlines()
+    if len(scans) != 3 or len(poses) != 4:
+        fail(f"{what}: the kept earlier sequence has {len(scans)} scans and {len(poses)} pose "
+             "lines, expected 3 and a header with 3 rows")
+    print(f"ok: {what}: the earlier sequence is kept whole where the error says")
 
 
 if __name__ == "__main__":

@@ -2,7 +2,9 @@
 // LD_PRELOAD shim for check_interrupt_cleanup.py: right after the rename() whose source is
 // RADAR_EXTRACT_RAISE_AFTER_RENAME_FROM, or whose target is RADAR_EXTRACT_RAISE_AFTER_RENAME_TO
 // (exact paths), the program raises SIGTERM. A signal then arrives at that exact point of a
-// publish, with no timing involved.
+// publish, with no timing involved. Every rename() onto RADAR_EXTRACT_FAIL_RENAME_TO fails with
+// EACCES instead (a publish whose second rename and whose undo both fail).
+#include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -21,6 +23,10 @@ bool names(const char* variable, const char* path) {
 extern "C" int rename(const char* from, const char* to) noexcept {
   using rename_function = int (*)(const char*, const char*) noexcept;
   static const auto real = reinterpret_cast<rename_function>(::dlsym(RTLD_NEXT, "rename"));
+  if (names("RADAR_EXTRACT_FAIL_RENAME_TO", to)) {
+    errno = EACCES;
+    return -1;
+  }
   const int result = real(from, to);
   if (result == 0 && (names("RADAR_EXTRACT_RAISE_AFTER_RENAME_FROM", from) ||
                       names("RADAR_EXTRACT_RAISE_AFTER_RENAME_TO", to)))
