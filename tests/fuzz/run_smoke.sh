@@ -16,7 +16,19 @@ parallel=${3:-$(nproc)}
 cmake --build "$build" --target radar_extract_fuzzers -j2
 fuzz_dir="$build/tests/fuzz"
 work=$(mktemp -d)
-trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT  # no fuzzer outlives the script
+# No fuzzer outlives the script: each one's pid is kept, and a stop or an early exit kills them
+# (killing the background subshells alone would leave the fuzzers they wait on running).
+stop_fuzzers() {
+  local pid_file
+  for pid_file in "$work"/*/pid; do
+    [[ -e "$pid_file" ]] && { kill "$(cat "$pid_file")" 2>/dev/null || true; }
+  done
+  wait 2>/dev/null || true
+  rm -rf "$work"
+}
+trap stop_fuzzers EXIT
+trap 'exit 143' TERM
+trap 'exit 130' INT
 names=(navtech_png pose_text parameters scene_json)
 # One fuzzer; its exit code in $work/NAME/rc.
 fuzz() {
@@ -24,7 +36,9 @@ fuzz() {
   # New inputs go to a scratch corpus so the seed folder stays as generated.
   "$exe" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$work/$name/artifacts/" \
-    "$work/$name/corpus" "$seeds" >"$work/$name/log" 2>&1 || rc=$?
+    "$work/$name/corpus" "$seeds" >"$work/$name/log" 2>&1 &
+  echo $! >"$work/$name/pid"
+  wait $! || rc=$?
   echo "$rc" >"$work/$name/rc"
 }
 for name in "${names[@]}"; do
