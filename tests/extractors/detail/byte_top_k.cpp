@@ -174,8 +174,10 @@ TEST_CASE("authors_byte_top_k_row around 16 passing bins: the stable rows and th
 }
 
 TEST_CASE("byte_partition equals introsort_partition on many heavily tied parts, masks reused") {
-  // parts of 17-300 bins with one to four levels in random order of sizes, one pair of mask
-  // vectors for all (a shorter part after a longer one must not read the longer one's words)
+  // parts of 17-300 bins with one to four levels in random order of sizes; half of them reuse
+  // one pair of mask vectors (a shorter part after a longer one must not read the longer one's
+  // words), the other half get zeroed vectors of exactly the size byte_partition needs, so a
+  // scan up that missed its sentinel word would read past the allocation (ASan reports it)
   std::mt19937 rng(23U);
   std::vector<std::uint64_t> below;
   std::vector<std::uint64_t> above;
@@ -194,6 +196,10 @@ TEST_CASE("byte_partition equals introsort_partition on many heavily tied parts,
     for (std::size_t i = 0; i < n; ++i) values[i] = v[i].value;
     // the AVX2 masks (on a CPU with them) and the batch loop's, alternately
     const auto path = rep % 2 == 0 ? simd::path::best : simd::path::vector;
+    if (rep % 4 >= 2) {
+      below = std::vector<std::uint64_t>((n + 63) / 64 + 1, 0);
+      above = std::vector<std::uint64_t>((n + 63) / 64 + 1, 0);
+    }
     const auto cut_ours =
         ex::detail::byte_partition(v.begin(), v.end(), values.data(), below, above, path);
     bool in_step = true;

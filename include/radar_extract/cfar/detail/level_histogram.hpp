@@ -25,7 +25,8 @@ inline void add_levels(level_counts& count, const std::uint8_t* p, std::size_t n
   for (; i < n; ++i) ++count[p[i]];
 }
 
-/// Removes the bytes [p, p + n) from the counts (each counted there), four a step.
+/// Removes the bytes [p, p + n) from the counts, four a step. A count may wrap below zero
+/// for a while when a caller removes a run before adding one (unsigned: the sum stays exact).
 inline void remove_levels(level_counts& count, const std::uint8_t* p, std::size_t n) noexcept {
   std::size_t i = 0;
   for (; i + 4 <= n; i += 4) {

@@ -221,7 +221,9 @@ class ranked_histogram {
         fill(to);
       } else {
         // the CUTs at + 1 .. to: each one's b[k - reach - 1] out, b[k + reach] in (and
-        // b[k - g - 1] in, b[k + g] out); in any order, as the counts end the same
+        // b[k - g - 1] in, b[k + g] out), run by run. With a window shorter than the step a
+        // count can pass below zero in between (a level removed before it is added); the
+        // counts are unsigned, so that wraps and the end counts are still exact
         const std::size_t d = to - at;
         detail::remove_levels(c, b + at - reach, d);
         detail::add_levels(c, b + at + reach + 1, d);

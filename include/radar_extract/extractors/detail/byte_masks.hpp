@@ -66,7 +66,8 @@ __attribute__((target("avx2"))) inline void pivot_masks_avx2(const std::uint8_t*
 
 /// @brief Bit i of out[j]: whether p[64 j + i] >= t, for the `words` whole 64-byte words of
 /// `p` (the mask pass of passing_bytes, for a bit loop after it). On a CPU with AVX2
-/// (`path::best`) at_least_masks_avx2 (the same bits), else the batch loop.
+/// (`path::best`) at_least_masks_avx2 (the same bits), else the batch loop, also for
+/// `path::scalar` (a mask is a vector compare; there is no per-byte loop here).
 inline void at_least_masks(const std::uint8_t* p, std::size_t words, std::uint8_t t,
                            std::uint64_t* out, simd::path path = simd::path::best) noexcept {
 #if defined(__x86_64__) || defined(__i386__)
@@ -89,8 +90,8 @@ inline void at_least_masks(const std::uint8_t* p, std::size_t words, std::uint8_
 
 /// @brief Bit j of below / above: whether v[j] <= / >= `pivot`, for j in [0, m) (the bits
 /// past m are cleared). Reads v up to m rounded up to 64. On a CPU with AVX2 (`path::best`)
-/// pivot_masks_avx2 (the same bits), else at_least_masks' batch loop at `pivot` and,
-/// complemented, at `pivot + 1`.
+/// pivot_masks_avx2 (the same bits), else at_least_masks' batch loop (`path::scalar`
+/// included) at `pivot` and, complemented, at `pivot + 1`.
 inline void pivot_masks(const std::uint8_t* v, std::size_t m, std::uint8_t pivot,
                         std::uint64_t* below, std::uint64_t* above,
                         simd::path path = simd::path::best) noexcept {
