@@ -43,8 +43,8 @@ class ranked_histogram {
         screened_(screen_rank(job)),
         screen_(make_prescreen(job, screened_)),
         bracket_(make_bracket(job)),
-        low_scale_((1.0 - bracket_) / terms(job)),
-        high_scale_((1.0 + bracket_) / terms(job)),
+        low_scale_((1.0 - bracket_) / rank_count(job)),
+        high_scale_((1.0 + bracket_) / rank_count(job)),
         levels_(detail::make_block_levels(screen_, screened_)) {
     if constexpr (Job::authors_tie_policy) {
       if (job.authors_ties()) leave_authors_ties_to_exact_path();
@@ -256,7 +256,7 @@ class ranked_histogram {
   }
 
   /// The number of ranks the estimate averages.
-  [[nodiscard]] static double terms(const Job& job) {
+  [[nodiscard]] static double rank_count(const Job& job) {
     const rank_range rr = job.estimator.ranks(2 * job.window.cells, job.mode);
     return static_cast<double>(rr.last - rr.first);
   }
