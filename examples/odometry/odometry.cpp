@@ -36,6 +36,7 @@
 #include <radar_extract/odometry/settings_parameters.hpp>
 #include <radar_extract/odometry/trajectory_output.hpp>
 #include <radar_extract/parse_value.hpp>
+#include <radar_extract/sim/sensor_profile.hpp>
 
 #include "io_parameters.hpp"
 #include "program.hpp"
@@ -135,6 +136,19 @@ int main(int argc, char** argv) {
       retimed_gt = re::eval::oxford_ground_truth_at(
           re::io::read_oxford_odometry(csv), src.recorded()->timestamps(), instant, csv.string());
       fmt::print("ground truth: rows at their source_timestamp, interpolated at the scans\n");
+    }
+    if (icp.association.beam_covariance) {
+      // The beam model's numbers come from the sensor, which the point cloud does not carry: a
+      // simulated sequence's profile, else the Navtech radars' 1.8 deg beam (Oxford, Boreas and
+      // RADIATE all record Navtech scans; the simulator's default profile models them), and
+      // the range bin of the scans as read.
+      auto& a = icp.association;
+      if (a.beam_width_deg == 0.0)
+        a.beam_width_deg = src.simulated() != nullptr ? src.simulated()->sensor().beam_width_deg
+                                                      : re::sim::sensor_profile{}.beam_width_deg;
+      if (a.beam_range_sigma_m == 0.0) a.beam_range_sigma_m = src.range_resolution();
+      fmt::print("beam model: {:.3g} deg beam, {:.4g} m along the ray, {:.3g} m floor\n",
+                 a.beam_width_deg, a.beam_range_sigma_m, a.beam_floor_m);
     }
     const auto x = re::extractors::make_extractor(extractor, used_preset, extractor_params);
     odo::pipeline<re::extractors::any_extractor> odometry(x, icp);

@@ -19,8 +19,9 @@ namespace {
 using mat12 = Eigen::Matrix<double, 12, 12>;
 using vec12 = Eigen::Matrix<double, 12, 1>;
 
-// A scan cost with `per_azimuth` matches on each of 40 azimuths spread over the window.
-std::unique_ptr<scan_points_cost> scan_cost(int per_azimuth) {
+// A scan cost with `per_azimuth` matches on each of 40 azimuths spread over the window;
+// `whitened`: each match with its own square-root information L (the beam model's form).
+std::unique_ptr<scan_points_cost> scan_cost(int per_azimuth, bool whitened = false) {
   auto cost = std::make_unique<scan_points_cost>();
   const double dt = 0.25;
   int seed = 0;
@@ -30,6 +31,11 @@ std::unique_ptr<scan_points_cost> scan_cost(int per_azimuth) {
       const double r = 5.0 + 0.7 * seed, b = 0.157 * a + 0.01 * i;
       m.push_back({r * std::cos(b), r * std::sin(b), r * std::cos(b) + 2.9 + 0.05 * std::sin(seed),
                    r * std::sin(b) - 0.8 + 0.05 * std::cos(3.0 * seed), 0.6 + 0.01 * (seed % 7)});
+      if (whitened) {
+        m.back().lxx = 1.3 + 0.2 * std::sin(seed);
+        m.back().lxy = 0.4 * std::cos(seed);
+        m.back().lyy = 0.3 + 0.1 * (seed % 3);
+      }
     }
     cost->add_azimuth(window_time::at(dt * (a + 0.5) / 40.0, dt, interpolation::gp), m);
   }
@@ -72,28 +78,30 @@ TEST_CASE("normal_equations_cost: the same cost, gradient and J^T J as the full 
   const double p0[3] = {1.0, -2.0, 0.3}, v0[3] = {11.0, 0.2, 0.35};
   const double p1[3] = {3.9, -0.9, 0.41}, v1[3] = {12.5, -0.1, 0.45};
   const double* x[4] = {p0, v0, p1, v1};
-  for (int per_azimuth : {1, 3}) {
-    CAPTURE(per_azimuth);
-    const normal_equations_cost<scan_points_cost> compact(scan_cost(per_azimuth));
-    Eigen::VectorXd r;
-    Eigen::MatrixXd j;
-    full(compact.inner(), x, r, j);
+  for (int per_azimuth : {1, 3})
+    for (bool whitened : {false, true}) {
+      CAPTURE(per_azimuth);
+      CAPTURE(whitened);
+      const normal_equations_cost<scan_points_cost> compact(scan_cost(per_azimuth, whitened));
+      Eigen::VectorXd r;
+      Eigen::MatrixXd j;
+      full(compact.inner(), x, r, j);
 
-    const auto [rcomp, jcomp] = evaluate_compact(compact, x);
+      const auto [rcomp, jcomp] = evaluate_compact(compact, x);
 
-    const mat12 h_ref = j.transpose() * j;
-    const vec12 g_ref = j.transpose() * r;
-    const double scale = h_ref.norm();
-    CHECK((jcomp.transpose() * jcomp - h_ref).norm() < 1e-10 * scale);
-    CHECK((jcomp.transpose() * rcomp - g_ref).norm() < 1e-9 * (1.0 + g_ref.norm()));
-    CHECK(rcomp.squaredNorm() == doctest::Approx(r.squaredNorm()).epsilon(1e-12));
+      const mat12 h_ref = j.transpose() * j;
+      const vec12 g_ref = j.transpose() * r;
+      const double scale = h_ref.norm();
+      CHECK((jcomp.transpose() * jcomp - h_ref).norm() < 1e-10 * scale);
+      CHECK((jcomp.transpose() * rcomp - g_ref).norm() < 1e-9 * (1.0 + g_ref.norm()));
+      CHECK(rcomp.squaredNorm() == doctest::Approx(r.squaredNorm()).epsilon(1e-12));
 
-    // Residual-only evaluation: the same cost.
-    double rv[13] = {};
-    REQUIRE(compact.Evaluate(x, rv, nullptr));
-    CHECK(Eigen::Map<const Eigen::Matrix<double, 13, 1>>(rv).squaredNorm() ==
-          doctest::Approx(r.squaredNorm()).epsilon(1e-12));
-  }
+      // Residual-only evaluation: the same cost.
+      double rv[13] = {};
+      REQUIRE(compact.Evaluate(x, rv, nullptr));
+      CHECK(Eigen::Map<const Eigen::Matrix<double, 13, 1>>(rv).squaredNorm() ==
+            doctest::Approx(r.squaredNorm()).epsilon(1e-12));
+    }
 }
 
 TEST_CASE("normal_equations_cost: a rank-deficient J keeps the gradient and the cost") {

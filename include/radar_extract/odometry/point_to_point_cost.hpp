@@ -12,11 +12,23 @@
 
 namespace radar_extract::odometry {
 
-/// One association: a sensor-frame point, its map point (world frame) and its IRLS weight.
+/// One association: a sensor-frame point, its map point (world frame), its IRLS weight and the
+/// square-root information L (upper triangular, world frame) that whitens its residual: the
+/// residual is sqrt_weight * L (m - T q). The identity (the default) is plain point-to-point;
+/// `beam_whitening` (beam_covariance.hpp) sets it from the beam's shape.
 struct point_match {
   double qx = 0.0, qy = 0.0;  ///< the scan point in the sensor frame at its azimuth time
   double mx = 0.0, my = 0.0;  ///< the matched sub-map point, world frame
   double sqrt_weight = 1.0;   ///< sqrt of the robust-loss weight (IRLS)
+  double lxx = 1.0, lxy = 0.0, lyy = 1.0;  ///< L = [[lxx, lxy], [0, lyy]]
+
+  /// L e for a world-frame error e = (ex, ey); exact (no rounding) for the identity.
+  template <class T>
+  [[nodiscard]] std::pair<T, T> whiten(const T& ex, const T& ey) const {
+    return {lxx * ex + lxy * ey, lyy * ey};
+  }
+  /// Whether L is the identity (plain point-to-point).
+  [[nodiscard]] bool isotropic() const noexcept { return lxx == 1.0 && lxy == 0.0 && lyy == 1.0; }
 };
 
 /// @brief Where a time falls relative to the window [t_k, t_k1] and how its pose is formed.
@@ -64,7 +76,7 @@ struct window_time {
 };
 
 /// @brief Point-to-point residuals of every matched point of one azimuth:
-/// r_i = sqrt(w_i) (m_i - T(t) q_i), with T(t) the pose interpolated at the azimuth's time.
+/// r_i = sqrt(w_i) L_i (m_i - T(t) q_i), with T(t) the pose interpolated at the azimuth's time.
 /// The interpolation is evaluated once per azimuth, not once per point. Blocks: pose_k[3],
 /// vel_k[3], pose_k1[3], vel_k1[3].
 class azimuth_points_cost {
@@ -88,8 +100,9 @@ class azimuth_points_cost {
       const point_match& m = matches_[i];
       const T wx = pose[0] + c * m.qx - s * m.qy;
       const T wy = pose[1] + s * m.qx + c * m.qy;
-      residual[2 * i] = m.sqrt_weight * (m.mx - wx);
-      residual[2 * i + 1] = m.sqrt_weight * (m.my - wy);
+      const auto [rx, ry] = m.whiten<T>(m.mx - wx, m.my - wy);
+      residual[2 * i] = m.sqrt_weight * rx;
+      residual[2 * i + 1] = m.sqrt_weight * ry;
     }
     return true;
   }

@@ -18,7 +18,7 @@
 namespace radar_extract::odometry {
 
 /// @brief The point-to-point residuals of a whole scan in one Ceres cost: the same residuals
-/// as one `azimuth_points_cost` per azimuth, r_i = sqrt(w_i) (m_i - T(t_a) q_i), but evaluated
+/// as one `azimuth_points_cost` per azimuth, r_i = sqrt(w_i) L_i (m_i - T(t_a) q_i), but evaluated
 /// faster. The knot terms shared by every azimuth (xi_21 = log(T_k^-1 T_k1) and
 /// J_r^-1(xi_21) V_k1) are formed once per evaluation, the azimuth pose once per azimuth with
 /// Jets of 12, and each point's Jacobian is chained by hand from the pose's 3x12 Jacobian
@@ -38,6 +38,7 @@ class scan_points_cost final : public ceres::CostFunction {
     if (matches.empty()) return;
     groups_.push_back({when, matches_.size(), matches_.size() + matches.size()});
     matches_.insert(matches_.end(), matches.begin(), matches.end());
+    for (const point_match& m : matches) isotropic_ = isotropic_ && m.isotropic();
     set_num_residuals(static_cast<int>(2 * matches_.size()));
   }
 
@@ -68,25 +69,13 @@ class scan_points_cost final : public ceres::CostFunction {
     for (const group& gr : groups_) {
       const vec3<jet> pose = pose_of(gr.when, p0, v0, p1, v1, shared);
       const double c = std::cos(pose[2].a), s = std::sin(pose[2].a);
-      // Pose-space sums: hp = sum A^T A, gp = sum A^T e, A = -sqrt(w) [I | d(world)/d(theta)].
       Eigen::Matrix3d hp = Eigen::Matrix3d::Zero();
       Eigen::Vector3d gp = Eigen::Vector3d::Zero();
-      for (std::size_t i = gr.begin; i < gr.end; ++i) {
-        const point_match& m = matches_[i];
-        const double w = m.sqrt_weight * m.sqrt_weight;
-        const double ex = m.mx - (pose[0].a + c * m.qx - s * m.qy);
-        const double ey = m.my - (pose[1].a + s * m.qx + c * m.qy);
-        const double dx = -s * m.qx - c * m.qy, dy = c * m.qx - s * m.qy;
-        rr += w * (ex * ex + ey * ey);
-        hp(0, 0) += w;
-        hp(1, 1) += w;
-        hp(0, 2) += w * dx;
-        hp(1, 2) += w * dy;
-        hp(2, 2) += w * (dx * dx + dy * dy);
-        gp[0] -= w * ex;
-        gp[1] -= w * ey;
-        gp[2] -= w * (dx * ex + dy * ey);
-      }
+      if (isotropic_)
+        accumulate<true>(gr, pose[0].a, pose[1].a, c, s, hp, gp, rr);
+      else
+        accumulate<false>(gr, pose[0].a, pose[1].a, c, s, hp, gp, rr);
+      hp(1, 0) = hp(0, 1);
       hp(2, 0) = hp(0, 2);
       hp(2, 1) = hp(1, 2);
       Eigen::Matrix<double, 3, 12> jp;
@@ -114,8 +103,9 @@ class scan_points_cost final : public ceres::CostFunction {
         const point_match& m = matches_[i];
         const double wx = pose[0].a + c * m.qx - s * m.qy;
         const double wy = pose[1].a + s * m.qx + c * m.qy;
-        residuals[2 * i] = m.sqrt_weight * (m.mx - wx);
-        residuals[2 * i + 1] = m.sqrt_weight * (m.my - wy);
+        const auto [rx, ry] = m.whiten(m.mx - wx, m.my - wy);
+        residuals[2 * i] = m.sqrt_weight * rx;
+        residuals[2 * i + 1] = m.sqrt_weight * ry;
         // d(world)/d(theta) of this point; d(world)/d(x, y) is the identity.
         const double dx_dth = -s * m.qx - c * m.qy;
         const double dy_dth = c * m.qx - s * m.qy;
@@ -123,8 +113,10 @@ class scan_points_cost final : public ceres::CostFunction {
           for (std::size_t k = 0; k < 3; ++k) {
             const auto j = static_cast<Eigen::Index>(3 * b + k);
             const double dth = pose[2].v[j];
-            jb[(2 * i) * 3 + k] = -m.sqrt_weight * (pose[0].v[j] + dx_dth * dth);
-            jb[(2 * i + 1) * 3 + k] = -m.sqrt_weight * (pose[1].v[j] + dy_dth * dth);
+            const auto [jx, jy] =
+                m.whiten(pose[0].v[j] + dx_dth * dth, pose[1].v[j] + dy_dth * dth);
+            jb[(2 * i) * 3 + k] = -m.sqrt_weight * jx;
+            jb[(2 * i + 1) * 3 + k] = -m.sqrt_weight * jy;
           }
         });
       }
@@ -179,6 +171,47 @@ class scan_points_cost final : public ceres::CostFunction {
                           se2_exp<T>(gp_local<T>(shared.xi21, shared.jinv_v1, v0, when.weights)));
   }
 
+  // One azimuth's pose-space sums hp = sum A^T A, gp = sum A^T e and rr, A = -sqrt(w) L [I | d],
+  // d = d(world)/d(theta). `Isotropic` (every L the identity) is the plain cost's arithmetic.
+  template <bool Isotropic>
+  void accumulate(const group& gr, double x, double y, double c, double s, Eigen::Matrix3d& hp,
+                  Eigen::Vector3d& gp, double& rr) const {
+    for (std::size_t i = gr.begin; i < gr.end; ++i) {
+      const point_match& m = matches_[i];
+      const double w = m.sqrt_weight * m.sqrt_weight;
+      const double ex = m.mx - (x + c * m.qx - s * m.qy);
+      const double ey = m.my - (y + s * m.qx + c * m.qy);
+      const double dx = -s * m.qx - c * m.qy, dy = c * m.qx - s * m.qy;
+      if constexpr (Isotropic) {
+        rr += w * (ex * ex + ey * ey);
+        hp(0, 0) += w;
+        hp(1, 1) += w;
+        hp(0, 2) += w * dx;
+        hp(1, 2) += w * dy;
+        hp(2, 2) += w * (dx * dx + dy * dy);
+        gp[0] -= w * ex;
+        gp[1] -= w * ey;
+        gp[2] -= w * (dx * ex + dy * ey);
+      } else {
+        // The information L^T L times w.
+        const double ixx = w * m.lxx * m.lxx, ixy = w * m.lxx * m.lxy;
+        const double iyy = w * (m.lxy * m.lxy + m.lyy * m.lyy);
+        const double idx = ixx * dx + ixy * dy, idy = ixy * dx + iyy * dy;
+        const double iex = ixx * ex + ixy * ey, iey = ixy * ex + iyy * ey;
+        rr += ex * iex + ey * iey;
+        hp(0, 0) += ixx;
+        hp(0, 1) += ixy;
+        hp(1, 1) += iyy;
+        hp(0, 2) += idx;
+        hp(1, 2) += idy;
+        hp(2, 2) += dx * idx + dy * idy;
+        gp[0] -= iex;
+        gp[1] -= iey;
+        gp[2] -= dx * iex + dy * iey;
+      }
+    }
+  }
+
   void evaluate_values(double const* const* parameters, double* residuals) const {
     const vec3<double> p0(parameters[0][0], parameters[0][1], parameters[0][2]);
     const vec3<double> v0(parameters[1][0], parameters[1][1], parameters[1][2]);
@@ -190,14 +223,17 @@ class scan_points_cost final : public ceres::CostFunction {
       const double c = std::cos(pose[2]), s = std::sin(pose[2]);
       for (std::size_t i = g.begin; i < g.end; ++i) {
         const point_match& m = matches_[i];
-        residuals[2 * i] = m.sqrt_weight * (m.mx - (pose[0] + c * m.qx - s * m.qy));
-        residuals[2 * i + 1] = m.sqrt_weight * (m.my - (pose[1] + s * m.qx + c * m.qy));
+        const auto [rx, ry] = m.whiten(m.mx - (pose[0] + c * m.qx - s * m.qy),
+                                       m.my - (pose[1] + s * m.qx + c * m.qy));
+        residuals[2 * i] = m.sqrt_weight * rx;
+        residuals[2 * i + 1] = m.sqrt_weight * ry;
       }
     }
   }
 
   std::vector<group> groups_;
   std::vector<point_match> matches_;
+  bool isotropic_ = true;                ///< every match's L is the identity
   mutable std::vector<double> scratch_;  ///< residuals of squared_norm, reused
 };
 

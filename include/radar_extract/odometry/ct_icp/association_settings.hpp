@@ -29,6 +29,18 @@ struct association_settings {
   bool desmear_azimuth = false;
   double desmear_range_m = 0.5;   ///< returns of neighbouring rows this close in range merge
   double desmear_span_deg = 3.0;  ///< an arc spanning more bearing is cut into pieces
+  /// Whiten each match's residual by the beam model of both points (`beam_whitening`): along
+  /// the ray about a range bin, across it the beam's main lobe, so a return's position within
+  /// its beam weighs less than its range. The sensor's numbers are not in the point cloud: the
+  /// `odometry` program fills `beam_width_deg` and `beam_range_sigma_m` from the dataset's
+  /// sensor when they are 0.
+  bool beam_covariance = false;
+  double beam_width_deg = 0.0;      ///< two-way -3 dB azimuth beam width (0: not known)
+  double beam_range_sigma_m = 0.0;  ///< sigma along the ray (0: not known)
+  double beam_floor_m = 1.0;        ///< isotropic sigma added to each pair's covariance
+  /// false: each pair's information scaled to trace 2 (shape only); true: in units of the
+  /// floor (a pair at the floor alone weighs 1, the rest less)
+  bool beam_absolute = false;
 
   /// The coarse search visits (2 r / half a voxel)^2 translations: at most 32 m and at most
   /// 32 voxels (8 m with 0.25 m voxels, ~5 s); 0.3 rad of heading (61 steps).
@@ -71,6 +83,21 @@ struct association_settings {
                           &s::desmear_range_m, {.min = 0.0, .max = 100.0}),
         real_parameter<s>("desmear_span_deg", "de-smear: widest arc merged into one point (deg)",
                           &s::desmear_span_deg, {.min = 0.0, .max = 90.0}),
+        flag_parameter<s>("beam_covariance",
+                          "whiten each match by the beam's shape (range bin along the ray, "
+                          "main lobe across)",
+                          &s::beam_covariance),
+        real_parameter<s>("beam_width_deg",
+                          "beam model: two-way -3 dB beam width (deg); 0: the sensor's",
+                          &s::beam_width_deg, {.min = 0.0, .max = 30.0}),
+        real_parameter<s>("beam_range_sigma_m",
+                          "beam model: sigma along the ray (m); 0: the sensor's range bin",
+                          &s::beam_range_sigma_m, {.min = 0.0, .max = 10.0}),
+        real_parameter<s>("beam_floor_m", "beam model: isotropic sigma added per pair (m)",
+                          &s::beam_floor_m, {.min = 0.0, .max = 10.0}),
+        flag_parameter<s>("beam_absolute",
+                          "beam model: weights in units of the floor (else trace 2 per pair)",
+                          &s::beam_absolute),
     };
   }
 };

@@ -21,6 +21,7 @@
 #include <ceres/solver.h>
 
 #include <radar_extract/error.hpp>
+#include <radar_extract/odometry/beam_covariance.hpp>
 #include <radar_extract/odometry/ct_icp.hpp>
 #include <radar_extract/odometry/ct_icp/coarse_search.hpp>
 #include <radar_extract/odometry/ct_icp/degeneracy.hpp>
@@ -275,6 +276,9 @@ RADAR_EXTRACT_CT_ICP_INLINE ct_icp::window ct_icp::solve_window_once(
   options.minimizer_progress_to_stdout = false;
   options.num_threads = 1;
   const double gate = s_.association.max_pair_distance_m;
+  const beam_model beam =
+      beam_model::of(s_.association.beam_width_deg, s_.association.beam_range_sigma_m,
+                     s_.association.beam_floor_m, s_.association.beam_absolute);
   const double inlier_sq = s_.association.loss_scale_m * s_.association.loss_scale_m;
   std::vector<point_match> matches;
   std::vector<Eigen::Vector2d> matched_map;
@@ -300,6 +304,8 @@ RADAR_EXTRACT_CT_ICP_INLINE ct_icp::window ct_icp::solve_window_once(
         if (!nb) continue;
         matches.push_back(
             {q.x(), q.y(), nb->point.x(), nb->point.y(), std::sqrt(weight_of(nb->distance_sq))});
+        if (s_.association.beam_covariance)
+          beam_whitening(beam, {pose[0], pose[1]}, world, nb->point, matches.back());
         matched_map.push_back(nb->point);
         ++count;
         if (nb->distance_sq < inlier_sq) ++inliers;

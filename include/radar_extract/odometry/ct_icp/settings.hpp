@@ -65,6 +65,15 @@ struct ct_icp_settings {
       throw input_error(
           prefix + "end_knot_centres_stamp/end_knot_fraction",
           "choose one placement of the end knot (end_knot_centres_stamp = 0 for a fraction)");
+    if (association.beam_covariance &&
+        !(association.beam_width_deg > 0.0 &&
+          association.beam_range_sigma_m + association.beam_floor_m > 0.0))
+      throw input_error(prefix + "beam_covariance",
+                        "needs beam_width_deg > 0 and beam_range_sigma_m or beam_floor_m > 0 "
+                        "(the odometry program takes them from the dataset's sensor)");
+    if (association.beam_covariance && association.beam_absolute &&
+        !(association.beam_floor_m > 0.0))
+      throw input_error(prefix + "beam_absolute", "needs beam_floor_m > 0 (the weight's unit)");
     if (termination.max_iterations < termination.min_iterations)
       throw input_error(prefix + "min_iterations/max_iterations", "need 1 <= min <= max");
   }
