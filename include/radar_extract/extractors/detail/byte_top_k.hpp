@@ -17,6 +17,7 @@
 #include <radar_extract/detail/simd/prefetch.hpp>
 #include <radar_extract/extractors/detail/byte_group_maxima.hpp>
 #include <radar_extract/extractors/detail/byte_masks.hpp>
+#include <radar_extract/extractors/detail/byte_tagged_replay.hpp>
 #include <radar_extract/extractors/detail/simd.hpp>
 #include <radar_extract/extractors/detail/sorted_prefix.hpp>
 #include <radar_extract/extractors/detail/top_k.hpp>
@@ -38,6 +39,7 @@ struct byte_top_k_scratch {
   std::vector<std::uint64_t> below;  ///< byte_partition's masks: at or below the pivot
   std::vector<std::uint64_t> above;  ///< at or above it
   std::vector<std::uint8_t> values;  ///< authors_byte_top_k_row: the passing bytes, in step
+  tagged_replay_scratch replay;      ///< authors_tagged_top_k_row's buffers
 };
 
 /// @brief The k strongest bins of an 8-bit row in `cols` at or above `byte_floor`, into the
@@ -309,11 +311,21 @@ inline std::size_t passing_bytes(const std::uint8_t* row, cfar::bin_span cols, s
 /// libstdc++ sorts by its stable insertion sort alone, which keeps what byte_top_k_row keeps,
 /// so `top` is left as it is. The count comes from the collection itself (a separate count of
 /// the passing bytes first scanned most of the row once more on the rows that replay).
+///
+/// With `path::best` on a CPU with AVX-512 VBMI2 the replay runs on the bytes alone
+/// (authors_tagged_top_k_row, up to tagged_limit passing bins); the bins' replay below is the
+/// portable path (and the one callgrind runs: it does not run AVX-512).
 inline void authors_byte_top_k_row(const std::uint8_t* row, cfar::bin_span cols, std::size_t k,
                                    std::uint8_t byte_floor, const byte_cut& cut,
                                    byte_top_k_scratch& s,
                                    std::vector<ranked_bin<std::uint8_t>>& all,
-                                   std::vector<ranked_bin<std::uint8_t>>& top) {
+                                   std::vector<ranked_bin<std::uint8_t>>& top,
+                                   simd::path path = simd::path::best) {
+  // the CPU is checked here: the call's arguments and prologue alone cost the bins' path ~60
+  // instructions a tied row (callgrind, which runs that path)
+  if (path == simd::path::best && cpu_has_avx512_vbmi2() &&
+      authors_tagged_top_k_row(row, cols, k, byte_floor, cut.value, cut.equal_kept, s.replay, top))
+    return;
   // the passing bins in bin order, their bytes beside them for byte_partition's masks
   if (all.size() < cols.size()) all.resize(cols.size());
   if (s.values.size() < cols.size() + 64) s.values.resize(cols.size() + 64);
