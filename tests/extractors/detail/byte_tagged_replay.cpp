@@ -14,6 +14,8 @@
 #include <radar_extract/extractors/detail/byte_tagged_replay.hpp>
 #include <radar_extract/extractors/detail/byte_top_k.hpp>
 
+#include "extractors/detail/authors_kept.hpp"
+
 namespace ex = radar_extract::extractors;
 namespace simd = radar_extract::detail::simd;
 using bin = ex::detail::ranked_bin<std::uint8_t>;
@@ -92,12 +94,12 @@ TEST_CASE("authors_byte_top_k_row on both paths keeps what libstdc++'s std::sort
 #else
   // rows whose passing bins are random, all equal, ascending, descending or an organ pipe, 17 to
   // 300 of them (past tagged_limit the bins' replay runs), k from 1 to the passing count - 1
-  ex::detail::byte_top_k_scratch scratch;
-  std::mt19937 rng(31U);
-  std::vector<bin> top;
-  std::vector<bin> all;
   std::size_t tied = 0;
   std::size_t failures = 0;
+  std::mt19937 rng(31U);
+  ex::detail::byte_top_k_scratch scratch;
+  std::vector<bin> top;
+  std::vector<bin> all;
   for (int rep = 0; rep < 1500; ++rep) {
     const std::size_t passing = 17 + static_cast<std::size_t>(rep * 7 % 284);
     const int kind = rep % 5;
@@ -115,13 +117,7 @@ TEST_CASE("authors_byte_top_k_row on both paths keeps what libstdc++'s std::sort
     }
     const radar_extract::cfar::bin_span cols{5, row.size()};
     const std::uint8_t floor = 64;
-    std::vector<bin> want;
-    for (std::size_t i = cols.first; i < cols.last; ++i)
-      if (row[i] >= floor) want.push_back({row[i], static_cast<std::uint32_t>(i)});
-    std::sort(want.begin(), want.end(),
-              [](const bin& a, const bin& b) { return a.value > b.value; });
-    want.resize(std::min(k, want.size()));
-    std::sort(want.begin(), want.end(), [](const bin& a, const bin& b) { return a.bin < b.bin; });
+    const auto want = radar_extract::test::authors_kept(row.data(), cols, k, floor);
     for (const auto path : {simd::path::best, simd::path::vector}) {
       top.assign(k + 1, bin{0, 0});
       const auto cut = ex::detail::byte_top_k_row(row.data(), cols, k, floor, scratch, top);
