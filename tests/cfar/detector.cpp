@@ -1,14 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <algorithm>
 #include <filesystem>
+#include <random>
 #include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include <doctest/doctest.h>
 
 #include <radar_extract/cfar/affine_threshold.hpp>
+#include <radar_extract/cfar/detail/order_prescreen.hpp>
 #include <radar_extract/cfar/detector.hpp>
+#include <radar_extract/cfar/detector_law.hpp>
 #include <radar_extract/cfar/every_bin_grouping.hpp>
 #include <radar_extract/cfar/presets.hpp>
 #include <radar_extract/cfar/run_max_grouping.hpp>
@@ -412,6 +416,111 @@ TEST_CASE("OS and TM on 8-bit scans equal the exact float path for many rules") 
     CHECK(cloud_mismatches(p8, radar_extract::extract(tm_s, scan.view())) == 0);
   }
   CHECK(nonempty > 6);
+}
+
+namespace {
+
+/// Rows where TM's screened rank, its end-rank bracket and the bracket's rule decisions meet
+/// ties and extremes: all-equal rows (every window one level, so Z is a table value and a
+/// CUT 20 levels up is an exact T = 100 tie), alternating extremes, clutter with CUTs at,
+/// one level off and far from the tie, a narrow band (many equal ranks), a staircase over
+/// the whole byte range, spikes on zeros and dips in 255, and radar-like rows.
+radar_extract::polar_scan<std::uint8_t> adversarial_tm_rows() {
+  const std::size_t bins = 640;
+  const auto noise = radar_extract::test::radar_like_scan(2, bins, 0.0438, 0.0, 31U);
+  radar_extract::polar_scan<std::uint8_t> scan(12, bins, 0.0438, 0.0);
+  std::mt19937 rng(37U);
+  std::uniform_int_distribution<int> band(98, 102);
+  for (std::size_t a = 0; a < scan.azimuth_count(); ++a) {
+    scan.timestamps_us()[a] = static_cast<std::int64_t>(a);
+    for (std::size_t j = 0; j < bins; ++j) {
+      int x = 0;
+      switch (a) {
+        case 0:
+          x = 0;
+          break;
+        case 1:
+          x = 128;
+          break;
+        case 2:
+          x = 255;
+          break;
+        case 3:
+          x = j % 2 == 0 ? 0 : 255;
+          break;
+        case 4:
+          x = j % 7 == 0 ? 120 : 100;
+          break;
+        case 5:
+          x = j % 23 < 5 ? 119 + static_cast<int>(j % 3) : 100;
+          break;
+        case 6:
+          x = band(rng) + (j % 31 == 0 ? 20 : 0);
+          break;
+        case 7:
+          x = static_cast<int>(j % 64) * 4;
+          break;
+        case 8:
+          x = j % 13 == 0 ? 255 : 0;
+          break;
+        case 9:
+          x = j % 13 == 0 ? 0 : 255;
+          break;
+        default:
+          x = noise.at(a - 10, j);
+          break;
+      }
+      scan.at(a, j) = static_cast<std::uint8_t>(x);
+    }
+  }
+  return scan;
+}
+
+}  // namespace
+
+TEST_CASE("TM with a screened rank above first equals the plain estimator on adversarial rows") {
+  // The F1 shape (ranks 30-69) screens a higher rank and brackets the exact path by it; the
+  // bracket's ends are decided as the rule's linear form. References: the float path (an
+  // exact sorted window, every CUT decided on the plain estimate) and the 8-bit path under a
+  // rule the pre-screen does not know (every CUT summed in rank order), both fidelities.
+  const auto& v = cfar::square_law::table();
+  REQUIRE(cfar::detail::screen_rank(v, 30, 70) > 30);
+  const auto scan = adversarial_tm_rows();
+  const auto fscan = radar_extract::test::to_float(scan);
+  const cfar::range_gate gate{2.0, 80.0};
+  std::size_t points = 0;
+  for (const auto mode : {cfar::fidelity::as_coded, cfar::fidelity::paper}) {
+    for (const double t : {100.0, 1000.0, 3.0}) {
+      const cfar::tm_cfar tm{.estimator = {.n1 = 30, .n2 = 30},
+                             .threshold = {t},
+                             .window = window,
+                             .gate = gate,
+                             .mode = mode};
+      const cfar::detector<cfar::trimmed_mean, plain_rule> plain{.estimator = {.n1 = 30, .n2 = 30},
+                                                                 .threshold = {t},
+                                                                 .window = window,
+                                                                 .gate = gate,
+                                                                 .mode = mode};
+      const std::string what =
+          (mode == paper_mode ? "paper, T = " : "as coded, T = ") + std::to_string(t);
+      INFO(what);
+      const auto fast = radar_extract::extract(tm, scan.view());
+      CHECK(cloud_mismatches(fast, radar_extract::extract(tm, fscan.view())) == 0);
+      CHECK(cloud_mismatches(fast, radar_extract::extract(plain, scan.view())) == 0);
+      points += fast.size();
+    }
+    // BFAR's affine rule: as coded it skips CUTs below its offset (byte 60)
+    const cfar::detector<cfar::trimmed_mean, cfar::affine_threshold> affine{
+        .estimator = {.n1 = 30, .n2 = 30},
+        .threshold = {8.0, 30.0},
+        .window = window,
+        .gate = gate,
+        .mode = mode};
+    const auto fast = radar_extract::extract(affine, scan.view());
+    CHECK(!fast.empty());
+    CHECK(cloud_mismatches(fast, radar_extract::extract(affine, fscan.view())) == 0);
+  }
+  CHECK(points > 100);
 }
 
 namespace {

@@ -102,10 +102,14 @@ class block_screen {
   std::size_t count_ = 0;  ///< bytes below level_ in the last screened block's span
 };
 
-/// Levels gained per rank by the level of a rank of the sorted window, measured on Oxford
-/// rows (the span between ranks 30 and 69 is ~20 levels of 1 dB); only the screen's speed
-/// depends on it, never a decision.
-inline constexpr double levels_per_rank = 0.5;
+/// Levels gained per rank by the level of a rank of the sorted window, as screen_rank()
+/// counts them: measured on Oxford rows the rank's level rises ~0.5 level per rank (ranks 30
+/// to 69 span ~20 levels of 1 dB), less ~0.125 for the exact path, whose up walk sums the
+/// ranks [r, last) and whose upper bracket end counts the ranks [first, r) at v[x_r], both
+/// larger for a higher r (TM F1, rank 57 against 62, the two ends of their share's plateaus:
+/// 7 % fewer instructions on the paper row, docs/performance.md). Only the speed depends on
+/// it, never a decision.
+inline constexpr double levels_per_rank = 0.375;
 
 /// The rank r in [first, last) whose level the trimmed-mean pre-screen bounds: every rank
 /// from r to last - 1 lies at or above it, so Z >= v[level] * (last - r) / (last - first).

@@ -15,6 +15,7 @@
 #include <radar_extract/cfar/detail/level_histogram.hpp>
 #include <radar_extract/cfar/detail/open_blocks.hpp>
 #include <radar_extract/cfar/detail/order_prescreen.hpp>
+#include <radar_extract/cfar/linear_form.hpp>
 
 namespace radar_extract::cfar::strategy {
 
@@ -318,8 +319,8 @@ class ranked_histogram {
         left -= take;
       }
       const double rest = static_cast<double>(at.rank - rr.first) * v[at.level];
-      const cell_state high = job_.rule.decide(cut, (up + rest) * high_scale_);
-      if (job_.rule.decide(cut, up * low_scale_) == high) return high;
+      cell_state s;
+      if (same_state(cut, up * low_scale_, (up + rest) * high_scale_, s)) return s;
     }
     // down from rank r to the level holding rank first (below <= first < below + c[l]),
     // the ranks [first, below) left taken level by level
@@ -337,17 +338,39 @@ class ranked_histogram {
       if (bracket_ > 0.0 && walked % 4 == 0 && left > 0) {
         const double part = down + up;
         const double rest = static_cast<double>(static_cast<std::int64_t>(left)) * v[l - 1];
-        const cell_state low = job_.rule.decide(cut, part * low_scale_);
-        if (job_.rule.decide(cut, (part + rest) * high_scale_) == low) return low;
+        cell_state s;
+        if (same_state(cut, part * low_scale_, (part + rest) * high_scale_, s)) return s;
       }
     }
     if (bracket_ > 0.0) {
       const double sum = down + up;
-      const cell_state low = job_.rule.decide(cut, sum * low_scale_);
-      if (job_.rule.decide(cut, sum * high_scale_) == low) return low;
+      cell_state s;
+      if (same_state(cut, sum * low_scale_, sum * high_scale_, s)) return s;
     }
     const double terms = static_cast<double>(rr.last - rr.first);
     return job_.rule.decide(cut, detail::ranked_sum(c, v, l, below, rr.first, rr.last) / terms);
+  }
+
+  /// True when the rule gives one state, `s`, at both ends of [zl, zh] (zl <= zh), so, being
+  /// monotone, at every Z in between. A LinearRule's `decide` is exactly its form, so both
+  /// comparisons are made as that form and joined before the one branch on their agreement
+  /// (g++ turns two `decide` calls into two data-dependent branches, which mispredicted ~60 k
+  /// times per three Oxford scans on TM F1 paper, docs/performance.md).
+  [[nodiscard]] bool same_state(double cut, double zl, double zh, cell_state& s) const noexcept {
+    if constexpr (LinearRule<Rule>) {
+      const linear_form f = job_.rule.linear();
+      if (f.skip_below_offset && cut < f.offset) {
+        s = cell_state::skipped;  // whatever Z is
+        return true;
+      }
+      const bool low = cut > f.scale * zl + f.offset;
+      const bool high = cut > f.scale * zh + f.offset;
+      s = high ? cell_state::detected : cell_state::clear;
+      return low == high;
+    } else {
+      s = job_.rule.decide(cut, zh);
+      return job_.rule.decide(cut, zl) == s;
+    }
   }
 
   Job job_;
