@@ -95,7 +95,12 @@ namespace {
 int write_curves(const std::filesystem::path& out, double pfa, std::size_t trials, std::size_t k) {
   if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
     throw radar_extract::input_error("--out " + out.string(), "is a file; expected a folder");
-  std::filesystem::create_directories(out);
+  if (out.empty()) throw radar_extract::input_error("--out", "empty; give the output folder");
+  std::error_code made;
+  std::filesystem::create_directories(out, made);
+  if (made)
+    throw radar_extract::input_error("--out " + out.string(),
+                                     "cannot create the folder: " + made.message());
 
   // Pfa versus T
   std::vector<double> ts;

@@ -41,6 +41,11 @@ inline constexpr radar_extract::real_range range_offset{
 inline constexpr radar_extract::real_range range_metres{
     .min = 0.0, .max = 1e5, .max_reason = "a sanity bound, far beyond any radar's range"};
 
+/// A worker thread count (0 = every core): beyond 1024 it is a typo, and each thread costs
+/// memory (extract keeps four scans per thread in flight).
+inline constexpr radar_extract::count_range thread_count{
+    .max = 1024, .max_reason = "a sanity bound: threads of one machine"};
+
 /// A real option read strictly (whole text, range-checked, NaN only where `range` allows it);
 /// `value` a double or an std::optional<double> (unset unless given).
 template <class T>

@@ -43,6 +43,8 @@
 #include <radar_extract/eval/result_store.hpp>
 #include <radar_extract/eval/tuning_sweep.hpp>
 #include <radar_extract/extractors/registry.hpp>
+#include <radar_extract/io/dataset_spec.hpp>
+#include <radar_extract/io/output_paths.hpp>
 #include <radar_extract/odometry/settings_parameters.hpp>
 
 #include "code_fingerprint.hpp"
@@ -214,7 +216,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"testing", "training", "all"}));
   program::add_count(app, "--max-frames", opt.max_frames, radar_extract::any_count,
                      "stop each sequence after this many scans (0 = all)");
-  program::add_count(app, "--threads", threads, radar_extract::any_count,
+  program::add_count(app, "--threads", threads, program::thread_count,
                      "worker threads (0 = every core)");
   app.add_option("--out", out_dir, "report folder (unit results in DIR/units)");
   program::add_count(app, "--figure-scan", figure_scan, radar_extract::any_count,
@@ -308,7 +310,23 @@ int main(int argc, char** argv) {
         (void)reg.make(n, opt.preset == "auto" ? s->auto_preset() : opt.preset,
                        opt.params.count(n) ? opt.params.at(n) : ex::parameter_map{});
 
-    std::filesystem::create_directories(out_dir);
+    // The report never goes into a recorded sequence's folder: its figure PNGs would join the
+    // scans there (io::check_output_paths, as the other programs; checked on a file of it).
+    std::vector<radar_extract::io::named_path> recorded_inputs;
+    for (const auto& [option, list] : {std::pair{"--dataset", dataset_list},
+                                       std::pair{"--train-dataset", split_list(train_datasets)}})
+      for (const auto& d : list)
+        if (study::is_recorded(d))
+          recorded_inputs.push_back({option, radar_extract::io::parse_dataset_spec(d).folder});
+    radar_extract::io::check_output_paths(
+        recorded_inputs, {{slurm.mode == study::run_mode::local ? "--out" : "the study folder",
+                           std::filesystem::path(out_dir) / "report.md"}});
+    std::error_code made;
+    std::filesystem::create_directories(out_dir, made);
+    if (made)
+      throw radar_extract::input_error(
+          (slurm.mode == study::run_mode::local ? "--out " : "the study folder ") + out_dir,
+          "cannot create the folder: " + made.message());
     const std::filesystem::path out = out_dir;
     const eval::result_store store(out / "units");
     study::study_runner runner(slurm, store, threads, quiet);  // here, or as Slurm array tasks

@@ -16,6 +16,9 @@
 
 #include <radar_extract/error.hpp>
 #include <radar_extract/eval/argument_file.hpp>
+#include <radar_extract/parse_value.hpp>
+
+#include "program.hpp"
 
 namespace study {
 
@@ -110,6 +113,18 @@ class command_line {
   std::exception_ptr load_error_;
 };
 
+/// The job sizes a user may ask for: beyond these bounds a value is a typo, not a request.
+inline constexpr radar_extract::count_range slurm_stage{
+    .max = 1000, .max_reason = "a sanity bound: a study has a few stages"};
+inline constexpr radar_extract::count_range slurm_minutes{
+    .max = 525600, .max_reason = "a sanity bound: one year per task"};
+inline constexpr radar_extract::count_range slurm_memory_mb{
+    .max = 16777216, .max_reason = "a sanity bound: 16 TB per task"};
+inline constexpr radar_extract::count_range slurm_cpus{
+    .min = 1, .max = 4096, .max_reason = "a sanity bound: CPUs of one node"};
+inline constexpr radar_extract::count_range slurm_units{
+    .max = 100000000, .max_reason = "a sanity bound, far beyond any study's unit count"};
+
 /// Adds the Slurm options to `app`; `finish` (after parsing) sets the mode and checks them.
 inline void add_slurm_options(CLI::App& app, slurm_options& s, std::string& merge_dir,
                               std::string& status_dir, std::string& task_dir) {
@@ -123,16 +138,17 @@ inline void add_slurm_options(CLI::App& app, slurm_options& s, std::string& merg
   app.add_option("--slurm-task", task_dir,
                  "run one array task of DIR (used by the generated script; index from "
                  "SLURM_ARRAY_TASK_ID)");
-  app.add_option("--slurm-stage", s.stage, "the stage of --slurm-task");
+  // Counts read strictly (program.hpp): `-1` is refused, never wrapped to a huge request.
+  program::add_count(app, "--slurm-stage", s.stage, slurm_stage, "the stage of --slurm-task");
   app.add_option("--partition", s.partition, "--slurm: Slurm partition (default: the cluster's)");
-  app.add_option("--time", s.time_minutes,
-                 "--slurm: minutes per task (default: twice the measured estimate + 5)");
-  app.add_option("--mem", s.memory_mb,
-                 "--slurm: MB of memory per task (default: measured process + scans + 25 %)");
-  app.add_option("--cpus-per-task", s.cpus_per_task, "--slurm: CPUs (worker threads) per task")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--units-per-task", s.units_per_task,
-                 "--slurm: units per array task (default: about 30 min of measured work)");
+  program::add_count(app, "--time", s.time_minutes, slurm_minutes,
+                     "--slurm: minutes per task (default 0: twice the measured estimate + 5)");
+  program::add_count(app, "--mem", s.memory_mb, slurm_memory_mb,
+                     "--slurm: MB of memory per task (default 0: measured process + scans + 25 %)");
+  program::add_count(app, "--cpus-per-task", s.cpus_per_task, slurm_cpus,
+                     "--slurm: CPUs (worker threads) per task");
+  program::add_count(app, "--units-per-task", s.units_per_task, slurm_units,
+                     "--slurm: units per array task (default 0: about 30 min of measured work)");
 }
 
 /// Sets `s.mode` and `s.dir` from the parsed options; at most one mode.

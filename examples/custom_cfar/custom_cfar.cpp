@@ -81,7 +81,14 @@ double best_ms(F&& f) {
   return best;
 }
 
-int main() {
+int main(int argc, char** argv) {
+  // No options: an argument is a mistake to report (--help included), not one to ignore.
+  if (argc > 1) {
+    fmt::print(stderr,
+               "custom_cfar: takes no arguments (got '{}'); it checks itself on a synthetic scan\n",
+               argv[1]);
+    return 2;
+  }
   // A synthetic scan: noise around byte 60, one 3-bin target per azimuth at bin 700 + a.
   radar_extract::polar_scan<std::uint8_t> scan(16, 1500, 0.05, 0.0);
   std::mt19937 rng(42);

@@ -51,7 +51,15 @@ struct local_maxima {
 };
 static_assert(rx::Extractor<local_maxima, std::uint8_t> && rx::Extractor<local_maxima, float>);
 
-int main() {
+int main(int argc, char** argv) {
+  // No options: an argument is a mistake to report (--help included), not one to ignore.
+  if (argc > 1) {
+    fmt::print(
+        stderr,
+        "custom_extractor: takes no arguments (got '{}'); it checks itself on a synthetic scan\n",
+        argv[1]);
+    return 2;
+  }
   try {
     // A scan with a target at 30 m on every azimuth over a weak floor.
     rx::polar_scan<std::uint8_t> scan(100, 1000, 0.05);

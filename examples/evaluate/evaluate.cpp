@@ -35,6 +35,7 @@
 #include <radar_extract/eval/trajectory_plot.hpp>
 #include <radar_extract/io/boreas_benchmark_poses.hpp>
 #include <radar_extract/io/boreas_poses.hpp>
+#include <radar_extract/io/interrupt_cleanup.hpp>
 #include <radar_extract/io/kitti_poses.hpp>
 #include <radar_extract/io/output_paths.hpp>
 #include <radar_extract/io/staged_file.hpp>
@@ -56,8 +57,17 @@ trajectory from_isometries(const std::vector<Eigen::Isometry3d>& poses) {
   return t;
 }
 
-/// The estimate poses inside the ground truth's time span, and the ground truth there.
-void align_by_time(const trajectory& gt, trajectory& est, trajectory& gt_at_est) {
+/// `t`, unless it holds no pose (an empty file, or only comments): refused naming the file.
+template <class Poses>
+Poses with_poses(Poses t, const std::string& file) {
+  if (t.empty()) throw radar_extract::input_error(file, "holds no poses");
+  return t;
+}
+
+/// The estimate poses inside the ground truth's time span, and the ground truth there; an
+/// estimate wholly outside that span is refused (nothing would be measured).
+void align_by_time(const trajectory& gt, trajectory& est, trajectory& gt_at_est,
+                   const std::string& est_file) {
   trajectory kept;
   std::vector<std::int64_t> times;
   for (const auto& p : est)
@@ -66,6 +76,12 @@ void align_by_time(const trajectory& gt, trajectory& est, trajectory& gt_at_est)
       kept.push_back(p);
       times.push_back(p.timestamp_us);
     }
+  if (kept.empty())
+    throw radar_extract::input_error(est_file, "none of its " + std::to_string(est.size()) +
+                                                   " poses lies in the ground truth's time span (" +
+                                                   std::to_string(gt.front().timestamp_us) +
+                                                   " to " + std::to_string(gt.back().timestamp_us) +
+                                                   " us)");
   if (kept.size() < est.size())
     fmt::print(stderr, "evaluate: {} estimate poses outside the ground truth's time span dropped\n",
                est.size() - kept.size());
@@ -76,7 +92,7 @@ void align_by_time(const trajectory& gt, trajectory& est, trajectory& gt_at_est)
 /// A TUM trajectory whose times increase (interpolation needs it); a repeated or earlier time
 /// is refused naming file:line (the reader numbers data lines after comments and blanks).
 trajectory read_increasing_tum(const std::string& file) {
-  trajectory t = io::read_tum_poses(std::filesystem::path(file));
+  trajectory t = with_poses(io::read_tum_poses(std::filesystem::path(file)), file);
   for (std::size_t i = 1; i < t.size(); ++i) {
     if (t[i].timestamp_us > t[i - 1].timestamp_us) continue;
     std::ifstream in(file);
@@ -135,12 +151,14 @@ int main(int argc, char** argv) {
     eval::kitti_result r;
     std::string plane;  // the normal used by --planar (kitti, tum)
     if (format == "boreas") {
-      for (const auto& rec : io::read_boreas_poses(std::filesystem::path(gt_file)))
+      for (const auto& rec :
+           with_poses(io::read_boreas_poses(std::filesystem::path(gt_file)), gt_file))
         gt.push_back(rec.to_stamped_pose(true));
-      trajectory raw = io::read_boreas_benchmark_poses(std::filesystem::path(est_file));
+      trajectory raw =
+          with_poses(io::read_boreas_benchmark_poses(std::filesystem::path(est_file)), est_file);
       for (auto& p : raw) p.pose = p.pose.inverse();  // T_k_0 -> T_0_k
       trajectory gt_at;
-      align_by_time(gt, raw, gt_at);
+      align_by_time(gt, raw, gt_at, est_file);
       gt = std::move(gt_at);
       est = std::move(raw);
       eval::pyboreas_options o;
@@ -148,12 +166,14 @@ int main(int argc, char** argv) {
       r = eval::pyboreas_errors(gt, est, o);
     } else {
       if (format == "kitti") {
-        gt = from_isometries(io::read_kitti_poses(std::filesystem::path(gt_file)));
-        est = from_isometries(io::read_kitti_poses(std::filesystem::path(est_file)));
+        gt = from_isometries(
+            with_poses(io::read_kitti_poses(std::filesystem::path(gt_file)), gt_file));
+        est = from_isometries(
+            with_poses(io::read_kitti_poses(std::filesystem::path(est_file)), est_file));
       } else {
         const trajectory g = read_increasing_tum(gt_file);
         est = read_increasing_tum(est_file);
-        align_by_time(g, est, gt);
+        align_by_time(g, est, gt, est_file);
       }
       eval::kitti_options o;
       if (step != 0) o.step_frames = step;
@@ -224,8 +244,6 @@ int main(int argc, char** argv) {
           .y_label("error");
       p.add(t_series).add(r_series);
       p.save(plot_out->path());
-      plot_out->commit();
-      fmt::print(text, "\nwrote {}\n", plot_file);
     }
     if (!path_plot_file.empty()) {
       // KITTI camera frames are y-down: plot the x-z plane there.
@@ -237,9 +255,16 @@ int main(int argc, char** argv) {
             p.pose.translation() = Eigen::Vector3d(v.x(), v.z(), 0.0);
           }
       eval::trajectory_plot(g, {{"estimate", e}}, "trajectory").save(path_plot_out->path());
-      path_plot_out->commit();
-      fmt::print(text, "wrote {}\n", path_plot_file);
     }
+    {
+      // Both plots are published together: a SIGINT or SIGTERM between the two renames is
+      // acted on after the second, so a signal leaves both old or both new.
+      const radar_extract::io::interrupt_cleanup::signals_deferred publishing;
+      if (plot_out) plot_out->commit();
+      if (path_plot_out) path_plot_out->commit();
+    }
+    if (plot_out) fmt::print(text, "\nwrote {}\n", plot_file);
+    if (path_plot_out) fmt::print(text, "wrote {}\n", path_plot_file);
     bool ok = true;
     if (std::isfinite(expect_t) && std::abs(r.translation_error - expect_t) > tolerance) {
       fmt::print(stderr, "CHECK FAILED: t_err/L {:.9f} expected {:.9f} +- {}\n",

@@ -23,6 +23,7 @@
 #include <radar_extract/extractors/registry.hpp>
 #include <radar_extract/io/cartesian_render.hpp>
 #include <radar_extract/io/dataset_spec.hpp>
+#include <radar_extract/io/interrupt_cleanup.hpp>
 #include <radar_extract/io/navtech_png.hpp>
 #include <radar_extract/io/output_paths.hpp>
 #include <radar_extract/io/png_image.hpp>
@@ -108,7 +109,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "points CSV");
   app.add_option("input", input,
                  "polar PNG, sequence folder, or " + std::string(rx::io::dataset_spec_forms));
-  program::add_count(app, "--threads", threads, rx::any_count,
+  program::add_count(app, "--threads", threads, program::thread_count,
                      "scans extracted in parallel (0 = every core; the output is the same)");
   app.add_flag("--list", list, "list the extractors, their parameters and presets, then exit");
   return program::run("extract", app, argc, argv, 1, [&] {
@@ -238,8 +239,13 @@ int main(int argc, char** argv) {
       }
     }
     if (scans == 0) throw rx::input_error(input, "no scans");
-    csv.commit();
-    if (image_file) image_file->commit();
+    {
+      // Both outputs are published together: a SIGINT or SIGTERM between the two renames is
+      // acted on after the second, so a signal leaves both old or both new.
+      const rx::io::interrupt_cleanup::signals_deferred publishing;
+      csv.commit();
+      if (image_file) image_file->commit();
+    }
     std::string used;
     for (const auto& [p, n] : presets_used) used += (used.empty() ? "" : ", ") + p;
     fmt::print("{} ({}): {} scan(s), {} points ({:.1f} per scan, extractor output) -> {}\n", name,

@@ -30,6 +30,7 @@
 #include <radar_extract/eval/oxford_ground_truth.hpp>
 #include <radar_extract/eval/trajectory_plot.hpp>
 #include <radar_extract/extractors/registry.hpp>
+#include <radar_extract/io/interrupt_cleanup.hpp>
 #include <radar_extract/io/output_paths.hpp>
 #include <radar_extract/io/staged_file.hpp>
 #include <radar_extract/odometry/pipeline.hpp>
@@ -254,10 +255,17 @@ int main(int argc, char** argv) {
     }
     const auto& results = odometry.results();
     odo::write_trajectory(out_file.path(), results, fmt_out);
-    out_file.commit();
-    std::error_code ignored;
-    std::filesystem::remove(partial, ignored);
-    fmt::print("wrote {} ({} poses, {})\n", out, results.size(), format);
+    // The trajectory and the plot are published together once both are written: a SIGINT or
+    // SIGTERM between their renames is acted on after the last, so a signal leaves the earlier
+    // pair or the new one, never a mix (and no OUT.partial beside a complete OUT).
+    bool plot_written = false;
+    const auto publish = [&] {
+      const re::io::interrupt_cleanup::signals_deferred publishing;
+      out_file.commit();
+      if (plot_written) plot_file->commit();
+      std::error_code ignored;
+      std::filesystem::remove(partial, ignored);
+    };
     if (skipped > 0) fmt::print("skipped {} unreadable scan(s) (--skip-bad-scans)\n", skipped);
     fmt::print(
         "time per scan: {:.1f} ms (extract {:.1f}, association {:.1f}, solve {:.1f}); {} of {} "
@@ -363,15 +371,26 @@ int main(int argc, char** argv) {
         }
       }
       if (!plot.empty()) {
-        re::eval::trajectory_plot(gt, {{extractor, est_with_gt}}, src.name() + " - " + extractor)
-            .save(plot_file->path());
-        plot_file->commit();
-        fmt::print("wrote {}\n", plot);
+        try {
+          re::eval::trajectory_plot(gt, {{extractor, est_with_gt}}, src.name() + " - " + extractor)
+              .save(plot_file->path());
+        } catch (const std::exception&) {
+          publish();  // the run is complete: its trajectory is kept though the plot failed
+          throw;
+        }
+        plot_written = true;
       }
     } else {
-      fmt::print("no ground truth: errors not computed\n");
+      const std::string why =
+          gt.empty() ? "no ground truth" : "ground truth at one scan only (the errors need two)";
+      fmt::print("{}: errors not computed\n", why);
+      if (!plot.empty())
+        std::fprintf(stderr, "odometry: --plot %s: not written: %s\n", plot.c_str(), why.c_str());
       if (max_kitti_percent || max_end_heading_error_deg) rc = 1;
     }
+    publish();
+    fmt::print("wrote {} ({} poses, {})\n", out, results.size(), format);
+    if (plot_written) fmt::print("wrote {}\n", plot);
     return rc;
   });
 }

@@ -5,11 +5,19 @@
     PYTHONPATH=build/gcc/python python3 examples/python/odometry_sim.py [--dataset sim-F2-short]
 """
 import argparse
+import sys
 import time
 
 import numpy as np
 
 import radar_extract as rx
+
+
+def frame_count(text):
+    """--frames: a whole number >= 0 (argparse adds the option's name to the message)."""
+    if not text.isdigit():
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number >= 0")
+    return int(text)
 
 
 def main():
@@ -18,11 +26,15 @@ def main():
     parser.add_argument("--sequence", default="1", help="index or name within the dataset")
     parser.add_argument("--extractor", default="kstrong")
     parser.add_argument("--preset", default="paper-F2")
-    parser.add_argument("--frames", type=int, default=0, help="0: the whole sequence")
+    parser.add_argument("--frames", type=frame_count, default=0,
+                        help="0: the whole sequence (a whole number >= 0)")
     args = parser.parse_args()
 
-    seq = rx.simulate(args.dataset, args.sequence, frames=args.frames)
-    odo = rx.Odometry(args.extractor, preset=args.preset)
+    try:  # a bad dataset, sequence, extractor or preset: the message says which and why
+        seq = rx.simulate(args.dataset, args.sequence, frames=args.frames)
+        odo = rx.Odometry(args.extractor, preset=args.preset)
+    except rx.InputError as e:
+        sys.exit(f"{parser.prog}: {e}")
     truth = []
     start = time.perf_counter()
     for k, frame in enumerate(seq):

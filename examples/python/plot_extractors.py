@@ -10,6 +10,7 @@ $RADAR_EXTRACT_DATA); when that is absent it uses a simulated Oxford-like scan i
 import argparse
 import os
 import pathlib
+import sys
 
 import matplotlib
 
@@ -37,7 +38,19 @@ def main():
     parser.add_argument("scan", nargs="?", help="a Navtech polar PNG")
     parser.add_argument("--out", default="plot_extractors.png", help="the figure (PNG)")
     args = parser.parse_args()
-    scan, title = (rx.read_navtech_png(args.scan), args.scan) if args.scan else default_scan()
+    # A bad --out fails before the work, naming it; matplotlib would add ".png" to a folder's
+    # name and write beside it.
+    out = pathlib.Path(args.out)
+    if out.is_dir():
+        parser.error(f"--out {args.out}: is a folder; expected a file name")
+    if not out.resolve().parent.is_dir():
+        parser.error(f"--out {args.out}: its folder {out.parent} does not exist or is not a folder")
+    if not out.suffix:  # matplotlib would write OUT.png and this would say "wrote OUT"
+        parser.error(f"--out {args.out}: give the format's suffix (plot.png, plot.svg)")
+    try:
+        scan, title = (rx.read_navtech_png(args.scan), args.scan) if args.scan else default_scan()
+    except rx.InputError as e:  # names the file and the reason: no traceback needed
+        sys.exit(f"{parser.prog}: {e}")
 
     image = scan.to_cartesian(extent_m=EXTENT_M, metres_per_pixel=MPP)
     half = image.shape[0] * MPP / 2.0  # the image spans +-half metres, +x up, +y right

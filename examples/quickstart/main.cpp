@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The README's quick start: read a Navtech polar PNG (or simulate a scan when none is given),
 // run the paper's tuned CA-CFAR and an OS-CFAR composed by hand, and print the point counts.
+// A bad scan (missing, truncated, of another layout) is reported naming the file, exit 1.
 #include <cstdio>
+#include <exception>
 
 #include <radar_extract/cfar/presets.hpp>
 #include <radar_extract/concepts.hpp>
@@ -9,7 +11,13 @@
 
 namespace rx = radar_extract;
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
+  if (argc > 2) {
+    std::fprintf(stderr,
+                 "quickstart: takes one scan (a Navtech polar PNG) or none; got %d arguments\n",
+                 argc - 1);
+    return 1;
+  }
   rx::polar_scan<std::uint8_t> scan(400, 3360, 0.04381, -0.31);
   if (argc > 1) {
     scan = rx::io::read_navtech_png(argv[1]);  // Oxford, Boreas or Boreas-RT layout
@@ -36,5 +44,14 @@ int main(int argc, char** argv) {
     std::printf("first point: azimuth %u, %.2f m, (%.2f, %.2f) m, t = %lld us\n", p.azimuth_index,
                 p.range_m, p.x_m, p.y_m, static_cast<long long>(p.timestamp_us));
   }
-  return ca_points.empty() ? 1 : 0;
+  if (ca_points.empty()) {
+    std::fprintf(stderr, "quickstart: CA-CFAR found no point in %s\n",
+                 argc > 1 ? argv[1] : "the synthetic scan");
+    return 1;
+  }
+  return 0;
+} catch (const std::exception& e) {
+  // The readers' errors name the file and the reason (rx::input_error).
+  std::fprintf(stderr, "quickstart: %s\n", e.what());
+  return 1;
 }

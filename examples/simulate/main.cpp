@@ -136,6 +136,8 @@ int main(int argc, char** argv) {
     if (out_dir.empty()) throw re::input_error("--out", "an output folder is required");
     std::unique_ptr<sim::sequence> seq;
     if (!scene_file.empty()) {
+      if (std::filesystem::is_directory(scene_file))
+        throw re::input_error("--scene " + scene_file, "is a folder; expected a scene JSON file");
       seq = std::make_unique<sim::sequence>(
           scene_json::load_scene(scene_file, sim::profile_by_name(profile_name), seed, frames));
     } else {
@@ -149,6 +151,14 @@ int main(int argc, char** argv) {
     }
     // The sequence is written into a staging folder and replaces an earlier one only when
     // complete, so a shorter run never leaves stale scans beside its pose file.
+    // An --out that names a file, or lies under one, fails here naming it (not deep inside the
+    // staging folder's path).
+    if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir))
+      throw re::input_error("--out " + out_dir, "is a file; expected a folder");
+    std::error_code made;
+    std::filesystem::create_directories(out_dir, made);
+    if (made)
+      throw re::input_error("--out " + out_dir, "cannot create the folder: " + made.message());
     const auto final_root = std::filesystem::path(out_dir) / seq->name();
     check_replaceable(final_root);
     staging_folder staging{std::filesystem::path(out_dir) /

@@ -18,6 +18,11 @@ program run first (to leave an earlier output behind).
 """
 
 
+def re_escape(text):
+    import re
+    return re.escape(text)
+
+
 class Case:
     def __init__(self, id, program, args, rc="fail", msg="", before="", watch=(), setup=(),
                  absent=(), present=(), contains=(), timeout=30, prefix=True, pre=(),
@@ -537,3 +542,79 @@ add("m-param-not-run", M, MS + ["--extractors", "kstrong", "--param", "ca.thresh
 add("m-param-bad", M, MS + ["--extractors", "kstrong", "--param", "kstrong.k=-1"], msg=NEG,
     absent=["{C}/cmp"])
 add("m-split-unknown", M, MS + ["--split", "validation"], rc=105, msg=r"--split", **USAGE)
+
+# ---------------------------------------------------------------- session 18's audit
+# Scans of the wrong PNG layout (16-bit, RGB, palette, a width no Navtech layout has), an
+# output under a file, an empty trajectory file, Slurm job sizes read as strict counts, and the
+# three programs without options (quickstart, custom_cfar, custom_extractor).
+for key, pattern in [("G16", r"16-bit PNG"), ("RGB", r"colour PNG \(colour type 2\)"),
+                     ("PALETTE", r"colour PNG \(colour type 3\)"),
+                     ("WIDE", r"unknown Navtech layout with 3989 range bins")]:
+    name = key.lower()
+    add(f"x-layout-{name}", X, K + ["--out", "{C}/p.csv", "{" + key + "}"],
+        msg=r"extract: .*" + name + r"\.png: " + pattern, absent=["{C}/p.csv"])
+    add(f"r-layout-{name}", R, ["{" + key + "}", "--out", "{C}/r.png"],
+        msg=r"render_scan: .*" + name + r"\.png: " + pattern, absent=["{C}/r.png"])
+UNDER_FILE = dict(setup=[("text:keep\n", "{C}/f")], watch=["{C}/f"])
+add("x-out-under-file", X, K + ["--out", "{C}/f/p.csv", "{RING}"],
+    msg=r"extract: .*f/p\.csv: its folder .*f is not a folder", **UNDER_FILE)
+add("x-image-under-file", X, K + ["--out", "{C}/p.csv", "--image", "{C}/f/i.png", "{RING}"],
+    msg=r"f/i\.png: its folder .*f is not a folder", absent=["{C}/p.csv"], **UNDER_FILE)
+add("x-threads-huge", X, K + ["--threads", "99999999", "--out", "{C}/p.csv", "{RING}"],
+    msg=r"extract: --threads: '99999999' is above the upper bound 1024", absent=["{C}/p.csv"])
+add("o-plot-one-scan", O, SIM + ["--param", "sim.max_frames=1", "--quiet", "--out", "{C}/o.tum",
+                                 "--plot", "{C}/o.svg"], rc=0,
+    msg=r"odometry: --plot .*o\.svg: not written: ground truth at one scan only",
+    present=["{C}/o.tum"], absent=["{C}/o.svg", "{C}/o.tum.partial"])
+add("o-out-under-file", O, SIM + ["--out", "{C}/f/o.tum"], msg=r"its folder .*f is not a folder",
+    **UNDER_FILE)
+add("v-gt-empty", V, ["--gt", "{EMPTY}", "--est", "{EST_K}"], msg=r"evaluate: .*empty\.png: holds no poses")
+add("v-est-empty-tum", V, ["--format", "tum", "--gt", "{GT_T}", "--est", "{EMPTY}"],
+    msg=r"evaluate: .*empty\.png: holds no poses")
+add("v-est-outside-gt", V, ["--format", "tum", "--gt", "{GT_T}", "--est", "{C}/late.tum"],
+    setup=[("text:5000 0 0 0 0 0 0 1\n5001 1 0 0 0 0 0 1\n", "{C}/late.tum")],
+    msg=r"evaluate: .*late\.tum: none of its 2 poses lies in the ground truth's time span")
+add("v-plot-under-file", V, ["--gt", "{GT_K}", "--est", "{EST_K}", "--plot", "{C}/f/e.svg"],
+    msg=r"its folder .*f is not a folder", **UNDER_FILE)
+add("f-out-empty", F, ["--trials", "200", "--out", ""], msg=r"cfar_curves: --out: empty")
+add("f-out-under-file", F, ["--trials", "200", "--out", "{C}/f/curves"],
+    msg=r"cfar_curves: --out .*f/curves: cannot create the folder", **UNDER_FILE)
+add("s-scene-folder", S, ["--scene", "{EMPTYDIR}", "--out", "{C}/s"],
+    msg=r"simulate: --scene .*emptydir: is a folder; expected a scene JSON file", absent=["{C}/s"])
+add("s-out-under-file", S, SC + ["--frames", "1", "--out", "{C}/f/s"],
+    msg=r"simulate: --out .*f/s: cannot create the folder", **UNDER_FILE)
+add("m-out-under-file", M, ["--dataset", "sim-F2-short", "--out", "{C}/f/cmp", "--quiet",
+                            "--extractors", "kstrong", "--max-frames", "2", "--no-odometry"],
+    msg=r"compare_extractors: --out .*f/cmp: cannot create the folder", **UNDER_FILE)
+add("m-out-in-dataset", M, ["--dataset", "oxford:{OX}", "--out", "{OX}/radar", "--quiet",
+                            "--extractors", "kstrong", "--max-frames", "2", "--no-odometry"],
+    msg=r"compare_extractors: --out .*radar/report\.md: is inside the input folder .*oxford_tiny \(--dataset\)",
+    before="lost")
+add("m-threads-huge", M, MS + ["--threads", "99999999"], msg=r"--threads: '99999999' is above",
+    absent=["{C}/cmp"])
+for i, (opt, value, pattern) in enumerate([
+        ("--time", "-1", NEG), ("--time", "1e3", r"is not a whole number"),
+        ("--time", "9999999", r"is above the upper bound 525600"),
+        ("--mem", "abc", r"is not a whole number"), ("--mem", "-5", NEG),
+        ("--cpus-per-task", "0", RANGE), ("--cpus-per-task", "-1", NEG),
+        ("--units-per-task", "99999999999999999999999", r"is too large"),
+]):
+    add(f"m-slurm-{i}", M, ["--dataset", "sim-F2-short", "--slurm", "{C}/s", opt, value],
+        msg=r"compare_extractors: " + opt + r": '" + re_escape(value) + r"' .*" + pattern,
+        absent=["{C}/s"])
+add("m-slurm-stage-neg", M, ["--slurm-task", "{C}", "--slurm-stage", "-1"],
+    msg=r"--slurm-stage: '-1' " + NEG)
+Q = "quickstart"
+add("q-ok", Q, [], rc=0, msg=r"CA-CFAR \(paper F2\): [0-9]+ points")
+add("q-ok-real", Q, ["{S0}"], rc=0, msg=r"CA-CFAR \(paper F2\): [0-9]+ points")
+for name, key, pattern in [("missing", "{C}/nope.png", r"nope\.png: "),
+                           ("text", "{TEXTPNG}", r"text\.png: not a PNG"),
+                           ("truncated", "{TRUNC}", r"truncated\.png: "),
+                           ("folder", "{EMPTYDIR}", r"emptydir: not a regular file"),
+                           ("16bit", "{G16}", r"g16\.png: 16-bit PNG")]:
+    add(f"q-{name}", Q, [key], msg=r"quickstart: .*" + pattern, before="crash")
+add("q-two-scans", Q, ["{RING}", "{RING}"], msg=r"quickstart: takes one scan .* got 2 arguments")
+for program in ("custom_cfar", "custom_extractor"):
+    add(f"{program}-ok", program, [], rc=0, msg=r"(OK|ok  )")
+    add(f"{program}-args", program, ["--help"], rc=2,
+        msg=program + r": takes no arguments \(got '--help'\)", before="silent")

@@ -9,8 +9,11 @@ simulate replacing an earlier sequence gets SIGTERM right after the first rename
 the LD_PRELOAD shim raise_after_rename.cpp: either way the new sequence must be in place and
 nothing else left. If both the second rename and its undo fail (the shim fails every rename onto
 the sequence's name), simulate must report where the earlier sequence is kept, and keep it whole.
+Programs with several outputs publish them together: extract (CSV and --image), odometry
+(trajectory and --plot) and evaluate (--plot and --trajectory-plot) get SIGTERM right after the
+rename of their first output; each must end by it with every output new, none left old.
 Usage: check_interrupt_cleanup.py --extract EXE --simulate EXE --raise-after-rename SHIM.so
-       --work SCRATCH_DIR
+       --work SCRATCH_DIR [--odometry EXE] [--evaluate EXE]
 """
 import argparse
 import os
@@ -67,6 +70,8 @@ def main():
     ap.add_argument("--simulate", required=True)
     ap.add_argument("--raise-after-rename", required=True, type=Path)
     ap.add_argument("--work", required=True, type=Path)
+    ap.add_argument("--odometry")
+    ap.add_argument("--evaluate")
     args = ap.parse_args()
     shutil.rmtree(args.work, ignore_errors=True)
 
@@ -92,6 +97,7 @@ def main():
                              ("after its renames", "RADAR_EXTRACT_RAISE_AFTER_RENAME_TO")):
         check_publish(args, window, variable)
     check_failed_undo(args)
+    check_outputs_published_together(args)
     print("PASS: interrupted programs leave no staged output")
 
 
@@ -155,6 +161,57 @@ def check_failed_undo(args):
         fail(f"{what}: the kept earlier sequence has {len(scans)} scans and {len(poses)} pose "
              "lines, expected 3 and a header with 3 rows")
     print(f"ok: {what}: the earlier sequence is kept whole where the error says")
+
+
+def signalled_after_first_rename(args, what, work, command, outputs):
+    """Runs `command` with earlier `outputs` in place and SIGTERM right after the rename onto
+    the first one; every output must then be new (not the earlier text) and nothing left."""
+    for out in outputs:
+        out.write_text("earlier\n")
+    env = dict(os.environ, LD_PRELOAD=str(args.raise_after_rename),
+               RADAR_EXTRACT_RAISE_AFTER_RENAME_TO=str(outputs[0]))
+    done = subprocess.run(command, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                          timeout=60)
+    if done.returncode != -signal.SIGTERM:
+        fail(f"{what}: exit status {done.returncode}, expected death by SIGTERM: "
+             f"{done.stderr.decode()}")
+    old = [o.name for o in outputs if o.read_bytes() == b"earlier\n"]
+    if old:
+        fail(f"{what}: SIGTERM after the first output's rename left {old} old beside "
+             f"{sorted(o.name for o in outputs if o.name not in old)} new")
+    left = sorted(p.name for p in work.iterdir() if ".partial" in p.name)
+    if left:
+        fail(f"{what}: SIGTERM left {left}")
+    print(f"ok: {what}: SIGTERM after the first rename, every output new, nothing left")
+
+
+def check_outputs_published_together(args):
+    work = args.work / "together"
+    work.mkdir(parents=True)
+    done = simulate_short(args, work / "seq", 1)
+    if done.returncode != 0:
+        fail(f"simulate: {done.stderr.decode()}")
+    (scan,) = list((work / "seq").glob("*/radar/*.png"))
+    signalled_after_first_rename(
+        args, "extract --out --image", work,
+        [args.extract, "--extractor", "kstrong", "--out", str(work / "points.csv"), "--image",
+         str(work / "overlay.png"), str(scan)], [work / "points.csv", work / "overlay.png"])
+    if args.odometry:
+        signalled_after_first_rename(
+            args, "odometry --out --plot", work,
+            [args.odometry, "--dataset", "sim-F2-short", "--extractor", "kstrong", "--preset",
+             "paper-F2", "--param", "sim.max_frames=3", "--quiet", "--out",
+             str(work / "trajectory.tum"), "--plot", str(work / "trajectory.svg")],
+            [work / "trajectory.tum", work / "trajectory.svg"])
+    if args.evaluate:
+        with open(work / "gt.tum", "w") as gt:
+            for i in range(201):
+                gt.write(f"{1000 + 0.25 * i:.6f} {float(i):.6f} 0 0 0 0 0 1\n")
+        signalled_after_first_rename(
+            args, "evaluate --plot --trajectory-plot", work,
+            [args.evaluate, "--format", "tum", "--gt", str(work / "gt.tum"), "--est",
+             str(work / "gt.tum"), "--plot", str(work / "errors.svg"), "--trajectory-plot",
+             str(work / "path.svg")], [work / "errors.svg", work / "path.svg"])
 
 
 if __name__ == "__main__":

@@ -33,15 +33,18 @@ import cases as case_table  # noqa: E402
 VERDICTS = ["ok", "crash", "hang", "lost", "silent", "unclear", "refused"]
 
 
-def png_grey(path, width, height, rows):
-    """A minimal 8-bit grey PNG (rows: list of bytes objects)."""
+def png_grey(path, width, height, rows, depth=8, colour_type=0):
+    """A minimal PNG (rows: list of bytes objects, filter 0); 8-bit grey unless told (a palette
+    PNG, colour type 3, gets a grey palette)."""
     def chunk(kind, data):
         return struct.pack(">I", len(data)) + kind + data + struct.pack(
             ">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
     raw = b"".join(b"\x00" + r for r in rows)
+    palette = chunk(b"PLTE", bytes(i // 3 for i in range(768))) if colour_type == 3 else b""
     with open(path, "wb") as f:
-        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0))
-                + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+        f.write(b"\x89PNG\r\n\x1a\n"
+                + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, depth, colour_type, 0, 0, 0))
+                + palette + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
 
 
 def kitti_line(x, z, yaw=0.0):
@@ -70,6 +73,13 @@ def make_fixtures(root, bins, data, name="fixtures"):
     open(p["EMPTY"], "wb").close()
     p["TINY"] = os.path.join(fx, "tiny.png")
     png_grey(p["TINY"], 4, 3, [bytes([1, 2, 3, 4])] * 3)
+    # Scans of an Oxford scan's size (3779 x 400) in the wrong layout, and one 4000 wide (3989
+    # bins: no known layout).
+    for key, width, depth, colour_type, channels in [("G16", 3779, 16, 0, 2), ("RGB", 3779, 8, 2, 3),
+                                                     ("PALETTE", 3779, 8, 3, 1),
+                                                     ("WIDE", 4000, 8, 0, 1)]:
+        p[key] = os.path.join(fx, key.lower() + ".png")
+        png_grey(p[key], width, 400, [bytes(width * channels)] * 400, depth, colour_type)
     # A folder of good scans with a corrupt one in the middle.
     p["BADSEQ"] = os.path.join(fx, "badseq")
     os.makedirs(p["BADSEQ"])

@@ -174,9 +174,11 @@ class boreas_sequence_writer {
   explicit boreas_sequence_writer(std::filesystem::path folder) : folder_(std::move(folder)) {
     std::error_code ec;
     std::filesystem::create_directories(folder_ / "radar", ec);
-    if (ec) throw input_error((folder_ / "radar").string(), "cannot create folder");
+    if (ec)
+      throw input_error((folder_ / "radar").string(), "cannot create folder: " + ec.message());
     std::filesystem::create_directories(folder_ / "applanix", ec);
-    if (ec) throw input_error((folder_ / "applanix").string(), "cannot create folder");
+    if (ec)
+      throw input_error((folder_ / "applanix").string(), "cannot create folder: " + ec.message());
     const auto csv = folder_ / "applanix" / "radar_poses.csv";
     poses_.open(csv, std::ios::trunc);
     if (!poses_) throw input_error(csv.string(), "cannot open file for writing");

@@ -42,7 +42,9 @@ class staged_file {
     fs::path folder = copy_on_commit_ ? fs::temp_directory_path() : target_.parent_path();
     if (folder.empty()) folder = ".";
     if (!fs::is_directory(folder, ec))
-      throw input_error(target_.string(), "its folder " + folder.string() + " does not exist");
+      throw input_error(target_.string(),
+                        "its folder " + folder.string() +
+                            (fs::exists(folder, ec) ? " is not a folder" : " does not exist"));
     static std::atomic<unsigned> counter{0};
     const std::string name = "." + target_.filename().string() + ".partial-" +
                              std::to_string(::getpid()) + "-" + std::to_string(counter++) +
