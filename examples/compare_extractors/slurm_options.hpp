@@ -120,8 +120,11 @@ inline constexpr radar_extract::count_range slurm_minutes{
     .max = 525600, .max_reason = "a sanity bound: one year per task"};
 inline constexpr radar_extract::count_range slurm_memory_mb{
     .max = 16777216, .max_reason = "a sanity bound: 16 TB per task"};
+/// Each array task is run with `--threads` set to it, so it stops where that option does.
 inline constexpr radar_extract::count_range slurm_cpus{
-    .min = 1, .max = 4096, .max_reason = "a sanity bound: CPUs of one node"};
+    .min = 1,
+    .max = program::thread_count.max,
+    .max_reason = "each array task runs with --threads set to it (at most 1024)"};
 inline constexpr radar_extract::count_range slurm_units{
     .max = 100000000, .max_reason = "a sanity bound, far beyond any study's unit count"};
 

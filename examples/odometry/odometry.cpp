@@ -255,142 +255,150 @@ int main(int argc, char** argv) {
     }
     const auto& results = odometry.results();
     odo::write_trajectory(out_file.path(), results, fmt_out);
-    // The trajectory and the plot are published together once both are written: a SIGINT or
-    // SIGTERM between their renames is acted on after the last, so a signal leaves the earlier
-    // pair or the new one, never a mix (and no OUT.partial beside a complete OUT).
+    // The run is complete from here: its trajectory is published whatever happens to the
+    // evaluation or the plot, and together with the plot when that is written. Signals are
+    // held until then (the evaluation and the plot take well under a second), so a SIGINT or
+    // SIGTERM leaves the earlier pair or the new one, never a mix and never a lost run; and
+    // OUT.partial goes with the commit of OUT, so a complete OUT never has a checkpoint beside
+    // it.
+    const re::io::interrupt_cleanup::signals_deferred publishing;
     bool plot_written = false;
+    bool published = false;
     const auto publish = [&] {
-      const re::io::interrupt_cleanup::signals_deferred publishing;
+      if (published) return;
+      published = true;
       out_file.commit();
-      if (plot_written) plot_file->commit();
       std::error_code ignored;
       std::filesystem::remove(partial, ignored);
+      fmt::print("wrote {} ({} poses, {})\n", out, results.size(), format);
+      if (!plot_written) return;
+      plot_file->commit();
+      fmt::print("wrote {}\n", plot);
     };
-    if (skipped > 0) fmt::print("skipped {} unreadable scan(s) (--skip-bad-scans)\n", skipped);
-    fmt::print(
-        "time per scan: {:.1f} ms (extract {:.1f}, association {:.1f}, solve {:.1f}); {} of {} "
-        "scans flagged (placed with the motion prior, odometry::is_flagged), {} at the iteration "
-        "cap (kept); second-scan overlap search {:.1f} ms once\n",
-        total_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
-        extract_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
-        assoc_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
-        solve_ms / static_cast<double>(std::max<std::size_t>(k, 1)), flagged, k, capped, search_ms);
-    // Two counts: what the extractor returned (as `extract` and compare_extractors count) and
-    // what the ICP kept within icp.min_range_m..max_range_m.
-    fmt::print(
-        "points per scan: {:.1f} extracted (as extract counts), {:.1f} used by the ICP (range "
-        "filter)\n",
-        static_cast<double>(points_extracted) / static_cast<double>(std::max<std::size_t>(k, 1)),
-        static_cast<double>(points_used) / static_cast<double>(std::max<std::size_t>(k, 1)));
-
     int rc = 0;
-    if (gt.size() >= 2) {
-      // Frame-to-frame errors (relative motion between consecutive scans).
-      double sum_t = 0.0, sum_r = 0.0;
-      std::vector<double> signed_heading_rad;  // per pair: estimate - ground truth
-      for (std::size_t i = 1; i < gt.size(); ++i) {
-        const re::se2 g = re::se2::from_se3(gt[i - 1].pose.inverse() * gt[i].pose);
-        const re::se2 e =
-            re::se2::from_se3(est_with_gt[i - 1].pose.inverse() * est_with_gt[i].pose);
-        const re::se2 d = g.inverse() * e;
-        sum_t += std::hypot(d.x, d.y);
-        sum_r += std::abs(d.theta);
-        signed_heading_rad.push_back(d.theta);
-      }
-      const double n = static_cast<double>(gt.size() - 1);
-      const re::se2 g_end = re::se2::from_se3(gt.front().pose.inverse() * gt.back().pose);
-      const re::se2 e_end =
-          re::se2::from_se3(est_with_gt.front().pose.inverse() * est_with_gt.back().pose);
+    try {
+      if (skipped > 0) fmt::print("skipped {} unreadable scan(s) (--skip-bad-scans)\n", skipped);
       fmt::print(
-          "end pose in the first frame: estimate ({:.2f}, {:.2f}, {:.2f} deg), ground truth "
-          "({:.2f}, {:.2f}, {:.2f} deg)\n",
-          e_end.x, e_end.y, e_end.theta * 180.0 / std::numbers::pi, g_end.x, g_end.y,
-          g_end.theta * 180.0 / std::numbers::pi);
-      const double end_heading_error_deg =
-          std::remainder(e_end.theta - g_end.theta, 2.0 * std::numbers::pi) * 180.0 /
-          std::numbers::pi;
-      fmt::print("end heading error: {:+.2f} deg\n", end_heading_error_deg);
-      // The end heading error is the sum of the per-pair signed heading errors; their scatter
-      // says how far it may fall from zero without any bias (docs/odometry.md, "What ten
-      // Oxford steps can resolve").
-      if (signed_heading_rad.size() >= 3) {
-        const auto m = static_cast<double>(signed_heading_rad.size());
-        double mean = 0.0;
-        for (double v : signed_heading_rad) mean += v;
-        mean /= m;
-        double var = 0.0;
-        for (double v : signed_heading_rad) var += (v - mean) * (v - mean);
-        const double sd_deg = std::sqrt(var / (m - 1.0)) * 180.0 / std::numbers::pi;
-        const double end_se_deg = std::sqrt(m) * sd_deg;
+          "time per scan: {:.1f} ms (extract {:.1f}, association {:.1f}, solve {:.1f}); {} of {} "
+          "scans flagged (placed with the motion prior, odometry::is_flagged), {} at the iteration "
+          "cap (kept); second-scan overlap search {:.1f} ms once\n",
+          total_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
+          extract_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
+          assoc_ms / static_cast<double>(std::max<std::size_t>(k, 1)),
+          solve_ms / static_cast<double>(std::max<std::size_t>(k, 1)), flagged, k, capped,
+          search_ms);
+      // Two counts: what the extractor returned (as `extract` and compare_extractors count) and
+      // what the ICP kept within icp.min_range_m..max_range_m.
+      fmt::print(
+          "points per scan: {:.1f} extracted (as extract counts), {:.1f} used by the ICP (range "
+          "filter)\n",
+          static_cast<double>(points_extracted) / static_cast<double>(std::max<std::size_t>(k, 1)),
+          static_cast<double>(points_used) / static_cast<double>(std::max<std::size_t>(k, 1)));
+
+      if (gt.size() >= 2) {
+        // Frame-to-frame errors (relative motion between consecutive scans).
+        double sum_t = 0.0, sum_r = 0.0;
+        std::vector<double> signed_heading_rad;  // per pair: estimate - ground truth
+        for (std::size_t i = 1; i < gt.size(); ++i) {
+          const re::se2 g = re::se2::from_se3(gt[i - 1].pose.inverse() * gt[i].pose);
+          const re::se2 e =
+              re::se2::from_se3(est_with_gt[i - 1].pose.inverse() * est_with_gt[i].pose);
+          const re::se2 d = g.inverse() * e;
+          sum_t += std::hypot(d.x, d.y);
+          sum_r += std::abs(d.theta);
+          signed_heading_rad.push_back(d.theta);
+        }
+        const double n = static_cast<double>(gt.size() - 1);
+        const re::se2 g_end = re::se2::from_se3(gt.front().pose.inverse() * gt.back().pose);
+        const re::se2 e_end =
+            re::se2::from_se3(est_with_gt.front().pose.inverse() * est_with_gt.back().pose);
         fmt::print(
-            "heading error per pair: signed mean {:+.4f} deg, standard deviation {:.4f} deg; "
-            "end heading standard error sqrt({}) x {:.4f} = {:.2f} deg (end heading error / "
-            "standard error = {:+.2f})\n",
-            mean * 180.0 / std::numbers::pi, sd_deg, signed_heading_rad.size(), sd_deg, end_se_deg,
-            end_se_deg > 0.0 ? end_heading_error_deg / end_se_deg : 0.0);
-      }
-      // The distance to the nearest reference: the ground truth's, or one given on the command
-      // line (docs/odometry.md, "What ten Oxford steps can resolve").
-      double nearest_deg = end_heading_error_deg;
-      for (double ref_deg : reference_end_headings_deg) {
-        const double d = std::remainder(e_end.theta - ref_deg * std::numbers::pi / 180.0,
-                                        2.0 * std::numbers::pi) *
-                         180.0 / std::numbers::pi;
-        fmt::print("end heading against the reference {:.2f} deg: {:+.2f} deg\n", ref_deg, d);
-        if (std::abs(d) < std::abs(nearest_deg)) nearest_deg = d;
-      }
-      if (max_end_heading_error_deg && std::abs(nearest_deg) > *max_end_heading_error_deg) {
-        fmt::print("FAILED: end heading error |{:.2f}| deg > {:.2f} deg\n", nearest_deg,
-                   *max_end_heading_error_deg);
-        rc = 1;
-      }
-      fmt::print("frame-to-frame error: {:.2f} cm, {:.4f} deg (mean over {} pairs)\n",
-                 100.0 * sum_t / n, sum_r / n * 180.0 / std::numbers::pi, gt.size() - 1);
-      // KITTI drift, radar-style: first frames every 4 scans (1 s at 4 Hz, as pyboreas 2D).
-      re::eval::kitti_options ko;
-      ko.step_frames = 4;
-      ko.frame_period_s = src.period_s();
-      std::vector<re::se2> g2, e2;
-      for (std::size_t i = 0; i < gt.size(); ++i) {
-        g2.push_back(gt[i].planar());
-        e2.push_back(est_with_gt[i].planar());
-      }
-      const auto kitti =
-          re::eval::kitti_errors(std::span<const re::se2>(g2), std::span<const re::se2>(e2), ko);
-      if (kitti.empty()) {
-        fmt::print("KITTI errors: trajectory shorter than 100 m, no segment\n");
-      } else {
-        fmt::print("KITTI translational error: {:.3f} %\n", kitti.translation_percent());
-        fmt::print("KITTI rotational error: {:.5f} deg/m ({:.3f} deg/100m) over {} segments\n",
-                   kitti.rotation_deg_per_m(), 100.0 * kitti.rotation_deg_per_m(),
-                   kitti.segments.size());
-        if (max_kitti_percent && kitti.translation_percent() > *max_kitti_percent) {
-          fmt::print("FAILED: {:.3f} % > {:.3f} %\n", kitti.translation_percent(),
-                     *max_kitti_percent);
+            "end pose in the first frame: estimate ({:.2f}, {:.2f}, {:.2f} deg), ground truth "
+            "({:.2f}, {:.2f}, {:.2f} deg)\n",
+            e_end.x, e_end.y, e_end.theta * 180.0 / std::numbers::pi, g_end.x, g_end.y,
+            g_end.theta * 180.0 / std::numbers::pi);
+        const double end_heading_error_deg =
+            std::remainder(e_end.theta - g_end.theta, 2.0 * std::numbers::pi) * 180.0 /
+            std::numbers::pi;
+        fmt::print("end heading error: {:+.2f} deg\n", end_heading_error_deg);
+        // The end heading error is the sum of the per-pair signed heading errors; their scatter
+        // says how far it may fall from zero without any bias (docs/odometry.md, "What ten
+        // Oxford steps can resolve").
+        if (signed_heading_rad.size() >= 3) {
+          const auto m = static_cast<double>(signed_heading_rad.size());
+          double mean = 0.0;
+          for (double v : signed_heading_rad) mean += v;
+          mean /= m;
+          double var = 0.0;
+          for (double v : signed_heading_rad) var += (v - mean) * (v - mean);
+          const double sd_deg = std::sqrt(var / (m - 1.0)) * 180.0 / std::numbers::pi;
+          const double end_se_deg = std::sqrt(m) * sd_deg;
+          fmt::print(
+              "heading error per pair: signed mean {:+.4f} deg, standard deviation {:.4f} deg; "
+              "end heading standard error sqrt({}) x {:.4f} = {:.2f} deg (end heading error / "
+              "standard error = {:+.2f})\n",
+              mean * 180.0 / std::numbers::pi, sd_deg, signed_heading_rad.size(), sd_deg,
+              end_se_deg, end_se_deg > 0.0 ? end_heading_error_deg / end_se_deg : 0.0);
+        }
+        // The distance to the nearest reference: the ground truth's, or one given on the command
+        // line (docs/odometry.md, "What ten Oxford steps can resolve").
+        double nearest_deg = end_heading_error_deg;
+        for (double ref_deg : reference_end_headings_deg) {
+          const double d = std::remainder(e_end.theta - ref_deg * std::numbers::pi / 180.0,
+                                          2.0 * std::numbers::pi) *
+                           180.0 / std::numbers::pi;
+          fmt::print("end heading against the reference {:.2f} deg: {:+.2f} deg\n", ref_deg, d);
+          if (std::abs(d) < std::abs(nearest_deg)) nearest_deg = d;
+        }
+        if (max_end_heading_error_deg && std::abs(nearest_deg) > *max_end_heading_error_deg) {
+          fmt::print("FAILED: end heading error |{:.2f}| deg > {:.2f} deg\n", nearest_deg,
+                     *max_end_heading_error_deg);
           rc = 1;
         }
-      }
-      if (!plot.empty()) {
-        try {
+        fmt::print("frame-to-frame error: {:.2f} cm, {:.4f} deg (mean over {} pairs)\n",
+                   100.0 * sum_t / n, sum_r / n * 180.0 / std::numbers::pi, gt.size() - 1);
+        // KITTI drift, radar-style: first frames every 4 scans (1 s at 4 Hz, as pyboreas 2D).
+        re::eval::kitti_options ko;
+        ko.step_frames = 4;
+        ko.frame_period_s = src.period_s();
+        std::vector<re::se2> g2, e2;
+        for (std::size_t i = 0; i < gt.size(); ++i) {
+          g2.push_back(gt[i].planar());
+          e2.push_back(est_with_gt[i].planar());
+        }
+        const auto kitti =
+            re::eval::kitti_errors(std::span<const re::se2>(g2), std::span<const re::se2>(e2), ko);
+        if (kitti.empty()) {
+          fmt::print("KITTI errors: trajectory shorter than 100 m, no segment\n");
+        } else {
+          fmt::print("KITTI translational error: {:.3f} %\n", kitti.translation_percent());
+          fmt::print("KITTI rotational error: {:.5f} deg/m ({:.3f} deg/100m) over {} segments\n",
+                     kitti.rotation_deg_per_m(), 100.0 * kitti.rotation_deg_per_m(),
+                     kitti.segments.size());
+          if (max_kitti_percent && kitti.translation_percent() > *max_kitti_percent) {
+            fmt::print("FAILED: {:.3f} % > {:.3f} %\n", kitti.translation_percent(),
+                       *max_kitti_percent);
+            rc = 1;
+          }
+        }
+        if (!plot.empty()) {
           re::eval::trajectory_plot(gt, {{extractor, est_with_gt}}, src.name() + " - " + extractor)
               .save(plot_file->path());
-        } catch (const std::exception&) {
-          publish();  // the run is complete: its trajectory is kept though the plot failed
-          throw;
+          plot_written = true;
         }
-        plot_written = true;
+      } else {
+        const std::string why =
+            gt.empty() ? "no ground truth" : "ground truth at one scan only (the errors need two)";
+        fmt::print("{}: errors not computed\n", why);
+        if (!plot.empty())
+          std::fprintf(stderr, "odometry: --plot %s: not written: %s\n", plot.c_str(), why.c_str());
+        if (max_kitti_percent || max_end_heading_error_deg) rc = 1;
       }
-    } else {
-      const std::string why =
-          gt.empty() ? "no ground truth" : "ground truth at one scan only (the errors need two)";
-      fmt::print("{}: errors not computed\n", why);
-      if (!plot.empty())
-        std::fprintf(stderr, "odometry: --plot %s: not written: %s\n", plot.c_str(), why.c_str());
-      if (max_kitti_percent || max_end_heading_error_deg) rc = 1;
+    } catch (...) {
+      publish();  // the trajectory is kept though the evaluation or the plot failed
+      throw;
     }
     publish();
-    fmt::print("wrote {} ({} poses, {})\n", out, results.size(), format);
-    if (plot_written) fmt::print("wrote {}\n", plot);
     return rc;
   });
 }

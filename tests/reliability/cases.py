@@ -239,6 +239,11 @@ add("o-out-no-folder", O, OXD + ["--out", "{C}/nodir/o.tum"], msg=r"does not exi
     timeout=10)
 add("o-plot-no-folder", O, OXD + ["--out", "{C}/o.tum", "--plot", "{C}/nodir/o.svg"],
     msg=r"does not exist", before="lost", absent=["{C}/o.tum"], timeout=10)
+# the plot fails at its commit (a device is copied to, not renamed onto): the trajectory is
+# still published, reported, and no checkpoint is left beside it
+add("o-plot-devfull", O, OXD + ["--out", "{C}/o.tum", "--plot", "/dev/full"],
+    msg=r"wrote .*o\.tum \(11 poses[\s\S]*odometry: /dev/full: write failed",
+    present=["{C}/o.tum"], absent=["{C}/o.tum.partial"], timeout=30)
 add("o-out-devfull", O, SIM + ["--out", "/dev/full", "--param", "sim.max_frames=3", "--quiet"],
     msg=r"odometry: /dev/full: write failed", timeout=90)
 add("o-out-existing-kept-on-failure", O, OXD + ["--out", "{C}/o.tum", "--param", "k=-1"],
@@ -597,6 +602,7 @@ for i, (opt, value, pattern) in enumerate([
         ("--time", "9999999", r"is above the upper bound 525600"),
         ("--mem", "abc", r"is not a whole number"), ("--mem", "-5", NEG),
         ("--cpus-per-task", "0", RANGE), ("--cpus-per-task", "-1", NEG),
+        ("--cpus-per-task", "1025", r"is above the upper bound 1024"),
         ("--units-per-task", "99999999999999999999999", r"is too large"),
 ]):
     add(f"m-slurm-{i}", M, ["--dataset", "sim-F2-short", "--slurm", "{C}/s", opt, value],
