@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <numeric>
 #include <random>
 #include <vector>
 
@@ -37,6 +38,28 @@ std::vector<std::uint8_t> pattern(std::size_t n, int kind, int levels, int low, 
     std::reverse(v.begin() + static_cast<std::ptrdiff_t>(n / 2), v.end());
   }
   return v;
+}
+
+// McIlroy's adversary ("A killer adversary for quicksort", 1999): a std::sort of n indices
+// whose values are fixed only when two unfixed ones meet, the pivot candidate being fixed
+// lowest. The fixed values make median-of-three quicksort quadratic, so libstdc++'s introsort
+// reaches its depth limit and the heap-sort fallback. Values 0 .. n (n: never fixed).
+std::vector<int> quicksort_adversary(std::size_t n) {
+  const int unfixed = static_cast<int>(n);
+  std::vector<int> value(n, unfixed);
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  int fixed = 0;
+  std::size_t candidate = 0;
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    if (value[x] == unfixed && value[y] == unfixed) value[x == candidate ? x : y] = fixed++;
+    if (value[x] == unfixed)
+      candidate = x;
+    else if (value[y] == unfixed)
+      candidate = y;
+    return value[x] < value[y];
+  });
+  return value;
 }
 
 }  // namespace
@@ -135,5 +158,55 @@ TEST_CASE("authors_byte_top_k_row on both paths keeps what libstdc++'s std::sort
   }
   CHECK(failures == 0);
   CHECK(tied > 1500);
+#endif
+}
+
+TEST_CASE("authors_byte_top_k_row keeps what std::sort keeps on quicksort-adversarial rows") {
+#if !defined(__GLIBCXX__)
+  MESSAGE("SKIPPED: the reference is libstdc++'s std::sort; this build uses another library");
+#else
+  // The adversary's values as bytes counted down from 255 (the authors sort descending, so
+  // their comparisons answer as the adversary's ascending ones), distinct or two to a byte;
+  // floors and gate starts away from the other cases' 64 and 5.
+  std::size_t failures = 0;
+  std::size_t tied = 0;
+  ex::detail::byte_top_k_scratch scratch;
+  std::vector<bin> top;
+  std::vector<bin> all;
+  for (const std::size_t passing : {std::size_t{40}, std::size_t{64}, std::size_t{100},
+                                    std::size_t{200}, std::size_t{256}, std::size_t{300}}) {
+    const auto value = quicksort_adversary(passing);
+    for (const int per_byte : {1, 2}) {
+      if (passing / static_cast<std::size_t>(per_byte) > 200) continue;  // bytes from 55 up
+      for (const std::size_t start : {std::size_t{0}, std::size_t{3}, std::size_t{70}}) {
+        std::vector<std::uint8_t> row(start + 2 * passing + 9, 1);
+        for (std::size_t i = 0; i < passing; ++i)
+          row[start + 2 * i] = static_cast<std::uint8_t>(255 - value[i] / per_byte);
+        const radar_extract::cfar::bin_span cols{start, row.size()};
+        const std::uint8_t floor = static_cast<std::uint8_t>(per_byte == 1 ? 50 : 120);
+        for (const std::size_t k :
+             {std::size_t{1}, std::size_t{16}, std::size_t{17}, passing / 2, passing - 1}) {
+          const auto want = radar_extract::test::authors_kept(row.data(), cols, k, floor);
+          for (const auto path : {simd::path::best, simd::path::vector}) {
+            top.assign(k + 1, bin{0, 0});
+            const auto cut = ex::detail::byte_top_k_row(row.data(), cols, k, floor, scratch, top);
+            if (cut.tied) {
+              ex::detail::authors_byte_top_k_row(row.data(), cols, k, floor, cut, scratch, all, top,
+                                                 path);
+              tied += 1;
+            }
+            bool ok = cut.kept == want.size();
+            for (std::size_t i = 0; ok && i < want.size(); ++i)
+              ok = top[i].bin == want[i].bin && top[i].value == want[i].value;
+            if (!ok)
+              MESSAGE("passing = " << passing << ", per byte = " << per_byte << ", k = " << k);
+            failures += ok ? 0U : 1U;
+          }
+        }
+      }
+    }
+  }
+  CHECK(failures == 0);
+  CHECK(tied > 30);
 #endif
 }
