@@ -104,11 +104,11 @@ class block_screen {
 
 /// Levels gained per rank by the level of a rank of the sorted window, as screen_rank()
 /// counts them: measured on Oxford rows the rank's level rises ~0.5 level per rank (ranks 30
-/// to 69 span ~20 levels of 1 dB), less ~0.125 for the exact path, whose up walk sums the
-/// ranks [r, last) and whose upper bracket end counts the ranks [first, r) at v[x_r], both
-/// larger for a higher r (TM F1, rank 57 against 62, the two ends of their share's plateaus:
-/// 7 % fewer instructions on the paper row, docs/performance.md). Only the speed depends on
-/// it, never a decision.
+/// to 69 span ~20 levels of 1 dB), less a fitted ~0.125 for the exact path, whose down walk
+/// covers the ranks [first, r) and whose upper bracket end counts them at v[x_r], both larger
+/// for a higher r. 0.375 lies inside the band (0.334, 0.4] that picks rank 57 for TM F1
+/// (62 at 0.425 and above, 54 at 0.325 and below); 57 against 62 is 7 % fewer instructions
+/// on the paper row (docs/performance.md). Only the speed depends on it, never a decision.
 inline constexpr double levels_per_rank = 0.375;
 
 /// The rank r in [first, last) whose level the trimmed-mean pre-screen bounds: every rank

@@ -360,7 +360,10 @@ class ranked_histogram {
     if constexpr (LinearRule<Rule>) {
       const linear_form f = job_.rule.linear();
       if (f.skip_below_offset && cut < f.offset) {
-        s = cell_state::skipped;  // whatever Z is
+        // Whatever Z is. A safety path: the pre-screen already decides such cells (their
+        // `decide` is skipped at every Z), so no test reaches it; kept so that the function
+        // is exact on its own.
+        s = cell_state::skipped;
         return true;
       }
       const bool low = cut > f.scale * zl + f.offset;
