@@ -39,9 +39,10 @@ set_target_properties(radar_extract_python PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(radar_extract_python PRIVATE radar_extract::io radar_extract::odometry)
-# The static libraries linked in (the project's compiled solvers, Ceres, glog) keep their
-# symbols to themselves: the module exports PyInit_radar_extract only, so it cannot clash with
-# another extension that links other versions of them.
+# The static libraries linked in (the project's compiled solvers, Ceres) keep their symbols to
+# themselves: the module exports PyInit_radar_extract and a few weak std template instances
+# (16 symbols), so it cannot clash with another extension that links other versions of them.
+# glog is a shared library here and is not affected.
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   target_link_options(radar_extract_python PRIVATE "LINKER:--exclude-libs,ALL")
 endif()

@@ -48,7 +48,8 @@ set_tests_properties(odometry_sim_heading_latest_azimuth PROPERTIES LABELS "odom
 # the two 1 km bounds are set"): 17 null perturbations of the ICP's numerical path and 16 draws
 # of the simulator's noise, clutter field and traffic; bound = the larger mean + 4 sd, rounded
 # up to 0.1 %. A correct change then fails with a probability of about 1e-5 (normal model); a
-# real regression of 1-1.5 points is caught (motion compensation off: 9-10 %, l2 loss 4.7-9.5 %).
+# regression that shifts the run by 1.3-1.5 points (F1) / 1.6-1.7 (F2) fails 95 % of the time,
+# by ~1.1 / ~1.3 points half the time (motion compensation off: 9-10 %, l2 loss 4.7-9.5 %).
 # Issue 14's 0.8 % on sim-F2 is a target for the four-sequence ensemble mean, not for this run.
 add_test(NAME odometry_sim_f2_1km
          COMMAND odometry --dataset sim-F2 --extractor kstrong --preset paper-F2
@@ -63,7 +64,7 @@ add_test(NAME odometry_sim_f1_1km
                  --max-kitti-percent 2.5)
 set_tests_properties(odometry_sim_f1_1km PROPERTIES LABELS "odometry;long" TIMEOUT 1800)
 # The same run without motion compensation must be measurably worse: it has to exceed 3 %
-# (it reaches about 12 %), i.e. the example's own check must report FAILED.
+# (it reaches about 9 %), i.e. the example's own check must report FAILED.
 add_test(NAME odometry_sim_f2_1km_no_compensation
          COMMAND odometry --dataset sim-F2 --extractor kstrong --preset paper-F2
                  --out "${CMAKE_CURRENT_BINARY_DIR}/sim_f2_rigid.tum" --format tum --quiet

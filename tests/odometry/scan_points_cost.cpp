@@ -26,7 +26,8 @@ TEST_CASE("scan_points_cost: equals the stacked per-azimuth autodiff costs") {
       for (int i = 0; i < 3; ++i, ++seed)
         m.push_back({5.0 + seed, -3.0 + 0.5 * seed, 7.0 - 0.3 * seed, 2.0 + seed, 0.5 + 0.1 * i,
                      // whitened (beam model) and plain matches mixed
-                     seed % 2 == 0 ? 1.0 : 1.4, seed % 2 == 0 ? 0.0 : -0.3 + 0.1 * i, 0.6});
+                     seed % 2 == 0 ? 1.0 : 1.4, seed % 2 == 0 ? 0.0 : -0.3 + 0.1 * i,
+                     seed % 2 == 0 ? 1.0 : 0.6});
       const window_time when = window_time::at(tau, dt, mode);
       fast.add_azimuth(when, m);
       reference.emplace_back(azimuth_points_cost::make_cost(when, m));
