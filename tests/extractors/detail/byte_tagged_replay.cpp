@@ -62,6 +62,36 @@ std::vector<int> quicksort_adversary(std::size_t n) {
   return value;
 }
 
+// One row's kept bins, on both paths, against what the authors' std::sort keeps; `tied` counts
+// the runs that took a replay.
+struct kept_check {
+  ex::detail::byte_top_k_scratch scratch;
+  std::vector<bin> top;
+  std::vector<bin> all;
+  std::size_t tied = 0;
+
+  // The number of paths whose kept bins differ (0, 1 or 2).
+  std::size_t mismatches(const std::vector<std::uint8_t>& row, radar_extract::cfar::bin_span cols,
+                         std::size_t k, std::uint8_t floor) {
+    const auto want = radar_extract::test::authors_kept(row.data(), cols, k, floor);
+    std::size_t failed = 0;
+    for (const auto path : {simd::path::best, simd::path::vector}) {
+      top.assign(k + 1, bin{0, 0});
+      const auto cut = ex::detail::byte_top_k_row(row.data(), cols, k, floor, scratch, top);
+      if (cut.tied) {
+        ex::detail::authors_byte_top_k_row(row.data(), cols, k, floor, cut, scratch, all, top,
+                                           path);
+        tied += 1;
+      }
+      bool ok = cut.kept == want.size();
+      for (std::size_t i = 0; ok && i < want.size(); ++i)
+        ok = top[i].bin == want[i].bin && top[i].value == want[i].value;
+      failed += ok ? 0U : 1U;
+    }
+    return failed;
+  }
+};
+
 }  // namespace
 
 TEST_CASE("tagged_partition_vbmi2 gives introsort_partition's cut and order, neighbours kept") {
@@ -117,12 +147,9 @@ TEST_CASE("authors_byte_top_k_row on both paths keeps what libstdc++'s std::sort
 #else
   // rows whose passing bins are random, all equal, ascending, descending or an organ pipe, 17 to
   // 300 of them (past tagged_limit the bins' replay runs), k from 1 to the passing count - 1
-  std::size_t tied = 0;
   std::size_t failures = 0;
   std::mt19937 rng(31U);
-  ex::detail::byte_top_k_scratch scratch;
-  std::vector<bin> top;
-  std::vector<bin> all;
+  kept_check check;
   for (int rep = 0; rep < 1500; ++rep) {
     const std::size_t passing = 17 + static_cast<std::size_t>(rep * 7 % 284);
     const int kind = rep % 5;
@@ -139,25 +166,12 @@ TEST_CASE("authors_byte_top_k_row on both paths keeps what libstdc++'s std::sort
       j += 1 + gap(rng);
     }
     const radar_extract::cfar::bin_span cols{5, row.size()};
-    const std::uint8_t floor = 64;
-    const auto want = radar_extract::test::authors_kept(row.data(), cols, k, floor);
-    for (const auto path : {simd::path::best, simd::path::vector}) {
-      top.assign(k + 1, bin{0, 0});
-      const auto cut = ex::detail::byte_top_k_row(row.data(), cols, k, floor, scratch, top);
-      if (cut.tied) {
-        ex::detail::authors_byte_top_k_row(row.data(), cols, k, floor, cut, scratch, all, top,
-                                           path);
-        tied += 1;
-      }
-      bool ok = cut.kept == want.size();
-      for (std::size_t i = 0; ok && i < want.size(); ++i)
-        ok = top[i].bin == want[i].bin && top[i].value == want[i].value;
-      if (!ok) MESSAGE("rep = " << rep << ", passing = " << passing << ", k = " << k);
-      failures += ok ? 0U : 1U;
-    }
+    const std::size_t failed = check.mismatches(row, cols, k, 64);
+    if (failed > 0) MESSAGE("rep = " << rep << ", passing = " << passing << ", k = " << k);
+    failures += failed;
   }
   CHECK(failures == 0);
-  CHECK(tied > 1500);
+  CHECK(check.tied > 1500);
 #endif
 }
 
@@ -169,10 +183,7 @@ TEST_CASE("authors_byte_top_k_row keeps what std::sort keeps on quicksort-advers
   // their comparisons answer as the adversary's ascending ones), distinct or two to a byte;
   // floors and gate starts away from the other cases' 64 and 5.
   std::size_t failures = 0;
-  std::size_t tied = 0;
-  ex::detail::byte_top_k_scratch scratch;
-  std::vector<bin> top;
-  std::vector<bin> all;
+  kept_check check;
   for (const std::size_t passing : {std::size_t{40}, std::size_t{64}, std::size_t{100},
                                     std::size_t{200}, std::size_t{256}, std::size_t{300}}) {
     const auto value = quicksort_adversary(passing);
@@ -186,27 +197,15 @@ TEST_CASE("authors_byte_top_k_row keeps what std::sort keeps on quicksort-advers
         const std::uint8_t floor = static_cast<std::uint8_t>(per_byte == 1 ? 50 : 120);
         for (const std::size_t k :
              {std::size_t{1}, std::size_t{16}, std::size_t{17}, passing / 2, passing - 1}) {
-          const auto want = radar_extract::test::authors_kept(row.data(), cols, k, floor);
-          for (const auto path : {simd::path::best, simd::path::vector}) {
-            top.assign(k + 1, bin{0, 0});
-            const auto cut = ex::detail::byte_top_k_row(row.data(), cols, k, floor, scratch, top);
-            if (cut.tied) {
-              ex::detail::authors_byte_top_k_row(row.data(), cols, k, floor, cut, scratch, all, top,
-                                                 path);
-              tied += 1;
-            }
-            bool ok = cut.kept == want.size();
-            for (std::size_t i = 0; ok && i < want.size(); ++i)
-              ok = top[i].bin == want[i].bin && top[i].value == want[i].value;
-            if (!ok)
-              MESSAGE("passing = " << passing << ", per byte = " << per_byte << ", k = " << k);
-            failures += ok ? 0U : 1U;
-          }
+          const std::size_t failed = check.mismatches(row, cols, k, floor);
+          if (failed > 0)
+            MESSAGE("passing = " << passing << ", per byte = " << per_byte << ", k = " << k);
+          failures += failed;
         }
       }
     }
   }
   CHECK(failures == 0);
-  CHECK(tied > 30);
+  CHECK(check.tied > 30);
 #endif
 }
