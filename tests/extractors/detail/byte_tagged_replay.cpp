@@ -95,7 +95,7 @@ struct kept_check {
 }  // namespace
 
 TEST_CASE("tagged_partition_vbmi2 gives introsort_partition's cut and order, neighbours kept") {
-  if (!ex::detail::cpu_has_avx512_vbmi2()) {
+  if (!simd::cpu_has_avx512_vbmi2()) {
     // without the CPU the replay must decline, so that the bins' replay runs
     ex::detail::tagged_replay_scratch s;
     std::vector<bin> top(4);

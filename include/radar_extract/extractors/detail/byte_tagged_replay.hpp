@@ -13,6 +13,7 @@
 #endif
 
 #include <radar_extract/cfar/range_gate.hpp>
+#include <radar_extract/detail/simd/cpu.hpp>
 #include <radar_extract/extractors/detail/sorted_prefix.hpp>
 #include <radar_extract/extractors/detail/top_k.hpp>
 
@@ -37,20 +38,6 @@ struct tagged_replay_scratch {
   std::vector<std::uint16_t> down;   ///< those of the scan down, ascending
   std::vector<std::uint16_t> kept;   ///< the kept tags, then those ranked
 };
-
-/// Whether this CPU runs AVX-512 BW, VBMI (byte permutes), VBMI2 (byte and word compress),
-/// BMI, BMI2 and POPCNT: every feature the kernels' target attribute turns on (checked once).
-[[nodiscard]] inline bool cpu_has_avx512_vbmi2() noexcept {
-#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
-  static const bool yes = __builtin_cpu_supports("avx512bw") &&
-                          __builtin_cpu_supports("avx512vbmi") &&
-                          __builtin_cpu_supports("avx512vbmi2") && __builtin_cpu_supports("bmi") &&
-                          __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
-  return yes;
-#else
-  return false;
-#endif
-}
 
 #if defined(__x86_64__) || defined(__i386__)
 #define RADAR_EXTRACT_VBMI2_TARGET \
@@ -263,13 +250,13 @@ RADAR_EXTRACT_VBMI2_TARGET inline void bins_of_tags_vbmi2(
 #undef RADAR_EXTRACT_VBMI2_TARGET
 #endif
 
-/// @brief authors_byte_top_k_row's kept bins on a CPU with AVX-512 VBMI2 (cpu_has_avx512_vbmi2),
-/// from the bytes alone: the passing bytes are compressed out of the row (no bin is built),
-/// each tagged with its index in the passing list, libstdc++'s introsort is followed on the
-/// 16-bit tagged elements (introsort_prefix with tagged_partition_vbmi2; the comparisons see
-/// the bytes only, so every step, the heap-sort fallback's included, moves the elements as it
-/// moves the bins), and only the kept tags become bins (bins_of_tags_vbmi2). Returns false,
-/// leaving `top` alone, where it does not apply (no such CPU, or more than tagged_limit
+/// @brief authors_byte_top_k_row's kept bins on a CPU with AVX-512 VBMI2
+/// (simd::cpu_has_avx512_vbmi2), from the bytes alone: the passing bytes are compressed out of the
+/// row (no bin is built), each tagged with its index in the passing list, libstdc++'s introsort is
+/// followed on the 16-bit tagged elements (introsort_prefix with tagged_partition_vbmi2; the
+/// comparisons see the bytes only, so every step, the heap-sort fallback's included, moves the
+/// elements as it moves the bins), and only the kept tags become bins (bins_of_tags_vbmi2). Returns
+/// false, leaving `top` alone, where it does not apply (no such CPU, or more than tagged_limit
 /// passing bins); with at most 16 passing bins `top` is left as it is (libstdc++'s stable
 /// insertion sort keeps byte_top_k_row's bins) and it returns true.
 inline bool authors_tagged_top_k_row(const std::uint8_t* row, cfar::bin_span cols, std::size_t k,
@@ -277,7 +264,7 @@ inline bool authors_tagged_top_k_row(const std::uint8_t* row, cfar::bin_span col
                                      tagged_replay_scratch& s,
                                      std::vector<ranked_bin<std::uint8_t>>& top) {
 #if defined(__x86_64__) || defined(__i386__)
-  if (!cpu_has_avx512_vbmi2()) return false;
+  if (!radar_extract::detail::simd::cpu_has_avx512_vbmi2()) return false;
   const std::size_t size = cols.size();
   if (s.bytes.size() < size + 64) s.bytes.resize(size + 64);
   if (s.masks.size() < (size + 63) / 64) s.masks.resize((size + 63) / 64);

@@ -323,7 +323,7 @@ inline void authors_byte_top_k_row(const std::uint8_t* row, cfar::bin_span cols,
                                    simd::path path = simd::path::best) {
   // the CPU is checked here: the call's arguments and prologue alone cost the bins' path ~60
   // instructions a tied row (callgrind, which runs that path)
-  if (path == simd::path::best && cpu_has_avx512_vbmi2() &&
+  if (path == simd::path::best && simd::cpu_has_avx512_vbmi2() &&
       authors_tagged_top_k_row(row, cols, k, byte_floor, cut.value, cut.equal_kept, s.replay, top))
     return;
   // the passing bins in bin order, their bytes beside them for byte_partition's masks
